@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package MotionDiff needs to build, test and run.
+# Idempotent: does nothing (and needs no network) when all are present.
+set -euo pipefail
+
+PACKAGES=(
+  # build tools a bare Debian lacks
+  build-essential cmake ninja-build pkg-config git
+  # libraries
+  qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
+  libvtk9-dev libeigen3-dev libopencv-dev
+  # tests and benchmarks
+  libgtest-dev libgmock-dev libbenchmark-dev
+  # GUI tests under a virtual X server
+  xvfb xauth libgl1-mesa-dri
+  # packaging checks
+  desktop-file-utils shared-mime-info
+)
+if [ "${MOTIONDIFF_WITH_CLANG:-0}" = 1 ]; then
+  PACKAGES+=(clang libclang-rt-14-dev)
+fi
+
+missing=()
+for p in "${PACKAGES[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+if [ "$(id -u)" -ne 0 ]; then SUDO="sudo"; fi
+echo "install-deps: installing ${missing[*]}"
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,39 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(MD_TEST_DATA "${CMAKE_CURRENT_SOURCE_DIR}/data")
+
+# One GoogleTest executable per core stage: tests/core/<stage>/*.cpp.
+foreach(stage IN LISTS MD_STAGES)
+  file(GLOB _tsrc CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/${stage}/*.cpp)
+  if(_tsrc)
+    get_property(_chain GLOBAL PROPERTY MD_CHAIN_${stage})
+    add_executable(test_${stage} ${_tsrc} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp)
+    target_include_directories(test_${stage} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+    target_link_libraries(test_${stage} PRIVATE ${_chain} GTest::gtest GTest::gtest_main GTest::gmock)
+    target_compile_definitions(test_${stage} PRIVATE
+      MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}" MD_TEST_DATA="${MD_TEST_DATA}"
+      MD_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    gtest_discover_tests(test_${stage} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endif()
+endforeach()
+
+# Tests of the command-line tool (tests/app/*.cpp, GoogleTest, run the real binary).
+file(GLOB _app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+if(_app_tests)
+  add_executable(test_cli ${_app_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp)
+  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  target_link_libraries(test_cli PRIVATE motiondiff_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(test_cli PRIVATE
+    MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}" MD_TEST_DATA="${MD_TEST_DATA}"
+    MD_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MD_CLI="$<TARGET_FILE:motiondiff-cli>")
+  add_dependencies(test_cli motiondiff-cli)
+  gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endif()
+
+if(MOTIONDIFF_BUILD_GUI)
+  add_subdirectory(ui)
+endif()
+if(MOTIONDIFF_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

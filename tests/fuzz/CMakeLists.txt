@@ -1,0 +1,13 @@
+# libFuzzer targets, one per reader (tests/fuzz/fuzz_*.cpp); clang only.
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(STATUS "fuzz targets need clang; skipped")
+  return()
+endif()
+file(GLOB _fuzz CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+foreach(src IN LISTS _fuzz)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(${name} PRIVATE motiondiff_core)
+endforeach()

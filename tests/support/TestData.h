@@ -1,0 +1,25 @@
+// Where test data lives: small copies in tests/data, the large real suite in
+// ../shared/data (skipped with a clear message when absent).
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace md::test {
+
+std::filesystem::path testData(const std::string& rel);
+std::filesystem::path sharedData(const std::string& rel = {});
+bool haveSharedData();
+std::filesystem::path sourceDir();
+// A fresh empty directory under the system temp dir, unique per call.
+std::filesystem::path tempDir(const std::string& tag);
+
+}  // namespace md::test
+
+// Skips the current test with a clear message when the shared suite is absent.
+#define MD_REQUIRE_SHARED_DATA()                                                        \
+  do {                                                                                  \
+    if (!::md::test::haveSharedData())                                                  \
+      GTEST_SKIP() << "shared data suite not found at " << ::md::test::sharedData() \
+                   << " (skipped)";                                                     \
+  } while (0)

@@ -1,0 +1,14 @@
+# QtTest GUI tests: one executable per file. They draw the 3D view, so the
+# test command runs ctest under `xvfb-run -a` (packaging/test.sh).
+find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+file(GLOB _uitests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+set(CMAKE_AUTOMOC ON)
+foreach(src IN LISTS _uitests)
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE motiondiff_ui Qt6::Test)
+  target_compile_definitions(${name} PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}"
+    MD_TEST_DATA="${MD_TEST_DATA}")
+  add_test(NAME ui.${name} COMMAND ${name})
+  set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS gui)
+endforeach()
