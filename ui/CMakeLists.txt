@@ -21,5 +21,6 @@ target_link_libraries(motiondiff_ui PUBLIC motiondiff_core Qt6::Widgets Qt6::Ope
   PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS})
 target_compile_definitions(motiondiff_ui PUBLIC
   MOTIONDIFF_DEMO_DIR="${CMAKE_SOURCE_DIR}/resources/demo"
-  MOTIONDIFF_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources")
+  MOTIONDIFF_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
+  MOTIONDIFF_VERSION="${PROJECT_VERSION}")
 vtk_module_autoinit(TARGETS motiondiff_ui MODULES ${VTK_LIBRARIES})

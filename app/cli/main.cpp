@@ -1,5 +1,6 @@
 // motiondiff-cli: the batch face of MotionDiff; every computation the GUI
 // offers is reachable here through the same core calls.
+#include "Args.h"
 #include "Command.h"
 
 #include <algorithm>
@@ -47,6 +48,9 @@ int main(int argc, char** argv) {
     }
     try {
       return c.run(rest);
+    } catch (const md::cli::ArgError& e) {
+      std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n\n" << c.usage;
+      return md::cli::kBadArguments;
     } catch (const std::exception& e) {
       std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n";
       return md::cli::kRefused;

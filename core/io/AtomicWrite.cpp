@@ -13,8 +13,13 @@ namespace md::io {
 namespace {
 std::filesystem::path temporaryBeside(const std::filesystem::path& path) {
   static std::atomic<unsigned> counter{0};
-  auto name = "." + path.filename().string() + ".tmp-" + std::to_string(::getpid()) + "-" +
-              std::to_string(counter++);
+  // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on chained operator+.
+  std::string name = ".";
+  name.append(path.filename().string());
+  name.append(".tmp-");
+  name.append(std::to_string(::getpid()));
+  name.append("-");
+  name.append(std::to_string(counter++));
   return path.parent_path() / name;
 }
 }  // namespace

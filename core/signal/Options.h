@@ -28,10 +28,10 @@ struct GapFillOptions {
 // Zero-phase (forward-backward) Butterworth low-pass, as scipy.signal.filtfilt.
 struct FilterOptions {
   bool enabled = true;
-  int order = 2;             // per pass; the double pass doubles the effective order
-  double cutoff_hz = 6.0;    // of each pass, unless winter_correction is set
+  int order = 2;                   // per pass; the double pass doubles the effective order
+  double cutoff_hz = 6.0;          // of each pass, unless winter_correction is set
   bool winter_correction = false;  // make the double pass -3 dB at cutoff_hz (see Butterworth.h)
-  int min_run_samples = 3;   // valid runs shorter than this are left unfiltered and reported
+  int min_run_samples = 3;         // valid runs shorter than this are left unfiltered and reported
 };
 
 // The whole cleaning stage: spikes -> gaps -> low-pass -> derivatives.

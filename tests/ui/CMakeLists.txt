@@ -7,8 +7,11 @@ foreach(src IN LISTS _uitests)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE motiondiff_ui Qt6::Test)
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  # MD_GUI: the real `motiondiff` binary, for the tests of its command line.
   target_compile_definitions(${name} PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}"
-    MD_TEST_DATA="${MD_TEST_DATA}")
+    MD_TEST_DATA="${MD_TEST_DATA}" MD_GUI="$<TARGET_FILE:motiondiff>")
+  add_dependencies(${name} motiondiff)
   add_test(NAME ui.${name} COMMAND ${name})
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS gui)
 endforeach()

@@ -36,11 +36,17 @@ std::string trimPadding(const char* s, size_t n) {
   return out;
 }
 
-C3dParameters C3dParameters::parse(std::span<const uint8_t> file, size_t start, Processor proc,
-                                   std::vector<std::string>& warnings) {
+std::string printable(const std::string& s) {
+  std::string out;
+  for (unsigned char c : s) out += (c >= 32 && c < 127) ? static_cast<char>(c) : '?';
+  return out;
+}
+
+C3dParameters C3dParameters::parse(std::span<const uint8_t> file, size_t start, size_t limit,
+                                   Processor proc, std::vector<std::string>& warnings) {
   C3dParameters out;
   out.proc_ = proc;
-  const size_t end = file.size();
+  const size_t end = std::min(limit, file.size());
   const uint8_t* b = file.data();
   std::map<int, std::string> groupNames;
   size_t pos = start + 4;
@@ -56,15 +62,23 @@ C3dParameters C3dParameters::parse(std::span<const uint8_t> file, size_t start, 
       break;
     }
     std::string name = upper(std::string(reinterpret_cast<const char*>(b + pos + 2), nameLen));
-    const int next = loadI16(b + offPos, proc);
+    int next = loadI16(b + offPos, proc);
     const size_t body = offPos + 2;
-    const bool last = next == 0;
-    const size_t recordEnd = last ? end : offPos + static_cast<size_t>(std::max(next, 0));
-    if (!last && next < 0) {
-      warnings.push_back("parameter record '" + name + "' has a negative link (" +
-                         std::to_string(next) + "); parameter section ends there" + at(pos));
-      break;
+    auto inside = [&](int link) { return link > 0 && offPos + static_cast<size_t>(link) <= end; };
+    if (next != 0 && !inside(next)) {
+      // Some converters left the link in the source's byte order (sample02 SGI files).
+      const int swapped = static_cast<int16_t>(((next & 0xff) << 8) | ((next >> 8) & 0xff));
+      if (inside(swapped)) {
+        next = swapped;
+      } else {
+        warnings.push_back("parameter record '" + printable(name) + "' links outside the " +
+                           "parameter section (" + std::to_string(next) +
+                           "); parameter section ends there" + at(pos));
+        next = 0;
+      }
     }
+    const bool last = next == 0;
+    const size_t recordEnd = last ? end : offPos + static_cast<size_t>(next);
     if (id < 0) {
       groupNames[-id] = name;
       ++out.groups_;
@@ -79,7 +93,7 @@ C3dParameters C3dParameters::parse(std::span<const uint8_t> file, size_t start, 
       size_t q = body + 2;
       bool ok = (p.type == -1 || p.type == 1 || p.type == 2 || p.type == 4) && q + ndim <= end;
       if (!ok) {
-        warnings.push_back("parameter '" + name + "' has an invalid type (" +
+        warnings.push_back("parameter '" + printable(name) + "' has an invalid type (" +
                            std::to_string(p.type) + "); skipped" + at(pos));
       } else {
         p.count = 1;
@@ -90,7 +104,7 @@ C3dParameters C3dParameters::parse(std::span<const uint8_t> file, size_t start, 
         q += ndim;
         const size_t bytes = p.count * static_cast<size_t>(std::abs(p.type));
         if (q + bytes > end || (!last && q + bytes > recordEnd)) {
-          warnings.push_back("parameter '" + name + "' data runs past its record; skipped" +
+          warnings.push_back("parameter '" + printable(name) + "' data runs past its record; skipped" +
                              at(pos));
         } else {
           p.data = b + q;

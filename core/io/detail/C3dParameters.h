@@ -27,11 +27,12 @@ struct C3dParameter {
 
 class C3dParameters {
  public:
-  // Parses the section starting at byte `start` (its 4-byte header). Oddities
+  // Parses the section starting at byte `start` (its 4-byte header) and ending
+  // before byte `limit` (the end of its blocks, the data or the file). Oddities
   // (bad types, records running off the end, broken links) stop or skip with a
-  // message in `warnings`; nothing is read outside `file`.
-  static C3dParameters parse(std::span<const uint8_t> file, size_t start, Processor proc,
-                             std::vector<std::string>& warnings);
+  // message in `warnings`; nothing is read outside [start, limit).
+  static C3dParameters parse(std::span<const uint8_t> file, size_t start, size_t limit,
+                             Processor proc, std::vector<std::string>& warnings);
 
   const C3dParameter* find(const std::string& group, const std::string& name) const;
   bool empty() const { return params_.empty(); }
@@ -60,5 +61,7 @@ class C3dParameters {
 };
 
 std::string trimPadding(const char* s, size_t n);
+// A name fit for a message: non-printable bytes shown as '?'.
+std::string printable(const std::string& s);
 
 }  // namespace md::io::detail

@@ -1,0 +1,136 @@
+#include "MatchArgs.h"
+
+#include "features/Criterion.h"
+#include "match/StepPattern.h"
+
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <sstream>
+
+namespace md::cli {
+
+std::vector<std::string> matchValuedOptions() {
+  return {"criterion", "markers",     "marker-list", "cutoff",     "filter-order",
+          "band",      "step",        "skip-label",  "spike-speed", "max-gap",
+          "waist-frame"};
+}
+
+std::vector<std::string> matchFlagOptions() {
+  return {"no-filter", "winter", "mirror", "normalize-size", "no-level", "json"};
+}
+
+std::string matchOptionsUsage() {
+  const analysis::MatchSettings d;
+  std::ostringstream o;
+  o << "matching options (defaults in brackets):\n"
+    << "  --criterion NAME     distance, distance-variance, velocity, acceleration, angle,\n"
+    << "                       angle-variance or combined ["
+    << features::criterionName(d.criterion.criterion) << "]\n"
+    << "  --markers N          attention markers (joints for angle criteria) [" << d.criterion.markers
+    << "]\n"
+    << "  --marker-list A,B    explicit attention markers by name (instead of --markers)\n"
+    << "  --cutoff HZ          low-pass cutoff [" << d.clean.filter.cutoff_hz << "]\n"
+    << "  --filter-order N     Butterworth order per pass [" << d.clean.filter.order << "]\n"
+    << "  --winter             correct the cutoff for the double pass\n"
+    << "  --no-filter          no low-pass filtering\n"
+    << "  --spike-speed MM_S   faster samples become gaps [" << d.clean.spikes.max_speed_mm_s
+    << "]\n"
+    << "  --max-gap S          longest gap filled by spline [" << d.clean.gaps.max_gap_s << "]\n"
+    << "  --band PERCENT       DTW band half-width, % of the longer side (0 = none) ["
+    << d.dtw.band_percent << "]\n"
+    << "  --step NAME          symmetric2, symmetric1 or asymmetric [symmetric2]\n"
+    << "  --mirror             reflect the target takes left<->right\n"
+    << "  --normalize-size     scale every take to a standard body size\n"
+    << "  --no-level           skip the waist frame's tilt correction\n"
+    << "  --waist-frame F      levelling posture frame (default: first valid of each segment)\n"
+    << "  --skip-label L       leave segments labelled L out (repeatable)\n";
+  return o.str();
+}
+
+namespace {
+std::vector<std::string> splitList(const std::string& s) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : s) {
+    if (c == ',') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+}  // namespace
+
+analysis::MatchSettings matchSettings(const Args& a) {
+  analysis::MatchSettings s;
+  try {
+    if (auto c = a.value("criterion")) s.criterion.criterion = features::parseCriterion(*c);
+    if (auto st = a.value("step")) s.dtw.step = match::parseStepPattern(*st);
+  } catch (const std::invalid_argument& e) {
+    throw ArgError(e.what());
+  }
+  s.criterion.markers = a.integer("markers", s.criterion.markers);
+  if (s.criterion.markers < 1) throw ArgError("--markers must be at least 1");
+  if (auto l = a.value("marker-list")) s.criterion.attention = splitList(*l);
+  s.clean.filter.cutoff_hz = a.number("cutoff", s.clean.filter.cutoff_hz);
+  s.clean.filter.order = a.integer("filter-order", s.clean.filter.order);
+  if (s.clean.filter.order < 1 || s.clean.filter.order > 12)
+    throw ArgError("--filter-order must be 1..12");
+  if (!(s.clean.filter.cutoff_hz > 0)) throw ArgError("--cutoff must be positive");
+  s.clean.filter.winter_correction = a.flag("winter");
+  if (a.flag("no-filter")) s.clean.filter.enabled = false;
+  s.clean.spikes.max_speed_mm_s = a.number("spike-speed", s.clean.spikes.max_speed_mm_s);
+  s.clean.gaps.max_gap_s = a.number("max-gap", s.clean.gaps.max_gap_s);
+  s.dtw.band_percent = a.number("band", s.dtw.band_percent);
+  if (s.dtw.band_percent < 0 || s.dtw.band_percent > 100)
+    throw ArgError("--band must be between 0 and 100");
+  s.mirror_targets = a.flag("mirror");
+  s.features.normalise_size = a.flag("normalize-size");
+  if (a.flag("no-level")) s.features.waist.level = false;
+  if (auto f = a.value("waist-frame")) s.features.waist.reference_frame = a.integer("waist-frame", -1);
+  return s;
+}
+
+analysis::SegmentFilter segmentFilter(const Args& a) {
+  analysis::SegmentFilter f;
+  for (const auto& v : a.values("skip-label"))
+    for (const auto& l : splitList(v)) f.skip_labels.push_back(l);
+  return f;
+}
+
+std::vector<TakeArg> takeArgs(const Args& a, const std::string& name) {
+  std::vector<TakeArg> out;
+  for (const auto& [opt, val] : a.sequence()) {
+    if (opt == name) {
+      out.push_back({val, {}});
+    } else if (opt == name + "-segments") {
+      if (out.empty() || !out.back().segments.empty())
+        throw ArgError("--" + name + "-segments must follow its --" + name + " FILE");
+      out.back().segments = val;
+    }
+  }
+  for (auto& t : out) {
+    if (!t.segments.empty()) continue;
+    auto sibling = std::filesystem::path(t.file).replace_extension(".csv");
+    if (std::filesystem::is_regular_file(sibling)) t.segments = sibling.string();
+  }
+  return out;
+}
+
+analysis::RunControl terminalProgress(const std::string& what) {
+  analysis::RunControl c;
+  if (isatty(STDERR_FILENO)) {
+    c.progress = [what](size_t done, size_t total) {
+      std::fprintf(stderr, "\r%s %3d%%", what.c_str(), static_cast<int>(100 * done / total));
+      if (done == total) std::fprintf(stderr, "\n");
+    };
+  }
+  return c;
+}
+
+}  // namespace md::cli

@@ -1,0 +1,35 @@
+// The options every matching command shares (criterion, markers, cleaning,
+// DTW, mirroring), parsed into MatchSettings whose defaults are the program's.
+#pragma once
+
+#include "Args.h"
+
+#include "analysis/Identification.h"
+#include "analysis/MatchSettings.h"
+
+#include <string>
+#include <vector>
+
+namespace md::cli {
+
+// Option names (without "--") that take a value, and flags.
+std::vector<std::string> matchValuedOptions();
+std::vector<std::string> matchFlagOptions();
+// Usage lines for the shared options.
+std::string matchOptionsUsage();
+
+analysis::MatchSettings matchSettings(const Args& args);
+analysis::SegmentFilter segmentFilter(const Args& args);
+
+// Takes given as `--NAME FILE [--NAME-segments CSV]`, repeatable; a take given
+// without a segment file uses FILE's sibling with the extension .csv if present.
+struct TakeArg {
+  std::string file;
+  std::string segments;  // empty: none
+};
+std::vector<TakeArg> takeArgs(const Args& args, const std::string& name);
+
+// Prints progress to stderr as a percentage when stderr is a terminal.
+analysis::RunControl terminalProgress(const std::string& what);
+
+}  // namespace md::cli

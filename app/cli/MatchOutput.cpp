@@ -1,0 +1,56 @@
+#include "MatchOutput.h"
+
+#include <cstdio>
+#include <optional>
+#include <stdexcept>
+
+namespace md::cli {
+
+std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
+                                              const analysis::MatchSettings& settings,
+                                              bool needSegments) {
+  std::vector<analysis::PreparedTake> out;
+  for (const auto& t : takes) {
+    if (needSegments && t.segments.empty())
+      throw std::runtime_error(t.file +
+                               ": no segment file (give one with --…-segments, or put a .csv of "
+                               "the same name beside it)");
+    std::optional<std::filesystem::path> seg;
+    if (!t.segments.empty()) seg = t.segments;
+    out.push_back(analysis::loadPreparedTake(t.file, seg, settings));
+  }
+  return out;
+}
+
+json::Value segmentJson(const analysis::SegmentId& s) {
+  return json::Object{{"file", s.file},
+                      {"label", s.label},
+                      {"start_frame", s.start},
+                      {"end_frame", s.end}};
+}
+
+json::Value scoreJson(const analysis::IdentificationScore& s) {
+  json::Object perLabel;
+  for (const auto& [l, r] : s.perLabelRate) perLabel.emplace_back(l, r);
+  json::Object confusion;
+  for (const auto& [l, row] : s.confusion) {
+    json::Object o;
+    for (const auto& [k, v] : row) o.emplace_back(k, v);
+    confusion.emplace_back(l, std::move(o));
+  }
+  return json::Object{{"rate", s.rate},
+                      {"top1", s.top1},
+                      {"balanced", s.balanced},
+                      {"references", s.references},
+                      {"skipped", s.skipped},
+                      {"per_label", std::move(perLabel)},
+                      {"confusion", std::move(confusion)}};
+}
+
+std::string percent(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%5.1f", v);
+  return b;
+}
+
+}  // namespace md::cli

@@ -1,0 +1,23 @@
+// Loading the takes of a matching command and writing its results (text
+// tables and JSON), shared by identify, sweep and align.
+#pragma once
+
+#include "MatchArgs.h"
+
+#include "analysis/Identification.h"
+#include "io/Json.h"
+
+#include <string>
+#include <vector>
+
+namespace md::cli {
+
+std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
+                                              const analysis::MatchSettings& settings,
+                                              bool needSegments);
+
+json::Value segmentJson(const analysis::SegmentId& s);
+json::Value scoreJson(const analysis::IdentificationScore& s);
+std::string percent(double v);
+
+}  // namespace md::cli

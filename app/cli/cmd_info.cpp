@@ -1,0 +1,166 @@
+// `motiondiff-cli info FILE [--json]`: what a take holds, as text or as one
+// JSON object, without analysing it. Exit 0, 2 for a refused file, 1 for bad
+// arguments.
+#include "Command.h"
+
+#include "io/ReadError.h"
+#include "io/ReadTake.h"
+
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+const char* kUsage =
+    "usage: motiondiff-cli info FILE [--json]\n"
+    "\n"
+    "Shows a take's format, frame rate, first frame, frame count, duration,\n"
+    "markers (labels as stored, clean names, gap frames per marker), original\n"
+    "unit, vertical axis, events and reader warnings.\n"
+    "\n"
+    "  --json   one JSON object: format, rate_hz, first_frame, frames, duration_s,\n"
+    "           markers, names, gaps, units, vertical, events, warnings\n"
+    "\n"
+    "exit status: 0 ok, 1 bad arguments, 2 the file was refused\n";
+
+std::string number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.12g", v);
+  return buf;
+}
+
+// A JSON string literal. Labels come from files and may hold any byte:
+// control characters are escaped and invalid UTF-8 becomes U+FFFD so the
+// output always parses.
+std::string quote(const std::string& s) {
+  std::string out = "\"";
+  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
+  const size_t n = s.size();
+  for (size_t i = 0; i < n;) {
+    const unsigned char c = p[i];
+    if (c == '"' || c == '\\') {
+      out += '\\';
+      out += static_cast<char>(c);
+      ++i;
+    } else if (c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof buf, "\\u%04x", c);
+      out += buf;
+      ++i;
+    } else if (c < 0x80) {
+      out += static_cast<char>(c);
+      ++i;
+    } else {
+      const size_t len = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
+      bool ok = len > 0 && i + len <= n;
+      for (size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xc0) == 0x80;
+      if (ok) {
+        out.append(s, i, len);
+        i += len;
+      } else {
+        out += "\\ufffd";
+        ++i;
+      }
+    }
+  }
+  return out + "\"";
+}
+
+template <class T, class F>
+std::string array(const std::vector<T>& v, F item) {
+  std::string out = "[";
+  for (size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + item(v[i]);
+  return out + "]";
+}
+
+std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
+  std::ostringstream o;
+  auto str = [](const std::string& s) { return quote(s); };
+  o << "{\"file\":" << quote(t.source.string()) << ",\"format\":" << quote(t.format)
+    << ",\"rate_hz\":" << number(t.rate_hz) << ",\"first_frame\":" << t.first_frame
+    << ",\"frames\":" << t.frameCount() << ",\"duration_s\":" << number(t.duration_s())
+    << ",\"marker_count\":" << t.markerCount() << ",\"markers\":" << array(t.labels, str)
+    << ",\"names\":" << array(t.names, str)
+    << ",\"gaps\":" << array(gaps, [](int64_t g) { return std::to_string(g); })
+    << ",\"units\":" << quote(t.original_unit)
+    << ",\"vertical\":" << quote(std::string(1, md::axisName(t.vertical)))
+    << ",\"events\":" << array(t.events, [](const md::Event& e) {
+         return "{\"label\":" + quote(e.label) + ",\"context\":" + quote(e.context) +
+                ",\"time_s\":" + number(e.time_s) + ",\"frame\":" + std::to_string(e.frame) + "}";
+       })
+    << ",\"warnings\":" << array(t.warnings, str) << "}\n";
+  return o.str();
+}
+
+std::string text(const md::Take& t, const std::vector<int64_t>& gaps) {
+  std::ostringstream o;
+  o << "file         " << t.source.string() << "\n"
+    << "format       " << t.format << "\n"
+    << "frame rate   " << number(t.rate_hz) << " Hz\n"
+    << "first frame  " << t.first_frame << "\n"
+    << "frames       " << t.frameCount() << "\n"
+    << "duration     " << number(t.duration_s()) << " s\n"
+    << "markers      " << t.markerCount() << "\n"
+    << "unit         " << t.original_unit << " (positions converted to mm)\n"
+    << "vertical     " << md::axisName(t.vertical) << "\n"
+    << "events       " << t.events.size() << "\n";
+  for (const auto& e : t.events)
+    o << "  " << number(e.time_s) << " s  frame " << e.frame << "  " << e.label
+      << (e.context.empty() ? "" : " (" + e.context + ")") << "\n";
+  if (t.markerCount() > 0) {
+    o << "\n  #  label                          name                  gap frames\n";
+    for (int m = 0; m < t.markerCount(); ++m) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "%3d  %-30s %-22s %lld\n", m + 1, t.labels[m].c_str(),
+                    t.names[m].c_str(), static_cast<long long>(gaps[m]));
+      o << buf;
+    }
+  }
+  if (!t.warnings.empty()) {
+    o << "\nwarnings\n";
+    for (const auto& w : t.warnings) o << "  " << w << "\n";
+  }
+  return o.str();
+}
+
+int run(const std::vector<std::string>& args) {
+  bool asJson = false;
+  std::vector<std::string> files;
+  for (const auto& a : args) {
+    if (a == "--json") {
+      asJson = true;
+    } else if (a.size() > 1 && a[0] == '-') {
+      std::cerr << "motiondiff-cli info: unknown option '" << a << "'\n\n" << kUsage;
+      return md::cli::kBadArguments;
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.size() != 1) {
+    std::cerr << "motiondiff-cli info: " << (files.empty() ? "no FILE given" : "one FILE only")
+              << "\n\n"
+              << kUsage;
+    return md::cli::kBadArguments;
+  }
+  md::Take take;
+  try {
+    take = md::io::readTake(files[0]);
+  } catch (const md::ReadError& e) {
+    std::string msg = e.what();
+    for (auto& c : msg)
+      if (c == '\n' || c == '\r') c = ' ';
+    std::cerr << "motiondiff-cli info: " << msg << "\n";  // one line: file and problem
+    return md::cli::kRefused;
+  }
+  std::vector<int64_t> gaps;
+  for (int m = 0; m < take.markerCount(); ++m) gaps.push_back(take.gapCount(m));
+  std::cout << (asJson ? json(take, gaps) : text(take, gaps));
+  return md::cli::kOk;
+}
+
+}  // namespace
+
+MD_CLI_COMMAND("info", "show a take's rate, frames, markers, gaps, units, events", kUsage, run);

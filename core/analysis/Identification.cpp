@@ -1,0 +1,282 @@
+#include "analysis/Identification.h"
+
+#include "analysis/detail/Parallel.h"
+#include "features/Attention.h"
+#include "features/LocalCost.h"
+#include "features/SegmentCost.h"
+#include "features/SegmentFeatures.h"
+#include "match/Cancelled.h"
+#include "match/Dtw.h"
+
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+
+namespace md::analysis {
+
+bool SegmentFilter::accepts(const std::string& label) const {
+  return std::find(skip_labels.begin(), skip_labels.end(), label) == skip_labels.end();
+}
+
+namespace {
+
+using features::Criterion;
+using features::SegmentFeatures;
+
+struct Item {
+  SegmentId id;
+  std::string key;  // identity: canonical file + frames (+ mirrored)
+  SegmentFeatures f;
+};
+
+// The segments of both sides, each computed once: in the pool experiment the
+// same clip is a reference and a target, and shares its features.
+struct Pool {
+  std::vector<Item> items;
+  std::vector<size_t> refs, targets;
+  std::vector<PreparedTake> mirrored;  // owns mirrored target takes
+};
+
+std::string canonicalName(const std::filesystem::path& p) {
+  std::error_code ec;
+  auto c = std::filesystem::weakly_canonical(p, ec);
+  return ec ? p.string() : c.string();
+}
+
+Pool buildPool(const std::vector<PreparedTake>& references,
+               const std::vector<PreparedTake>& targets, const MatchSettings& settings,
+               const SegmentFilter& filter, const RunControl& control) {
+  Pool pool;
+  struct Job {
+    const PreparedTake* take;
+    const Segment* seg;
+    bool mirrored;
+  };
+  std::vector<Job> jobs;
+  std::map<std::string, size_t> byKey;
+  auto add = [&](const PreparedTake& t, bool mirrored, std::vector<size_t>& side) {
+    if (t.segments.empty())
+      throw std::runtime_error(t.file.string() + ": no segments (give its segment file)");
+    for (const auto& s : t.segments) {
+      if (!filter.accepts(s.label)) continue;
+      std::string key = canonicalName(t.file) + "#" + std::to_string(s.start) + ".." +
+                        std::to_string(s.end) + (mirrored ? "#mirrored" : "");
+      auto [it, fresh] = byKey.emplace(key, pool.items.size());
+      if (fresh) {
+        pool.items.push_back({{t.file.string(), s.label, s.start, s.end}, key, {}});
+        jobs.push_back({&t, &s, mirrored});
+      }
+      side.push_back(it->second);
+    }
+  };
+  for (const auto& t : references) add(t, false, pool.refs);
+  if (settings.mirror_targets) {
+    pool.mirrored.reserve(targets.size());  // keeps the pointers in jobs valid
+    for (const auto& t : targets) pool.mirrored.push_back(mirroredCopy(t));
+    for (const auto& t : pool.mirrored) add(t, true, pool.targets);
+  } else {
+    for (const auto& t : targets) add(t, false, pool.targets);
+  }
+  detail::parallelFor(jobs.size(), control.threads, [&](size_t i) {
+    const auto& j = jobs[i];
+    pool.items[i].f =
+        features::computeFeatures(j.take->take, j.take->model, j.seg->start, j.seg->end,
+                                  settings.features);
+  });
+  return pool;
+}
+
+bool isCancelled(const RunControl& c) { return c.cancel && c.cancel->load(); }
+
+// DTW over a column-major Eigen cost matrix (as features produce it).
+double dtwNormalized(const Eigen::MatrixXd& cost, const match::DtwOptions& opts) {
+  match::CostMatrix rm = cost;
+  return match::dtwCost(match::CostRef(rm), opts).normalized;
+}
+
+std::vector<std::string> attentionNames(const SegmentFeatures& R, Criterion c,
+                                        const std::vector<int>& idx) {
+  std::vector<std::string> names;
+  const auto& all = features::usesJoints(c) ? R.joint_names : R.marker_names;
+  for (int i : idx) names.push_back(all.at(static_cast<size_t>(i)));
+  return names;
+}
+
+// costs[r][t] (NaN where t is r itself) -> queries for scoring.
+std::vector<Query> toQueries(const Pool& pool, const std::vector<std::vector<double>>& costs) {
+  std::vector<Query> qs;
+  for (size_t r = 0; r < pool.refs.size(); ++r) {
+    Query q{pool.items[pool.refs[r]].id.label, {}};
+    for (size_t t = 0; t < pool.targets.size(); ++t)
+      if (pool.targets[t] != pool.refs[r])
+        q.candidates.push_back({pool.items[pool.targets[t]].id.label, costs[r][t]});
+    qs.push_back(std::move(q));
+  }
+  return qs;
+}
+
+class ProgressCounter {
+ public:
+  ProgressCounter(const RunControl& c, size_t total) : c_(c), total_(total) {}
+  void step() {
+    std::lock_guard lock(m_);
+    ++done_;
+    if (c_.progress) c_.progress(done_, total_);
+  }
+
+ private:
+  const RunControl& c_;
+  size_t total_, done_ = 0;
+  std::mutex m_;
+};
+
+}  // namespace
+
+IdentifyResult identify(const std::vector<PreparedTake>& references,
+                        const std::vector<PreparedTake>& targets, const MatchSettings& settings,
+                        const SegmentFilter& filter, const RunControl& control) {
+  IdentifyResult result;
+  result.criterion = settings.criterion.criterion;
+  result.markers = settings.criterion.markers;
+  Pool pool = buildPool(references, targets, settings, filter, control);
+
+  std::unique_ptr<features::CriterionScales> scales;
+  if (settings.criterion.criterion == Criterion::Combined) {
+    std::vector<SegmentFeatures> refs;
+    for (size_t r : pool.refs) refs.push_back(pool.items[r].f);
+    scales = std::make_unique<features::CriterionScales>(
+        features::estimateScales(refs, settings.criterion));
+  }
+  match::DtwOptions dtw = settings.dtw;
+  dtw.cancel = control.cancel;
+
+  const size_t R = pool.refs.size(), T = pool.targets.size();
+  std::vector<std::vector<double>> costs(R, std::vector<double>(T, std::nan("")));
+  std::vector<std::vector<std::string>> attention(R);
+  ProgressCounter progress(control, R);
+  std::atomic<bool> cancelled{false};
+  detail::parallelFor(R, control.threads, [&](size_t r) {
+    const auto& ref = pool.items[pool.refs[r]].f;
+    const Criterion c = settings.criterion.criterion;
+    if (c != Criterion::Combined)
+      attention[r] = attentionNames(ref, c, features::selectAttention(ref, c, settings.criterion));
+    try {
+      for (size_t t = 0; t < T; ++t) {
+        if (pool.targets[t] == pool.refs[r]) continue;
+        if (isCancelled(control)) throw match::Cancelled();
+        costs[r][t] = dtwNormalized(
+            features::segmentCost(ref, pool.items[pool.targets[t]].f, settings.criterion,
+                                  scales.get()),
+            dtw);
+      }
+    } catch (const match::Cancelled&) {
+      cancelled = true;
+      return;
+    }
+    progress.step();
+  });
+  result.cancelled = cancelled;
+
+  result.score = score(toQueries(pool, costs));
+  for (size_t r = 0; r < R; ++r) {
+    ReferenceRanking rr{pool.items[pool.refs[r]].id, attention[r], {}};
+    for (size_t t = 0; t < T; ++t)
+      if (pool.targets[t] != pool.refs[r])
+        rr.targets.push_back({pool.items[pool.targets[t]].id, costs[r][t]});
+    std::stable_sort(rr.targets.begin(), rr.targets.end(),
+                     [](const auto& a, const auto& b) { return a.cost < b.cost; });
+    result.ranking.push_back(std::move(rr));
+  }
+  return result;
+}
+
+SweepResult sweep(const std::vector<PreparedTake>& references,
+                  const std::vector<PreparedTake>& targets, const MatchSettings& settings,
+                  const std::vector<Criterion>& criteria, int max_markers,
+                  const SegmentFilter& filter, const RunControl& control) {
+  if (max_markers < 1) throw std::invalid_argument("--max-markers must be at least 1");
+  SweepResult out;
+  Pool pool = buildPool(references, targets, settings, filter, control);
+  const size_t R = pool.refs.size(), T = pool.targets.size();
+
+  // One row per (criterion, n); costs[row][r][t].
+  std::vector<SweepRow> rows;
+  for (Criterion c : criteria)
+    for (int n = features::isVariance(c) ? 2 : 1; n <= max_markers; ++n) rows.push_back({c, n, {}});
+  auto rowOf = [&](Criterion c, int n) {
+    for (size_t i = 0; i < rows.size(); ++i)
+      if (rows[i].criterion == c && rows[i].markers == n) return static_cast<int>(i);
+    return -1;
+  };
+  std::vector<std::vector<std::vector<double>>> costs(
+      rows.size(), std::vector<std::vector<double>>(R, std::vector<double>(T, std::nan(""))));
+
+  // Combined needs its scales per n, from the reference segments alone.
+  std::vector<std::unique_ptr<features::CriterionScales>> scales(max_markers + 1);
+  if (std::find(criteria.begin(), criteria.end(), Criterion::Combined) != criteria.end()) {
+    std::vector<SegmentFeatures> refs;
+    for (size_t r : pool.refs) refs.push_back(pool.items[r].f);
+    for (int n = 1; n <= max_markers; ++n) {
+      auto o = settings.criterion;
+      o.criterion = Criterion::Combined;
+      o.markers = n;
+      o.attention.clear();
+      scales[n] = std::make_unique<features::CriterionScales>(features::estimateScales(refs, o));
+    }
+  }
+
+  match::DtwOptions dtw = settings.dtw;
+  dtw.cancel = control.cancel;
+  ProgressCounter progress(control, R * criteria.size());
+  std::atomic<bool> cancelled{false};
+  detail::parallelFor(R * criteria.size(), control.threads, [&](size_t job) {
+    const size_t r = job / criteria.size();
+    const Criterion c = criteria[job % criteria.size()];
+    const auto& ref = pool.items[pool.refs[r]].f;
+    try {
+      Eigen::MatrixXd local;
+      std::vector<int> rank;
+      if (c != Criterion::Combined) rank = features::ranking(ref, c);
+      for (size_t t = 0; t < T; ++t) {
+        if (pool.targets[t] == pool.refs[r]) continue;
+        if (isCancelled(control)) throw match::Cancelled();
+        const auto& tgt = pool.items[pool.targets[t]].f;
+        if (c == Criterion::Combined) {
+          for (int n = 1; n <= max_markers; ++n) {
+            auto o = settings.criterion;
+            o.criterion = c;
+            o.markers = n;
+            o.attention.clear();
+            costs[rowOf(c, n)][r][t] =
+                dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw);
+          }
+          continue;
+        }
+        // Nested top-n lists: add one marker at a time and read the cost after each.
+        features::CostAccumulator acc(ref, tgt, c);
+        const int limit = std::min<int>(max_markers, static_cast<int>(rank.size()));
+        for (int n = 1; n <= limit; ++n) {
+          acc.add(rank[n - 1]);
+          int row = rowOf(c, n);
+          if (row < 0) continue;
+          acc.cost(local);
+          costs[row][r][t] = dtwNormalized(local, dtw);
+        }
+      }
+    } catch (const match::Cancelled&) {
+      cancelled = true;
+      return;
+    }
+    progress.step();
+  });
+  out.cancelled = cancelled;
+  for (size_t i = 0; i < rows.size(); ++i) {
+    rows[i].score = score(toQueries(pool, costs[i]));
+    out.rows.push_back(rows[i]);
+  }
+  return out;
+}
+
+}  // namespace md::analysis

@@ -1,0 +1,24 @@
+// Every setting of a match, in one structure with the program's defaults.
+// The CLI, the GUI and project files all start from MatchSettings{} so
+// "default" means one thing everywhere; each stage's own options keep their
+// defaults in that stage's header.
+#pragma once
+
+#include "features/Criterion.h"
+#include "features/SegmentFeatures.h"
+#include "match/DtwOptions.h"
+#include "signal/Options.h"
+
+namespace md::analysis {
+
+struct MatchSettings {
+  signal::CleanOptions clean;             // spikes -> gaps -> low-pass (signal/Options.h)
+  features::FeatureOptions features;      // waist levelling, bridging, size normalisation
+  features::CriterionOptions criterion;   // criterion, n, attention list (features/Criterion.h)
+  match::DtwOptions dtw;                  // step pattern, band (match/DtwOptions.h)
+  bool mirror_targets = false;            // reflect target takes left<->right before matching
+  // Takes at other rates are resampled to this one; 0: the first reference's rate.
+  double common_rate_hz = 0.0;
+};
+
+}  // namespace md::analysis

@@ -1,0 +1,56 @@
+// Format dispatch: a table of readers, each recognised by its content (magic)
+// or, failing that, by its extension. Adding a format is one line in kFormats.
+#include "io/ReadTake.h"
+
+#include "io/C3dReader.h"
+#include "io/ReadError.h"
+#include "io/detail/FileBytes.h"
+
+#include <algorithm>
+#include <cctype>
+#include <span>
+#include <string>
+
+namespace md::io {
+
+namespace {
+
+struct Format {
+  const char* name;
+  const char* extensions;                           // space separated, lower case
+  bool (*sniff)(std::span<const uint8_t> head);     // recognises the first bytes
+  Take (*read)(const std::filesystem::path& path);  // the reader proper
+};
+
+const Format kFormats[] = {
+    {"c3d", ".c3d", &looksLikeC3d, &readC3d},
+    // {"trc", ".trc", &looksLikeTrc, &readTrc},
+    // {"bvh", ".bvh", &looksLikeBvh, &readBvh},
+};
+
+bool hasExtension(const Format& f, const std::string& ext) {
+  if (ext.empty()) return false;
+  const std::string list = std::string(" ") + f.extensions + " ";
+  return list.find(" " + ext + " ") != std::string::npos;
+}
+
+}  // namespace
+
+Take readTake(const std::filesystem::path& path) {
+  // Reads at most 4 kB to sniff; the reader then loads the whole file once.
+  const std::vector<uint8_t> head = detail::readFileBytes(path, 4096);
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  // The extension decides when it names a known format (so a broken .c3d gets
+  // the C3D reader's precise message); otherwise the content does.
+  for (const auto& f : kFormats)
+    if (hasExtension(f, ext)) return f.read(path);
+  for (const auto& f : kFormats)
+    if (f.sniff(head)) return f.read(path);
+  throw ReadError(path, "unsupported format" + (ext.empty() ? std::string(" (no extension)")
+                                                              : " '" + ext + "'") +
+                            "; MotionDiff reads C3D");
+}
+
+}  // namespace md::io

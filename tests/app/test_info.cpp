@@ -1,0 +1,162 @@
+// `motiondiff-cli info`: runs the real binary (MD_CLI) and checks its output,
+// its JSON (parsed with a strict JSON parser) and its exit codes.
+#include "TestData.h"
+#include "io/Json.h"
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace {
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+Run run(const std::vector<std::string>& args) {
+  static int n = 0;
+  const auto dir = md::test::tempDir("cli-info-" + std::to_string(n++));
+  std::string cmd = shellQuote(MD_CLI);
+  for (const auto& a : args) cmd += " " + shellQuote(a);
+  cmd += " >" + shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
+  const int status = std::system(cmd.c_str());
+  Run r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+int lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace
+
+TEST(CliInfo, JsonHasTheKeyFacts) {
+  const auto file = md::test::testData("c3d/pc_real.c3d").string();
+  const Run r = run({"info", file, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const md::json::Value v = md::json::parse(r.out);
+  EXPECT_EQ(v.at("format").asString(), "c3d");
+  EXPECT_DOUBLE_EQ(v.at("rate_hz").asNumber(), 50.0);
+  EXPECT_EQ(v.at("first_frame").asInt(), 1);
+  EXPECT_EQ(v.at("frames").asInt(), 89);
+  EXPECT_NEAR(v.at("duration_s").asNumber(), 89 / 50.0, 1e-9);
+  const auto& markers = v.at("markers").asArray();
+  ASSERT_EQ(markers.size(), 36u);  // 75 labels stored, 36 used
+  EXPECT_EQ(markers[0].asString(), "RFT1");
+  ASSERT_EQ(v.at("gaps").asArray().size(), 36u);
+  EXPECT_EQ(v.at("gaps").asArray()[0].asInt(), 28);  // RFT1 missing in 28 frames
+  EXPECT_EQ(v.at("names").asArray().size(), 36u);
+  EXPECT_EQ(v.at("units").asString(), "mm");
+  EXPECT_EQ(v.at("vertical").asString(), "z");
+  const auto& events = v.at("events").asArray();
+  ASSERT_EQ(events.size(), 9u);  // header events (readme: header events)
+  EXPECT_EQ(events[0].at("label").asString(), "RHS");
+  EXPECT_NEAR(events[0].at("time_s").asNumber(), 0.38, 1e-6);
+  EXPECT_EQ(events[0].at("frame").asInt(), 20);
+  EXPECT_TRUE(events[0].at("context").isString());
+  EXPECT_TRUE(v.at("warnings").isArray());
+}
+
+TEST(CliInfo, IntegerFileAgrees) {
+  const Run a = run({"info", "--json", md::test::testData("c3d/pc_int.c3d").string()});
+  ASSERT_EQ(a.code, 0) << a.err;
+  const auto v = md::json::parse(a.out);
+  EXPECT_EQ(v.at("frames").asInt(), 89);
+  EXPECT_EQ(v.at("markers").asArray().size(), 36u);
+}
+
+TEST(CliInfo, TextOutput) {
+  const Run r = run({"info", md::test::testData("c3d/pc_real.c3d").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  for (const char* s : {"c3d", "50 Hz", "89", "RFT1", "mm", "RHS"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s;
+  EXPECT_TRUE(r.err.empty());
+}
+
+TEST(CliInfo, RefusedFilesExitTwoWithOneLine) {
+  const auto dir = md::test::tempDir("cli-info-refused");
+  std::ofstream(dir / "empty.c3d").close();
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {(dir / "missing.c3d").string(), "no such file"},
+      {dir.string(), "directory"},
+      {(dir / "empty.c3d").string(), "empty"},
+      {md::test::testData("c3d/pc_real_truncated.c3d").string(),
+       "truncated: header promises 89 frames, file holds 40"},
+  };
+  for (const auto& [file, problem] : cases) {
+    const Run r = run({"info", file, "--json"});
+    EXPECT_EQ(r.code, 2) << file;
+    EXPECT_EQ(lines(r.err), 1) << r.err;
+    EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(problem), std::string::npos) << r.err;
+    EXPECT_TRUE(r.out.empty());
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(CliInfo, BadArgumentsExitOneWithUsage) {
+  const auto file = md::test::testData("c3d/pc_real.c3d").string();
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"info"}, {"info", "--frobnicate", file}, {"info", file, file}}) {
+    const Run r = run(args);
+    EXPECT_EQ(r.code, 1);
+    EXPECT_NE(r.err.find("usage: motiondiff-cli info"), std::string::npos) << r.err;
+  }
+  const Run help = run({"info", "--help"});
+  EXPECT_EQ(help.code, 0);
+  EXPECT_NE(help.out.find("--json"), std::string::npos);
+}
+
+TEST(CliInfo, SharedFilesGapsAndBlankLabels) {
+  MD_REQUIRE_SHARED_DATA();
+  Run r = run({"info", "--json", md::test::sharedData("choreonet/c3d/mm_tg_03_1.c3d").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto v = md::json::parse(r.out);
+  int64_t gaps = 0;
+  for (const auto& g : v.at("gaps").asArray()) gaps += g.asInt();
+  EXPECT_EQ(gaps, 74);
+  EXPECT_EQ(v.at("markers").asArray()[0].asString(), "vskvsk:LFHD");
+  EXPECT_EQ(v.at("names").asArray()[0].asString(), "LFHD");
+  // MotionMonitor: a blank first label is kept as stored; duplicates are kept in order.
+  r = run({"info", "--json",
+           md::test::sharedData("c3d-org/sample_24/MotionMonitorC3D.c3d").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  v = md::json::parse(r.out);
+  EXPECT_EQ(v.at("markers").asArray()[0].asString(), "");
+  EXPECT_EQ(v.at("units").asString(), "m");
+  r = run({"info", "--json", md::test::sharedData("c3d-org/sample_16/giant.c3d").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  v = md::json::parse(r.out);
+  EXPECT_EQ(v.at("markers").asArray().size(), 29u);
+  // Events from the EVENT group carry contexts.
+  r = run({"info", "--json", md::test::sharedData("c3d-org/sample_23/Vicon_analysis.c3d").string()});
+  ASSERT_EQ(r.code, 0) << r.err;
+  v = md::json::parse(r.out);
+  ASSERT_FALSE(v.at("events").asArray().empty());
+  EXPECT_FALSE(v.at("events").asArray()[0].at("context").asString().empty());
+}

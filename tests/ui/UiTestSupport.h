@@ -1,0 +1,92 @@
+// Shared helpers of the GUI tests (header only: every tests/ui/*.cpp is its
+// own executable).
+#pragma once
+
+#include "io/Take.h"
+#include "view/SceneView.h"
+
+#include <QApplication>
+#include <QColor>
+#include <QDir>
+#include <QImage>
+#include <QTemporaryDir>
+#include <QtTest>
+
+#include <cmath>
+#include <memory>
+#include <numbers>
+
+// QTEST_MAIN creates the QApplication itself, too early for the GL format VTK
+// needs; this main sets it first.
+#define MD_UI_TEST_MAIN(TestClass)                \
+  int main(int argc, char** argv) {               \
+    md::ui::SceneView::setDefaultSurfaceFormat(); \
+    QApplication app(argc, argv);                 \
+    app.setAttribute(Qt::AA_Use96Dpi, true);      \
+    TestClass tc;                                 \
+    QTEST_SET_MAIN_SOURCE_PATH                    \
+    return QTest::qExec(&tc, argc, argv);         \
+  }
+
+namespace md::test {
+
+// A standing "dancer": `markers` markers on a 1.7 m column around (x0, y0),
+// swaying along x over time so every frame differs. Marker 0 is a gap in
+// every 10th frame, marker 1 is NaN-but-flagged-valid in frame 0 (a reader
+// bug the view must survive).
+inline std::shared_ptr<md::Take> syntheticTake(const std::string& name, int64_t frames, int markers,
+                                               double rate_hz, double x0, double y0 = 0.0) {
+  auto t = std::make_shared<md::Take>();
+  t->name = name;
+  t->format = "synthetic";
+  t->rate_hz = rate_hz;
+  for (int m = 0; m < markers; ++m) {
+    t->labels.push_back("M" + std::to_string(m));
+    t->names.push_back(t->labels.back());
+  }
+  t->resize(frames, markers);
+  for (int64_t f = 0; f < frames; ++f) {
+    const double sway = 100.0 * std::sin(static_cast<double>(f) / rate_hz);
+    for (int m = 0; m < markers; ++m) {
+      const double a = 2.0 * std::numbers::pi * m / 5.0;
+      t->positions(f, 3 * m + 0) = x0 + sway + 150.0 * std::cos(a);
+      t->positions(f, 3 * m + 1) = y0 + 150.0 * std::sin(a);
+      t->positions(f, 3 * m + 2) = 100.0 + 1600.0 * m / std::max(1, markers - 1);
+      t->valid(f, m) = true;
+    }
+    if (f % 10 == 0 && markers > 0) {
+      t->valid(f, 0) = false;
+      t->positions.block(f, 0, 1, 3).setConstant(std::nan(""));
+    }
+  }
+  if (frames > 0 && markers > 1) t->positions(0, 3 + 2) = std::nan("");
+  return t;
+}
+
+// Pixels in `region` whose hue is within `hueTol` degrees of `ref`'s, and
+// saturated and bright enough to be a lit marker (not the grey grid, the
+// dark background or a white highlight).
+inline int countHue(const QImage& image, const QColor& ref, QRect region = {}, int hueTol = 14) {
+  const QImage img = image.convertToFormat(QImage::Format_RGB32);
+  if (region.isNull()) region = img.rect();
+  region &= img.rect();
+  const int h0 = ref.hsvHue();
+  int n = 0;
+  for (int y = region.top(); y <= region.bottom(); ++y) {
+    const auto* line = reinterpret_cast<const QRgb*>(img.constScanLine(y));
+    for (int x = region.left(); x <= region.right(); ++x) {
+      const QColor c(line[x]);
+      if (c.hsvSaturationF() < 0.45f || c.valueF() < 0.25f) continue;
+      int dh = std::abs(c.hsvHue() - h0);
+      dh = std::min(dh, 360 - dh);
+      if (dh <= hueTol) ++n;
+    }
+  }
+  return n;
+}
+
+inline QString demoPath(const char* file) {
+  return QDir(QStringLiteral(MOTIONDIFF_DEMO_DIR)).filePath(QString::fromLatin1(file));
+}
+
+}  // namespace md::test

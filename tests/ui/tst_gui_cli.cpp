@@ -1,0 +1,128 @@
+// The `motiondiff` binary's command line: --demo --screenshot --quit writes
+// a PNG showing both dancers, refused files give exit code 2 and a message,
+// and the binary loads no Qt5.
+#include "app/CommandLine.h"
+
+#include "Theme.h"
+#include "UiTestSupport.h"
+
+#include <QFile>
+#include <QProcess>
+
+using md::ui::parseCommandLine;
+using md::ui::ParsedCommandLine;
+using md::ui::Role;
+
+namespace {
+
+struct Run {
+  int code = -1;
+  QString out;
+  QString err;
+};
+
+Run runGui(const QStringList& args, int timeout_ms = 180000) {
+  QProcess p;
+  p.start(QStringLiteral(MD_GUI), args);
+  Run r;
+  if (!p.waitForFinished(timeout_ms)) {
+    p.kill();
+    p.waitForFinished();
+    r.err = QStringLiteral("timed out");
+    return r;
+  }
+  r.code = p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -2;
+  r.out = QString::fromUtf8(p.readAllStandardOutput());
+  r.err = QString::fromUtf8(p.readAllStandardError());
+  return r;
+}
+
+}  // namespace
+
+class TestGuiCli : public QObject {
+  Q_OBJECT
+
+  QTemporaryDir tmp_;
+
+ private slots:
+  void parsesFilesAndOptions() {
+    auto p = parseCommandLine({"motiondiff", "a.c3d", "b.c3d", "--screenshot", "s.png", "--quit",
+                               "--frame", "12", "--size", "1024x640"});
+    QCOMPARE(p.action, ParsedCommandLine::Action::Run);
+    QCOMPARE(p.options.reference, QString("a.c3d"));
+    QCOMPARE(p.options.target, QString("b.c3d"));
+    QCOMPARE(p.options.screenshot, QString("s.png"));
+    QVERIFY(p.options.quit);
+    QCOMPARE(p.options.frame, 12);
+    QCOMPARE(p.options.size, QSize(1024, 640));
+  }
+
+  void demoPointsAtTheBundledTakes() {
+    auto p = parseCommandLine({"motiondiff", "--demo"});
+    QCOMPARE(p.action, ParsedCommandLine::Action::Run);
+    QVERIFY(p.options.reference.endsWith("15.c3d"));
+    QVERIFY(p.options.target.endsWith("ll_qq_02_2.c3d"));
+    QVERIFY(QFile::exists(p.options.reference));
+    QVERIFY(QFile::exists(p.options.target));
+  }
+
+  void refusesBadArguments() {
+    QCOMPARE(parseCommandLine({"motiondiff", "--demo", "a.c3d"}).action,
+             ParsedCommandLine::Action::Error);
+    QCOMPARE(parseCommandLine({"motiondiff", "a", "b", "c"}).action,
+             ParsedCommandLine::Action::Error);
+    QCOMPARE(parseCommandLine({"motiondiff", "--frame", "0"}).action,
+             ParsedCommandLine::Action::Error);
+    QCOMPARE(parseCommandLine({"motiondiff", "--size", "big"}).action,
+             ParsedCommandLine::Action::Error);
+    QCOMPARE(parseCommandLine({"motiondiff", "--nope"}).action, ParsedCommandLine::Action::Error);
+    QCOMPARE(parseCommandLine({"motiondiff", "--help"}).action, ParsedCommandLine::Action::Help);
+  }
+
+  void demoScreenshotShowsBothDancers() {
+    QVERIFY(tmp_.isValid());
+    const QString png = tmp_.filePath("demo.png");
+    const Run r = runGui({"--demo", "--screenshot", png, "--quit"});
+    QVERIFY2(r.code == 0, qPrintable(QString("exit %1: %2").arg(r.code).arg(r.err)));
+    qInfo("%s", qPrintable(r.out.trimmed()));
+    QVERIFY(QFileInfo(png).size() > 10000);
+    const QImage img(png);
+    QVERIFY(!img.isNull());
+    QCOMPARE(img.size(), QSize(1280, 800));
+    QVERIFY2(md::test::countHue(img, md::ui::dancerColor(Role::Reference)) > 200,
+             "no expert markers in the screenshot");
+    QVERIFY2(md::test::countHue(img, md::ui::dancerColor(Role::Target)) > 200,
+             "no novice markers in the screenshot");
+  }
+
+  void refusedFileExitsWithTwoAndNamesIt() {
+    const QString bad = tmp_.filePath("not-a-take.c3d");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("garbage bytes", 13);
+    f.close();
+    const QString png = tmp_.filePath("bad.png");
+    const Run r = runGui({bad, "--screenshot", png, "--quit"});
+    QCOMPARE(r.code, 2);
+    QVERIFY2(r.err.contains("not-a-take.c3d"), qPrintable(r.err));
+    QVERIFY(QFileInfo(png).size() > 0);  // the window is still shown, and grabbed
+  }
+
+  void badArgumentsExitWithOne() {
+    const Run r = runGui({"--frame", "x"});
+    QCOMPARE(r.code, 1);
+    QVERIFY(r.err.contains("--frame"));
+  }
+
+  void loadsNoQt5() {
+    QProcess ldd;
+    ldd.start(QStringLiteral("ldd"), {QStringLiteral(MD_GUI)});
+    QVERIFY(ldd.waitForFinished(30000));
+    const QString out = QString::fromUtf8(ldd.readAllStandardOutput());
+    QVERIFY2(!out.contains("libQt5"), qPrintable(out));
+    QVERIFY(out.contains("libQt6Widgets"));
+  }
+};
+
+MD_UI_TEST_MAIN(TestGuiCli)
+#include "tst_gui_cli.moc"

@@ -1,0 +1,83 @@
+#include "app/CommandLine.h"
+
+#include <QCommandLineParser>
+#include <QDir>
+#include <QRegularExpression>
+
+namespace md::ui {
+
+QString demoReferencePath() { return QDir(QStringLiteral(MOTIONDIFF_DEMO_DIR)).filePath("15.c3d"); }
+QString demoTargetPath() {
+  return QDir(QStringLiteral(MOTIONDIFF_DEMO_DIR)).filePath("ll_qq_02_2.c3d");
+}
+
+ParsedCommandLine parseCommandLine(const QStringList& arguments) {
+  QCommandLineParser p;
+  p.setApplicationDescription(
+      QStringLiteral("MotionDiff: compare an expert's and a novice's motion-capture takes."));
+  const QCommandLineOption help(QStringList{"h", "help"}, QStringLiteral("Show this help."));
+  const QCommandLineOption version(QStringLiteral("version"), QStringLiteral("Show the version."));
+  const QCommandLineOption demo(QStringLiteral("demo"),
+                                QStringLiteral("Load the bundled demo takes (Cha-cha)."));
+  const QCommandLineOption shot(QStringLiteral("screenshot"),
+                                QStringLiteral("Write a PNG of the window once loaded."),
+                                QStringLiteral("PATH"));
+  const QCommandLineOption quit(QStringLiteral("quit"),
+                                QStringLiteral("Exit once loading and the screenshot are done."));
+  const QCommandLineOption frame(QStringLiteral("frame"),
+                                 QStringLiteral("Show frame N (1-based) after loading."),
+                                 QStringLiteral("N"));
+  const QCommandLineOption size(
+      QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."), QStringLiteral("WxH"));
+  p.addOptions({help, version, demo, shot, quit, frame, size});
+  p.addPositionalArgument(QStringLiteral("REFERENCE"), QStringLiteral("The expert's take."),
+                          QStringLiteral("[REFERENCE"));
+  p.addPositionalArgument(QStringLiteral("TARGET"), QStringLiteral("The novice's take."),
+                          QStringLiteral("[TARGET]]"));
+
+  ParsedCommandLine r;
+  auto fail = [&](const QString& msg) {
+    r.action = ParsedCommandLine::Action::Error;
+    r.message = msg + QStringLiteral("\n\n") + p.helpText();
+    return r;
+  };
+  if (!p.parse(arguments)) return fail(p.errorText());
+  if (p.isSet(help)) {
+    r.action = ParsedCommandLine::Action::Help;
+    r.message = p.helpText();
+    return r;
+  }
+  if (p.isSet(version)) {
+    r.action = ParsedCommandLine::Action::Version;
+    return r;
+  }
+  GuiOptions& o = r.options;
+  const QStringList files = p.positionalArguments();
+  if (files.size() > 2) return fail(QStringLiteral("at most two takes: REFERENCE TARGET"));
+  o.demo = p.isSet(demo);
+  if (o.demo && !files.isEmpty()) return fail(QStringLiteral("give either take files or --demo"));
+  if (o.demo) {
+    o.reference = demoReferencePath();
+    o.target = demoTargetPath();
+  } else {
+    if (files.size() > 0) o.reference = files[0];
+    if (files.size() > 1) o.target = files[1];
+  }
+  o.screenshot = p.value(shot);
+  o.quit = p.isSet(quit);
+  if (p.isSet(frame)) {
+    bool ok = false;
+    o.frame = p.value(frame).toLongLong(&ok);
+    if (!ok || o.frame < 1) return fail(QStringLiteral("--frame wants a positive frame number"));
+  }
+  if (p.isSet(size)) {
+    const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(p.value(size));
+    if (!m.hasMatch()) return fail(QStringLiteral("--size wants WIDTHxHEIGHT, e.g. 1280x800"));
+    o.size = QSize(m.captured(1).toInt(), m.captured(2).toInt());
+    if (o.size.width() < 320 || o.size.height() < 240)
+      return fail(QStringLiteral("--size: at least 320x240"));
+  }
+  return r;
+}
+
+}  // namespace md::ui

@@ -1,0 +1,34 @@
+// The GUI's command line, parsed apart from running it so it can be tested:
+//   motiondiff [REFERENCE [TARGET]] [--demo] [--frame N] [--size WxH]
+//              [--screenshot PATH] [--quit]
+#pragma once
+
+#include <QSize>
+#include <QString>
+#include <QStringList>
+
+namespace md::ui {
+
+struct GuiOptions {
+  QString reference;   // expert's take
+  QString target;      // novice's take
+  bool demo = false;   // load the bundled demo takes (MOTIONDIFF_DEMO_DIR)
+  QString screenshot;  // PNG of the whole window, written once loading is done
+  bool quit = false;   // exit once loading (and the screenshot) is done
+  qint64 frame = -1;   // 1-based cursor step to show after loading; -1: first
+  QSize size{1280, 800};
+};
+
+struct ParsedCommandLine {
+  enum class Action { Run, Help, Version, Error } action = Action::Run;
+  GuiOptions options;
+  QString message;  // help text, version or error
+};
+
+ParsedCommandLine parseCommandLine(const QStringList& arguments);
+
+// The demo takes: 15.c3d (expert) and ll_qq_02_2.c3d (novice), Cha-cha.
+QString demoReferencePath();
+QString demoTargetPath();
+
+}  // namespace md::ui

@@ -1,0 +1,78 @@
+#include "app/GuiSession.h"
+
+#include "model/AlignedCursor.h"
+#include "view/SceneView.h"
+#include "window/MainWindow.h"
+
+#include <QApplication>
+#include <QFileInfo>
+#include <QTimer>
+
+#include <cstdio>
+#include <memory>
+
+namespace md::ui {
+
+int runGui(const GuiOptions& o) {
+  MainWindow window;
+  const bool unattended = o.quit || !o.screenshot.isEmpty();
+  int exitCode = kExitOk;
+  if (unattended) {
+    // Nobody is there to close a modal box: say it on stderr and remember.
+    window.setErrorReporter([&exitCode](const QString&, const QString& text) {
+      std::fprintf(stderr, "motiondiff: %s\n", qUtf8Printable(text));
+      exitCode = kExitRefused;
+    });
+  }
+  window.resize(o.size);
+  window.show();
+
+  // The screenshot waits for two things: loading finished, and the GL view
+  // initialised and drawn once (before that there is no framebuffer to grab).
+  struct State {
+    bool loaded = false;
+    bool drawn = false;
+    bool done = false;
+  };
+  auto st = std::make_shared<State>();
+  auto finish = [&window, &o, &exitCode, st] {
+    if (st->done || !st->loaded || !st->drawn) return;
+    st->done = true;
+    if (o.frame > 0) {
+      window.cursor()->setStep(o.frame - 1);
+      window.sceneView()->resetCamera();  // fit the dancers where they are now
+    }
+    if (!o.screenshot.isEmpty()) {
+      QString error;
+      if (window.saveScreenshot(o.screenshot, &error)) {
+        const auto t = window.sceneView()->lastTiming();
+        std::printf("motiondiff: wrote %s (render %.1f ms, paint %.1f ms)\n",
+                    qUtf8Printable(QFileInfo(o.screenshot).absoluteFilePath()), t.render_ms,
+                    t.paint_ms);
+      } else {
+        std::fprintf(stderr, "motiondiff: could not write %s: %s\n", qUtf8Printable(o.screenshot),
+                     qUtf8Printable(error));
+        if (exitCode == kExitOk) exitCode = kExitScreenshotFailed;
+      }
+    }
+    if (o.quit) QCoreApplication::exit(exitCode);
+  };
+  QObject::connect(window.sceneView(), &SceneView::frameRendered, &window, [st, finish] {
+    st->drawn = true;
+    // Queued: never grab from inside paintGL.
+    QTimer::singleShot(0, finish);
+  });
+  QObject::connect(window.loader(), &TakeLoader::idle, &window, [st, finish] {
+    st->loaded = true;
+    QTimer::singleShot(0, finish);
+  });
+
+  if (!o.reference.isEmpty()) window.openTake(Role::Reference, o.reference);
+  if (!o.target.isEmpty()) window.openTake(Role::Target, o.target);
+  if (o.reference.isEmpty() && o.target.isEmpty()) st->loaded = true;
+
+  const int rc = QApplication::exec();
+  return rc != 0 ? rc : exitCode;
+}
+
+}  // namespace md::ui

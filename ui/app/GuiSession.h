@@ -1,0 +1,19 @@
+// Runs the GUI for parsed options: shows the main window, loads the takes
+// and, in screenshot / quit mode, writes the PNG and leaves once loading is
+// done. Needs a QApplication (created after SceneView::setDefaultSurfaceFormat).
+#pragma once
+
+#include "app/CommandLine.h"
+
+namespace md::ui {
+
+// Exit codes, as the CLI's: 0 ok, 2 a take was refused, 3 the screenshot
+// could not be written.
+constexpr int kExitOk = 0;
+constexpr int kExitBadArguments = 1;
+constexpr int kExitRefused = 2;
+constexpr int kExitScreenshotFailed = 3;
+
+int runGui(const GuiOptions& options);
+
+}  // namespace md::ui

@@ -1,0 +1,548 @@
+#include "view/SceneView.h"
+
+#include "Theme.h"
+#include "io/Take.h"
+
+#include <QMouseEvent>
+#include <QOpenGLContext>
+#include <QOpenGLFunctions>
+#include <QSurfaceFormat>
+#include <QWheelEvent>
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCommand.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkGenericRenderWindowInteractor.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLightKit.h>
+#include <vtkNew.h>
+#include <vtkOpenGLState.h>
+#include <vtkOpenGLFramebufferObject.h>  // DEBUG-TEMP
+#include <vtkPlaneSource.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace md::ui {
+
+namespace {
+
+// Scene units are the take's millimetres.
+constexpr double kMarkerRadius_mm = 22.0;  // larger than a real marker: readable at full-body zoom
+constexpr double kGridStep_mm = 500.0;
+constexpr double kGridMargin_mm = 1000.0;
+
+struct Bounds {
+  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                  std::numeric_limits<double>::infinity()};
+  double hi[3] = {-std::numeric_limits<double>::infinity(),
+                  -std::numeric_limits<double>::infinity(),
+                  -std::numeric_limits<double>::infinity()};
+  bool empty() const { return !(lo[0] <= hi[0]); }
+  void addPoint(const std::array<double, 3>& p) {
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], p[i]);
+      hi[i] = std::max(hi[i], p[i]);
+    }
+  }
+  void add(const Bounds& b) {
+    if (b.empty()) return;
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], b.lo[i]);
+      hi[i] = std::max(hi[i], b.hi[i]);
+    }
+  }
+  std::array<double, 6> vtk() const { return {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]}; }
+};
+
+// The scene is z-up (VTK's camera view-up below); a take stored y-up or
+// x-up is rotated into it, keeping the frame right-handed.
+std::array<double, 3> toZUp(const md::Take& take, Eigen::Index frame, int marker) {
+  const double* p = take.positions.data() + frame * take.positions.cols() + 3 * marker;
+  switch (take.vertical) {
+    case md::Axis::Y:
+      return {p[0], -p[2], p[1]};
+    case md::Axis::X:
+      return {p[1], p[2], p[0]};
+    case md::Axis::Z:
+      break;
+  }
+  return {p[0], p[1], p[2]};
+}
+
+bool shown(const md::Take& take, Eigen::Index frame, int marker) {
+  if (!take.valid(frame, marker)) return false;
+  const double* p = take.positions.data() + frame * take.positions.cols() + 3 * marker;
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+
+int markersIn(const md::Take& take) {
+  return static_cast<int>(std::min<Eigen::Index>(take.valid.cols(), take.positions.cols() / 3));
+}
+
+// Where a take's markers go over the whole take (for the floor grid).
+Bounds takeBounds(const md::Take& take) {
+  Bounds b;
+  const int markers = markersIn(take);
+  for (Eigen::Index f = 0; f < take.positions.rows(); ++f)
+    for (int m = 0; m < markers; ++m)
+      if (shown(take, f, m)) b.addPoint(toZUp(take, f, m));
+  return b;
+}
+
+void setColor(vtkProperty* p, const QColor& c) { p->SetColor(c.redF(), c.greenF(), c.blueF()); }
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+}  // namespace
+
+struct SceneView::Impl {
+  // One glyph-mapper actor per dancer: all markers of a take in one draw
+  // (platform.md: one actor per marker is twice as slow).
+  struct Dancer {
+    TakePtr take;
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkPolyData> cloud;
+    vtkNew<vtkGlyph3DMapper> mapper;
+    vtkNew<vtkActor> actor;
+    qint64 frame = -1;
+    int visible = 0;
+    QColor color;
+  };
+
+  SceneView* q;
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  vtkNew<vtkGenericRenderWindowInteractor> interactor;
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkSphereSource> sphere;
+  std::array<Dancer, 2> dancers;
+
+  vtkNew<vtkPolyData> grid;
+  vtkNew<vtkPolyDataMapper> gridMapper;
+  vtkNew<vtkActor> gridActor;
+  vtkNew<vtkPlaneSource> floor;
+  vtkNew<vtkPolyDataMapper> floorMapper;
+  vtkNew<vtkActor> floorActor;
+
+  QMetaObject::Connection contextGone;
+  bool cameraPending = true;
+  bool finishForTiming = false;
+  Timing timing;
+
+  explicit Impl(SceneView* view) : q(view) {
+    // platform.md's recipe: Qt owns the context and the framebuffer; VTK
+    // draws into whatever Qt has bound, and only inside paintGL.
+    window->SetOwnContext(false);
+    window->SetMultiSamples(0);
+    window->SetFrameBlitModeToBlitToCurrent();
+    window->SetReadyForRendering(false);
+    window->AddRenderer(renderer);
+    window->AddObserver(vtkCommand::WindowIsCurrentEvent, this, &Impl::onIsCurrent);
+    window->AddObserver(vtkCommand::WindowMakeCurrentEvent, this, &Impl::onMakeCurrent);
+
+    interactor->SetRenderWindow(window);
+    interactor->SetInteractorStyle(style);
+    interactor->EnableRenderOff();  // interaction asks Qt for a repaint instead
+    interactor->AddObserver(vtkCommand::RenderEvent, this, &Impl::onRenderRequest);
+
+    // Dark stage: the two dancer colours stand out, the grid stays quiet.
+    renderer->GradientBackgroundOn();
+    renderer->SetBackground(0.075, 0.085, 0.105);
+    renderer->SetBackground2(0.20, 0.23, 0.28);
+    vtkNew<vtkLightKit> lights;
+    lights->SetKeyLightIntensity(0.9);
+    lights->AddLightsToRenderer(renderer);
+
+    sphere->SetRadius(kMarkerRadius_mm);
+    sphere->SetThetaResolution(20);
+    sphere->SetPhiResolution(14);
+    for (Dancer& d : dancers) {
+      d.points->SetDataTypeToDouble();
+      d.cloud->SetPoints(d.points);
+      d.mapper->SetInputData(d.cloud);
+      d.mapper->SetSourceConnection(sphere->GetOutputPort());
+      d.mapper->ScalingOff();
+      d.mapper->OrientOff();
+      d.mapper->ScalarVisibilityOff();
+      d.actor->SetMapper(d.mapper);
+      d.actor->GetProperty()->SetAmbient(0.18);
+      d.actor->GetProperty()->SetDiffuse(0.85);
+      d.actor->GetProperty()->SetSpecular(0.35);
+      d.actor->GetProperty()->SetSpecularPower(30);
+      d.actor->VisibilityOff();
+      renderer->AddActor(d.actor);
+    }
+
+    floorMapper->SetInputConnection(floor->GetOutputPort());
+    floorActor->SetMapper(floorMapper);
+    floorActor->GetProperty()->SetColor(0.16, 0.18, 0.22);
+    floorActor->GetProperty()->SetAmbient(1.0);
+    floorActor->GetProperty()->SetDiffuse(0.0);
+    floorActor->GetProperty()->LightingOff();
+    floorActor->PickableOff();
+    renderer->AddActor(floorActor);
+
+    gridMapper->SetInputData(grid);
+    gridMapper->SetScalarModeToUseCellData();
+    gridMapper->SetColorModeToDirectScalars();
+    gridActor->SetMapper(gridMapper);
+    gridActor->GetProperty()->LightingOff();
+    gridActor->PickableOff();
+    renderer->AddActor(gridActor);
+    rebuildFloor();
+  }
+
+  void onIsCurrent(vtkObject*, unsigned long, void* call) {
+    // VTK cannot tell whether Qt's context is current; without this answer it
+    // assumes not and draws nothing.
+    *static_cast<bool*>(call) = q->context() && QOpenGLContext::currentContext() == q->context();
+  }
+  void onMakeCurrent(vtkObject*, unsigned long, void*) { q->makeCurrent(); }
+  void onRenderRequest(vtkObject*, unsigned long, void*) { q->update(); }
+
+  void showFrame(Dancer& d, qint64 frame) {
+    d.points->Reset();
+    d.frame = -1;
+    if (d.take && frame >= 0 && frame < d.take->frameCount()) {
+      d.frame = frame;
+      const int markers = markersIn(*d.take);
+      for (int m = 0; m < markers; ++m)
+        if (shown(*d.take, frame, m)) {
+          const auto p = toZUp(*d.take, frame, m);
+          d.points->InsertNextPoint(p.data());
+        }
+    }
+    d.visible = static_cast<int>(d.points->GetNumberOfPoints());
+    d.points->Modified();
+    d.cloud->Modified();
+    d.actor->SetVisibility(d.visible > 0);
+  }
+
+  // Floor at the lab's z = 0 (or below the lowest marker, if a take dips under
+  // it), a 0.5 m grid with brighter whole metres, covering everywhere either
+  // dancer goes in the whole take plus a margin.
+  void rebuildFloor() {
+    Bounds all;
+    for (const Dancer& d : dancers)
+      if (d.take) all.add(takeBounds(*d.take));
+    if (all.empty()) {
+      all.addPoint({-2000.0, -2000.0, 0.0});
+      all.addPoint({2000.0, 2000.0, 1800.0});
+    }
+    const double z = std::min(0.0, all.lo[2] - kMarkerRadius_mm);
+    const double x0 = std::floor((all.lo[0] - kGridMargin_mm) / 1000.0) * 1000.0;
+    const double x1 = std::ceil((all.hi[0] + kGridMargin_mm) / 1000.0) * 1000.0;
+    const double y0 = std::floor((all.lo[1] - kGridMargin_mm) / 1000.0) * 1000.0;
+    const double y1 = std::ceil((all.hi[1] + kGridMargin_mm) / 1000.0) * 1000.0;
+
+    vtkNew<vtkPoints> pts;
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkUnsignedCharArray> colors;
+    colors->SetNumberOfComponents(3);
+    auto addLine = [&](double ax, double ay, double bx, double by, bool major) {
+      const vtkIdType a = pts->InsertNextPoint(ax, ay, z);
+      const vtkIdType b = pts->InsertNextPoint(bx, by, z);
+      const vtkIdType ids[2] = {a, b};
+      lines->InsertNextCell(2, ids);
+      const unsigned char c = major ? 112 : 70;
+      colors->InsertNextTypedTuple(
+          std::array<unsigned char, 3>{c, c, static_cast<unsigned char>(c + 10)}.data());
+    };
+    for (double x = x0; x <= x1 + 1e-6; x += kGridStep_mm)
+      addLine(x, y0, x, y1, std::fmod(std::abs(x), 1000.0) < 1e-6);
+    for (double y = y0; y <= y1 + 1e-6; y += kGridStep_mm)
+      addLine(x0, y, x1, y, std::fmod(std::abs(y), 1000.0) < 1e-6);
+    grid->SetPoints(pts);
+    grid->SetLines(lines);
+    grid->GetCellData()->SetScalars(colors);
+    grid->Modified();
+
+    // The floor sits a little below the lines so they never z-fight.
+    floor->SetOrigin(x0, y0, z - 3.0);
+    floor->SetPoint1(x1, y0, z - 3.0);
+    floor->SetPoint2(x0, y1, z - 3.0);
+    floor->Modified();
+  }
+
+  void fitCamera() {
+    Bounds b;
+    for (const Dancer& d : dancers) {
+      for (vtkIdType i = 0; i < d.points->GetNumberOfPoints(); ++i) {
+        double p[3];
+        d.points->GetPoint(i, p);
+        b.addPoint({p[0], p[1], p[2]});
+      }
+    }
+    if (b.empty()) {
+      double gb[6];
+      grid->GetBounds(gb);
+      b.addPoint({gb[0], gb[2], gb[4]});
+      b.addPoint({gb[1], gb[3], gb[4] + 1800.0});
+    }
+    // Include the floor under the dancers so the view reads as standing on it.
+    b.addPoint({b.lo[0], b.lo[1], grid->GetBounds()[4]});
+    const double c[3] = {(b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, (b.lo[2] + b.hi[2]) / 2};
+    vtkCamera* cam = renderer->GetActiveCamera();
+    cam->SetFocalPoint(c);
+    // A coach's eye: in front and a little to the side, slightly from above.
+    cam->SetPosition(c[0] + 0.55, c[1] - 1.0, c[2] + 0.32);
+    cam->SetViewUp(0, 0, 1);
+    cam->SetViewAngle(30.0);
+    const auto vb = b.vtk();
+    renderer->ResetCamera(vb.data());
+    cam->Zoom(1.45);  // ResetCamera fits the bounding sphere: generous for a body
+    renderer->ResetCameraClippingRange();
+  }
+
+  void forwardMouse(QMouseEvent* e, unsigned long event, int repeat = 0) {
+    const qreal dpr = q->devicePixelRatioF();
+    const QPointF p = e->position() * dpr;
+    interactor->SetEventInformationFlipY(static_cast<int>(p.x()), static_cast<int>(p.y()),
+                                         (e->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                         (e->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0, repeat);
+    interactor->SetAltKey((e->modifiers() & Qt::AltModifier) ? 1 : 0);
+    interactor->InvokeEvent(event, e);
+  }
+
+  static unsigned long pressEvent(Qt::MouseButton b) {
+    switch (b) {
+      case Qt::LeftButton:
+        return vtkCommand::LeftButtonPressEvent;
+      case Qt::MiddleButton:
+        return vtkCommand::MiddleButtonPressEvent;
+      case Qt::RightButton:
+        return vtkCommand::RightButtonPressEvent;
+      default:
+        return vtkCommand::NoEvent;
+    }
+  }
+  static unsigned long releaseEvent(Qt::MouseButton b) {
+    switch (b) {
+      case Qt::LeftButton:
+        return vtkCommand::LeftButtonReleaseEvent;
+      case Qt::MiddleButton:
+        return vtkCommand::MiddleButtonReleaseEvent;
+      case Qt::RightButton:
+        return vtkCommand::RightButtonReleaseEvent;
+      default:
+        return vtkCommand::NoEvent;
+    }
+  }
+
+  void releaseGraphics() {
+    // Called with Qt's context about to go: free VTK's GL objects while it
+    // still exists.
+    q->makeCurrent();
+    window->Finalize();
+    q->doneCurrent();
+  }
+};
+
+SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>(this)) {
+  setMinimumSize(320, 240);
+  setFocusPolicy(Qt::StrongFocus);
+  for (Role r : kRoles) setColor(r, dancerColor(r));
+}
+
+SceneView::~SceneView() {
+  // Disconnect first: Qt destroys the context after this destructor, and the
+  // slot would then run on a half-destroyed widget (platform.md).
+  disconnect(d->contextGone);
+  if (context()) d->releaseGraphics();
+  // VTK's own destructors must not call back into this half-destroyed widget.
+  d->window->RemoveAllObservers();
+  d->interactor->RemoveAllObservers();
+}
+
+void SceneView::setDefaultSurfaceFormat() {
+  QSurfaceFormat f;
+  f.setRenderableType(QSurfaceFormat::OpenGL);
+  f.setVersion(3, 2);
+  f.setProfile(QSurfaceFormat::CoreProfile);
+  f.setRedBufferSize(8);
+  f.setGreenBufferSize(8);
+  f.setBlueBufferSize(8);
+  f.setAlphaBufferSize(8);
+  f.setDepthBufferSize(24);
+  f.setStencilBufferSize(8);
+  f.setSamples(0);  // multisampling doubles the frame cost under llvmpipe
+  QSurfaceFormat::setDefaultFormat(f);
+}
+
+void SceneView::setTake(Role role, TakePtr take) {
+  Impl::Dancer& dn = d->dancers[index(role)];
+  dn.take = std::move(take);
+  d->showFrame(dn, dn.frame);
+  d->rebuildFloor();
+  d->cameraPending = true;  // fitted at the next paint, once the frames are current
+  update();
+}
+
+void SceneView::setColor(Role role, const QColor& color) {
+  Impl::Dancer& dn = d->dancers[index(role)];
+  dn.color = color;
+  md::ui::setColor(dn.actor->GetProperty(), color);
+  update();
+}
+
+QColor SceneView::color(Role role) const { return d->dancers[index(role)].color; }
+
+void SceneView::showFrames(qint64 reference, qint64 target) {
+  d->showFrame(d->dancers[index(Role::Reference)], reference);
+  d->showFrame(d->dancers[index(Role::Target)], target);
+  update();
+}
+
+qint64 SceneView::displayedFrame(Role role) const { return d->dancers[index(role)].frame; }
+
+int SceneView::visibleMarkerCount(Role role) const { return d->dancers[index(role)].visible; }
+
+void SceneView::resetCamera() {
+  d->fitCamera();
+  d->cameraPending = false;
+  update();
+}
+
+SceneView::Timing SceneView::lastTiming() const { return d->timing; }
+
+void SceneView::setFinishForTiming(bool on) { d->finishForTiming = on; }
+
+void SceneView::initializeGL() {
+  if (context()) {
+    disconnect(d->contextGone);
+    d->contextGone = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this,
+                             [this] { d->releaseGraphics(); });
+  }
+  d->window->SetReadyForRendering(true);
+  d->window->OpenGLInitContext();
+  d->interactor->Initialize();
+  d->window->SetReadyForRendering(false);
+  if (qEnvironmentVariableIsSet("MD_DEBUG_GL"))  // DEBUG-TEMP
+    qDebug("DEBUG-TEMP init: vtkfbo=%u,%u qtfbo=%u",
+      d->window->GetRenderFramebuffer() ? d->window->GetRenderFramebuffer()->GetFBOIndex() : 0u,
+      d->window->GetDisplayFramebuffer() ? d->window->GetDisplayFramebuffer()->GetFBOIndex() : 0u, defaultFramebufferObject());
+}
+
+void SceneView::resizeGL(int w, int h) {
+  const qreal dpr = devicePixelRatioF();
+  const int pw = qRound(w * dpr);
+  const int ph = qRound(h * dpr);
+  d->window->SetSize(pw, ph);
+  d->interactor->UpdateSize(pw, ph);
+}
+
+void SceneView::paintGL() {
+  const auto t0 = Clock::now();
+  if (d->cameraPending) {
+    d->fitCamera();
+    d->cameraPending = false;
+  }
+  d->renderer->ResetCameraClippingRange();
+
+  // Qt changed GL state since the last frame; VTK's state cache must re-read
+  // it. Qt leaves GL_LESS, VTK expects GL_LEQUAL.
+  vtkOpenGLState* state = d->window->GetState();
+  state->Reset();
+  state->ResetFramebufferBindings();
+  state->Push();
+  state->vtkglDepthFunc(GL_LEQUAL);
+  if (qEnvironmentVariableIsSet("MD_DEBUG_GL")) {  // DEBUG-TEMP
+    auto* g = context()->functions();
+    GLint drawFb = 0, readFb = 0;
+    g->glGetIntegerv(0x8CA6, &drawFb);
+    g->glGetIntegerv(0x8CAA, &readFb);
+    qDebug("DEBUG-TEMP before: status=%x draw=%d read=%d err=%x ver=%s fmt=%d.%d prof=%d", g->glCheckFramebufferStatus(GL_FRAMEBUFFER), drawFb, readFb, g->glGetError(),
+           reinterpret_cast<const char*>(g->glGetString(GL_VERSION)), context()->format().majorVersion(), context()->format().minorVersion(), int(context()->format().profile()));
+  }
+  d->window->SetReadyForRendering(true);
+  const auto r0 = Clock::now();
+  d->window->Render();
+  QOpenGLFunctions* gl = context()->functions();
+  if (d->finishForTiming) gl->glFinish();
+  d->timing.render_ms = msSince(r0);
+  d->window->SetReadyForRendering(false);
+  state->Pop();
+  if (qEnvironmentVariableIsSet("MD_DEBUG_GL")) {  // DEBUG-TEMP
+    auto* g = context()->functions();
+    GLint drawFb = 0, readFb = 0;
+    g->glGetIntegerv(0x8CA6, &drawFb);
+    g->glGetIntegerv(0x8CAA, &readFb);
+    qDebug("DEBUG-TEMP after: status=%x draw=%d read=%d err=%x vtkfbo=%u,%u", g->glCheckFramebufferStatus(GL_FRAMEBUFFER), drawFb, readFb, g->glGetError(),
+      d->window->GetRenderFramebuffer() ? d->window->GetRenderFramebuffer()->GetFBOIndex() : 0u,
+      d->window->GetDisplayFramebuffer() ? d->window->GetDisplayFramebuffer()->GetFBOIndex() : 0u);
+  }
+
+  // VTK leaves alpha 0; Qt would then blend the view with the window behind.
+  gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
+  gl->glDisable(GL_SCISSOR_TEST);
+  gl->glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_TRUE);
+  gl->glClearColor(0.f, 0.f, 0.f, 1.f);
+  gl->glClear(GL_COLOR_BUFFER_BIT);
+  gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  if (d->finishForTiming) gl->glFinish();
+  d->timing.paint_ms = msSince(t0);
+  if (qEnvironmentVariableIsSet("MD_DEBUG_GL")) {  // DEBUG-TEMP
+    unsigned char px[4] = {0, 0, 0, 0};
+    gl->glReadPixels(width() / 2, height() / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
+    int w[2];
+    d->window->GetSize();
+    w[0] = d->window->GetSize()[0];
+    w[1] = d->window->GetSize()[1];
+    qDebug("DEBUG-TEMP paint fbo=%u current=%d isCurrent=%d size=%dx%d px=%d,%d,%d,%d err=%x vis=%d,%d",
+           defaultFramebufferObject(), QOpenGLContext::currentContext() == context(),
+           int(d->window->IsCurrent()), w[0], w[1], px[0], px[1], px[2], px[3], gl->glGetError(),
+           d->dancers[0].visible, d->dancers[1].visible);
+  }
+  emit frameRendered();
+}
+
+void SceneView::mousePressEvent(QMouseEvent* e) {
+  const unsigned long ev = Impl::pressEvent(e->button());
+  if (ev != vtkCommand::NoEvent) d->forwardMouse(e, ev);
+}
+
+void SceneView::mouseReleaseEvent(QMouseEvent* e) {
+  const unsigned long ev = Impl::releaseEvent(e->button());
+  if (ev != vtkCommand::NoEvent) d->forwardMouse(e, ev);
+}
+
+void SceneView::mouseMoveEvent(QMouseEvent* e) { d->forwardMouse(e, vtkCommand::MouseMoveEvent); }
+
+void SceneView::mouseDoubleClickEvent(QMouseEvent* e) {
+  const unsigned long ev = Impl::pressEvent(e->button());
+  if (ev != vtkCommand::NoEvent) d->forwardMouse(e, ev, 1);
+}
+
+void SceneView::wheelEvent(QWheelEvent* e) {
+  const qreal dpr = devicePixelRatioF();
+  const QPointF p = e->position() * dpr;
+  d->interactor->SetEventInformationFlipY(static_cast<int>(p.x()), static_cast<int>(p.y()),
+                                          (e->modifiers() & Qt::ControlModifier) ? 1 : 0,
+                                          (e->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+  const int dy = e->angleDelta().y();
+  if (dy > 0)
+    d->interactor->InvokeEvent(vtkCommand::MouseWheelForwardEvent, e);
+  else if (dy < 0)
+    d->interactor->InvokeEvent(vtkCommand::MouseWheelBackwardEvent, e);
+  e->accept();
+}
+
+}  // namespace md::ui

@@ -1,0 +1,304 @@
+#include "window/MainWindow.h"
+
+#include "Theme.h"
+#include "io/Take.h"
+#include "model/AlignedCursor.h"
+#include "model/TakeDocument.h"
+#include "view/SceneView.h"
+#include "window/TakeLegend.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QHBoxLayout>
+#include <QImageWriter>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QPainter>
+#include <QProgressBar>
+#include <QSignalBlocker>
+#include <QSlider>
+#include <QStatusBar>
+#include <QStyle>
+#include <QTimer>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+// Resources of a static library must be registered by hand (outside any
+// namespace: Q_INIT_RESOURCE declares a global function).
+static void initUiResources() { Q_INIT_RESOURCE(resources); }
+
+namespace md::ui {
+
+namespace {
+
+QString clockText(double s) {
+  if (!(s >= 0)) s = 0;
+  const int whole = static_cast<int>(s);
+  return QStringLiteral("%1:%2.%3")
+      .arg(whole / 60)
+      .arg(whole % 60, 2, 10, QLatin1Char('0'))
+      .arg(static_cast<int>((s - whole) * 100), 2, 10, QLatin1Char('0'));
+}
+
+}  // namespace
+
+MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWindow(parent) {
+  initUiResources();
+  document_ = new TakeDocument(this);
+  cursor_ = new AlignedCursor(this);
+  loader_ = read ? new TakeLoader(std::move(read), this) : new TakeLoader(this);
+  reporter_ = [this](const QString& title, const QString& text) {
+    QMessageBox::warning(this, title, text);
+  };
+  lastDir_ = QStringLiteral(MOTIONDIFF_DEMO_DIR);
+  if (!QFileInfo(lastDir_).isDir()) lastDir_ = QDir::homePath();
+
+  buildUi();
+  buildMenus();
+
+  connect(loader_, &TakeLoader::started, this, [this](Role role, const QString& path) {
+    busy_->show();
+    statusBar()->showMessage(
+        tr("Loading %1 take %2\u2026").arg(roleTitle(role).toLower(), QFileInfo(path).fileName()));
+  });
+  connect(loader_, &TakeLoader::loaded, this, [this](Role role, const TakePtr& take) {
+    document_->setTake(role, take);
+    statusBar()->showMessage(tr("Loaded %1 as %2: %3 frames, %4 markers, %5 Hz")
+                                 .arg(QString::fromStdString(take->name), roleTitle(role).toLower())
+                                 .arg(take->frameCount())
+                                 .arg(take->markerCount())
+                                 .arg(take->rate_hz),
+                             6000);
+  });
+  connect(loader_, &TakeLoader::failed, this, &MainWindow::onLoadFailed);
+  connect(loader_, &TakeLoader::idle, busy_, &QWidget::hide);
+
+  connect(document_, &TakeDocument::takeChanged, this, &MainWindow::onTakeChanged);
+  connect(cursor_, &AlignedCursor::timelineChanged, this, &MainWindow::onTimelineChanged);
+  connect(cursor_, &AlignedCursor::framesChanged, this, &MainWindow::onFramesChanged);
+  connect(cursor_, &AlignedCursor::stepChanged, this, [this](qint64 step) {
+    const QSignalBlocker block(slider_);
+    slider_->setValue(static_cast<int>(step));
+  });
+  connect(slider_, &QSlider::valueChanged, cursor_, [this](int v) { cursor_->setStep(v); });
+
+  onTimelineChanged(0);
+  onFramesChanged(-1, -1);
+  updateTitle();
+  resize(1280, 800);
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::buildUi() {
+  setWindowIcon(QIcon(QStringLiteral(":/icons/motiondiff.svg")));
+  auto* central = new QWidget(this);
+  auto* col = new QVBoxLayout(central);
+  col->setContentsMargins(0, 0, 0, 0);
+  col->setSpacing(0);
+
+  legend_ = new TakeLegend(central);
+  view_ = new SceneView(central);
+  for (Role r : kRoles) view_->setColor(r, dancerColor(r));
+  col->addWidget(legend_);
+  col->addWidget(view_, 1);
+
+  auto* transport = new QWidget(central);
+  auto* row = new QHBoxLayout(transport);
+  row->setContentsMargins(10, 6, 10, 6);
+  playButton_ = new QToolButton(transport);
+  playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+  playButton_->setToolTip(tr("Play / pause (Space)"));
+  playButton_->setAutoRaise(true);
+  connect(playButton_, &QToolButton::clicked, this, &MainWindow::togglePlay);
+  slider_ = new QSlider(Qt::Horizontal, transport);
+  slider_->setObjectName(QStringLiteral("frameSlider"));
+  slider_->setToolTip(tr("Frame (Left/Right step, Home/End)"));
+  timeLabel_ = new QLabel(transport);
+  timeLabel_->setMinimumWidth(130);
+  timeLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  row->addWidget(playButton_);
+  row->addWidget(slider_, 1);
+  row->addWidget(timeLabel_);
+  col->addWidget(transport);
+  setCentralWidget(central);
+
+  frameStatus_ = new QLabel(this);
+  busy_ = new QProgressBar(this);
+  busy_->setRange(0, 0);  // indeterminate: the reader reports no progress yet
+  busy_->setMaximumWidth(120);
+  busy_->hide();
+  statusBar()->addPermanentWidget(busy_);
+  statusBar()->addPermanentWidget(frameStatus_);
+
+  playTimer_ = new QTimer(this);
+  playTimer_->setInterval(15);  // as fast as the view can follow; the clock sets the step
+  connect(playTimer_, &QTimer::timeout, this, &MainWindow::onPlayTick);
+}
+
+void MainWindow::buildMenus() {
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  QAction* openRef = file->addAction(tr("Open &reference\u2026"), this,
+                                     [this] { chooseAndOpen(Role::Reference); });
+  openRef->setShortcut(QKeySequence::Open);
+  openRef->setStatusTip(tr("Open the expert's take"));
+  QAction* openTgt =
+      file->addAction(tr("Open &target\u2026"), this, [this] { chooseAndOpen(Role::Target); });
+  openTgt->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
+  openTgt->setStatusTip(tr("Open the novice's take"));
+  file->addSeparator();
+  QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
+  quit->setShortcut(QKeySequence::Quit);
+  quit->setMenuRole(QAction::QuitRole);
+
+  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QAction* reset = view->addAction(tr("&Reset camera"), view_, &SceneView::resetCamera);
+  reset->setShortcut(QKeySequence(Qt::Key_R));
+
+  QMenu* play = menuBar()->addMenu(tr("&Playback"));
+  playAction_ = play->addAction(tr("&Play / pause"), this, &MainWindow::togglePlay);
+  playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+  auto stepBy = [this](qint64 n) {
+    stopPlaying();
+    cursor_->setStep(cursor_->step() + n);
+  };
+  play->addAction(tr("Step &back"), this, [stepBy] { stepBy(-1); })
+      ->setShortcut(QKeySequence(Qt::Key_Left));
+  play->addAction(tr("Step &forward"), this, [stepBy] { stepBy(1); })
+      ->setShortcut(QKeySequence(Qt::Key_Right));
+  play->addAction(tr("&Start"), this, [this] { cursor_->setStep(0); })
+      ->setShortcut(QKeySequence(Qt::Key_Home));
+  play->addAction(tr("&End"), this, [this] { cursor_->setStep(cursor_->stepCount() - 1); })
+      ->setShortcut(QKeySequence(Qt::Key_End));
+}
+
+void MainWindow::openTake(Role role, const QString& path) { loader_->load(role, path); }
+
+void MainWindow::setErrorReporter(ErrorReporter reporter) { reporter_ = std::move(reporter); }
+
+void MainWindow::chooseAndOpen(Role role) {
+  const QString path = QFileDialog::getOpenFileName(
+      this, tr("Open %1 take (%2)").arg(roleTitle(role).toLower(), roleSubject(role)), lastDir_,
+      tr("Motion capture (*.c3d *.C3D *.trc *.bvh);;All files (*)"));
+  if (path.isEmpty()) return;
+  lastDir_ = QFileInfo(path).absolutePath();
+  openTake(role, path);
+}
+
+void MainWindow::onTakeChanged(Role role) {
+  const TakePtr take = document_->take(role);
+  stopPlaying();
+  view_->setTake(role, take);
+  legend_->setTake(role, take);
+  // The cursor then announces the frames, which the view and legend show.
+  cursor_->setTake(role, take ? take->frameCount() : 0, take ? take->rate_hz : 0.0);
+  updateTitle();
+}
+
+void MainWindow::onTimelineChanged(qint64 steps) {
+  const QSignalBlocker block(slider_);
+  slider_->setRange(0, static_cast<int>(std::max<qint64>(0, steps - 1)));
+  slider_->setPageStep(static_cast<int>(std::max(1.0, std::round(cursor_->stepRate()))));
+  slider_->setValue(static_cast<int>(cursor_->step()));
+  slider_->setEnabled(steps > 1);
+  playButton_->setEnabled(steps > 1);
+}
+
+void MainWindow::onFramesChanged(qint64 reference, qint64 target) {
+  view_->showFrames(reference, target);
+  for (Role r : kRoles) legend_->setFrame(r, cursor_->frame(r), view_->visibleMarkerCount(r));
+  const double total = cursor_->timeAt(std::max<qint64>(0, cursor_->stepCount() - 1));
+  timeLabel_->setText(
+      QStringLiteral("%1 / %2").arg(clockText(cursor_->time_s()), clockText(total)));
+  frameStatus_->setText(frameStatus());
+}
+
+QString MainWindow::frameStatus() const {
+  if (cursor_->stepCount() == 0) return tr("No takes loaded");
+  QString s = tr("Frame %1 of %2  \u00B7  %3 s")
+                  .arg(cursor_->step() + 1)
+                  .arg(cursor_->stepCount())
+                  .arg(cursor_->time_s(), 0, 'f', 3);
+  for (Role r : kRoles)
+    if (cursor_->frame(r) >= 0)
+      s += tr("  \u00B7  %1 frame %2").arg(roleTitle(r).toLower()).arg(cursor_->frame(r) + 1);
+  return s;
+}
+
+void MainWindow::onLoadFailed(Role role, const QString& path, const QString& reason) {
+  const QString title = tr("Could not open the %1 take").arg(roleTitle(role).toLower());
+  const QString text =
+      tr("MotionDiff could not open \u201C%1\u201D as the %2 take (%3).\n\n%4")
+          .arg(QFileInfo(path).fileName(), roleTitle(role).toLower(), roleSubject(role), reason);
+  statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
+  emit loadFailed(role, path, text);
+  if (reporter_) reporter_(title, text);
+}
+
+void MainWindow::togglePlay() {
+  if (playTimer_->isActive()) {
+    stopPlaying();
+    return;
+  }
+  if (cursor_->stepCount() < 2) return;
+  if (cursor_->step() >= cursor_->stepCount() - 1) cursor_->setStep(0);
+  playStartStep_ = cursor_->step();
+  playClock_.start();
+  playTimer_->start();
+  playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
+}
+
+void MainWindow::stopPlaying() {
+  if (!playTimer_->isActive()) return;
+  playTimer_->stop();
+  playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
+}
+
+void MainWindow::onPlayTick() {
+  // Real time from the clock, not one step per tick: a slow frame drops
+  // steps instead of slowing the dance down.
+  const double elapsed = playClock_.nsecsElapsed() * 1e-9;
+  const qint64 step = playStartStep_ + std::llround(elapsed * cursor_->stepRate());
+  cursor_->setStep(step);
+  if (step >= cursor_->stepCount() - 1) stopPlaying();
+}
+
+void MainWindow::updateTitle() {
+  auto name = [this](Role r) {
+    const TakePtr t = document_->take(r);
+    return t ? QString::fromStdString(t->name) : QStringLiteral("\u2014");
+  };
+  if (!document_->has(Role::Reference) && !document_->has(Role::Target))
+    setWindowTitle(QStringLiteral("MotionDiff"));
+  else
+    setWindowTitle(QStringLiteral("MotionDiff \u2014 %1 vs %2")
+                       .arg(name(Role::Reference), name(Role::Target)));
+}
+
+QImage MainWindow::renderWindow() {
+  QPixmap shot = grab();
+  // Draw the GL view's own framebuffer over its place in the window grab.
+  const QImage gl = view_->grabFramebuffer();
+  QPainter p(&shot);
+  p.drawImage(QRect(view_->mapTo(this, QPoint(0, 0)), view_->size()), gl);
+  p.end();
+  return shot.toImage();
+}
+
+bool MainWindow::saveScreenshot(const QString& path, QString* error) {
+  const QImage img = renderWindow();
+  QImageWriter writer(path, "png");
+  if (img.isNull() || !writer.write(img)) {
+    if (error) *error = img.isNull() ? tr("nothing to grab") : writer.errorString();
+    return false;
+  }
+  return true;
+}
+
+}  // namespace md::ui

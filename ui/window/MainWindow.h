@@ -1,0 +1,95 @@
+// The main window: the 3D view of both takes at the cursor, the legend, the
+// frame slider, menus and status bar. It owns the session objects
+// (document, cursor, loader) and wires them; widgets only show and edit them.
+#pragma once
+
+#include "io/TakeLoader.h"
+#include "model/Role.h"
+
+#include <QElapsedTimer>
+#include <QImage>
+#include <QMainWindow>
+
+#include <functional>
+
+class QLabel;
+class QProgressBar;
+class QSlider;
+class QTimer;
+class QToolButton;
+
+namespace md::ui {
+
+class AlignedCursor;
+class SceneView;
+class TakeDocument;
+class TakeLegend;
+
+class MainWindow : public QMainWindow {
+  Q_OBJECT
+
+ public:
+  // How errors reach the user. The default shows a modal QMessageBox; tests
+  // install their own so nothing waits for a click.
+  using ErrorReporter = std::function<void(const QString& title, const QString& text)>;
+
+  // `read` replaces md::io::readTake (tests); empty uses the real reader.
+  explicit MainWindow(TakeLoader::ReadFunction read = {}, QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  // Loads `path` into `role` on a worker thread; the result arrives later
+  // (TakeLoader::loaded / failed, then TakeLoader::idle).
+  void openTake(Role role, const QString& path);
+  void setErrorReporter(ErrorReporter reporter);
+
+  // The whole window as the user sees it, the GL view included (QWidget::grab
+  // alone may leave the OpenGL area empty).
+  QImage renderWindow();
+  bool saveScreenshot(const QString& path, QString* error = nullptr);
+
+  TakeDocument* document() const { return document_; }
+  AlignedCursor* cursor() const { return cursor_; }
+  TakeLoader* loader() const { return loader_; }
+  SceneView* sceneView() const { return view_; }
+  TakeLegend* legend() const { return legend_; }
+  QSlider* slider() const { return slider_; }
+  QString frameStatus() const;  // the status bar's permanent frame/time text
+
+ signals:
+  // A take could not be read: `text` names the file and the reason.
+  void loadFailed(md::ui::Role role, const QString& path, const QString& text);
+
+ public slots:
+  void togglePlay();
+
+ private:
+  void buildUi();
+  void buildMenus();
+  void chooseAndOpen(Role role);
+  void onTakeChanged(Role role);
+  void onFramesChanged(qint64 reference, qint64 target);
+  void onTimelineChanged(qint64 steps);
+  void onLoadFailed(Role role, const QString& path, const QString& reason);
+  void onPlayTick();
+  void stopPlaying();
+  void updateTitle();
+
+  TakeDocument* document_ = nullptr;
+  AlignedCursor* cursor_ = nullptr;
+  TakeLoader* loader_ = nullptr;
+  SceneView* view_ = nullptr;
+  TakeLegend* legend_ = nullptr;
+  QSlider* slider_ = nullptr;
+  QToolButton* playButton_ = nullptr;
+  QLabel* timeLabel_ = nullptr;
+  QLabel* frameStatus_ = nullptr;
+  QProgressBar* busy_ = nullptr;
+  QTimer* playTimer_ = nullptr;
+  QElapsedTimer playClock_;
+  qint64 playStartStep_ = 0;
+  QAction* playAction_ = nullptr;
+  ErrorReporter reporter_;
+  QString lastDir_;
+};
+
+}  // namespace md::ui
