@@ -33,6 +33,8 @@ set(MOTIONDIFF_SHARED_DATA "${MOTIONDIFF_SHARED_DATA}" CACHE PATH "The shared da
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
 
+# core stages in dependency order; each is a folder of core/ and of tests/core/.
+set(MD_STAGES io signal body features match segment analysis)
 add_subdirectory(core)
 add_subdirectory(app)
 if(MOTIONDIFF_BUILD_GUI)

@@ -42,9 +42,7 @@ void BM_DtwCost(benchmark::State& st) {
   setCells(st, static_cast<double>(n * n));
   st.SetLabel(std::string(toString(step)));
 }
-BENCHMARK(BM_DtwCost)
-    ->ArgsProduct({{400, 2000}, {0, 1, 2}})
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DtwCost)->ArgsProduct({{400, 2000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 
 void BM_DtwCostBand(benchmark::State& st) {
   const Index n = st.range(0);
@@ -127,7 +125,8 @@ Segment makeSegment(unsigned seed) {
   for (Index i = 0; i < n; ++i)
     for (int m = 0; m < 8; ++m) {
       const Index a = std::max<Index>(i - 1, 0), b = std::min<Index>(i + 1, n - 1);
-      const Eigen::Vector3d v = (s.pos.row(b).segment<3>(3 * m) - s.pos.row(a).segment<3>(3 * m)).transpose();
+      const Eigen::Vector3d v =
+          (s.pos.row(b).segment<3>(3 * m) - s.pos.row(a).segment<3>(3 * m)).transpose();
       s.speed(i, m) = v.norm();
       s.angle(i, m) = std::fmod(std::abs(s.pos(i, 3 * m)), 180.0);
     }
@@ -137,24 +136,65 @@ Segment makeSegment(unsigned seed) {
   return s;
 }
 
-// acc(i, j) += |r(i) - t(j)| for one marker (feature columns r, t).
-void addAbsDiff(const Eigen::VectorXd& r, const Eigen::VectorXd& t, CostMatrix& acc,
-                CostMatrix* sq) {
-  for (Index i = 0; i < acc.rows(); ++i) {
-    auto row = acc.row(i).array();
-    const auto diff = (t.transpose().array() - r[i]).abs();
-    row += diff;
-    if (sq) sq->row(i).array() += diff.square();
+// Nested top-n accumulation fused into the DTW's row source: when the DTW
+// asks for row i, marker n's row (computed once, here) is added to the running
+// sums, so each sum row is read while still in cache. s1/s2 hold the sums of
+// the per-marker costs and of their squares over the first n markers.
+struct Accum {
+  CostMatrix s1, s2;
+  void reset(Index n, Index m, bool squares) {
+    s1.setZero(n, m);
+    if (squares) s2.setZero(n, m);
+  }
+};
+
+// Per-marker row: |r_k(i) - t_k(j)| of a scalar feature (speed, angle...).
+// Plain loops over raw rows: they auto-vectorise.
+RowFill absDiffSum(const Eigen::VectorXd& r, const Eigen::VectorXd& t, Accum& a, bool squares) {
+  return [&r, &t, &a, squares](Index i, Index j0, Index j1, double* __restrict out) {
+    const double ri = r[i];
+    const double* __restrict tv = t.data();
+    double* __restrict s1 = a.s1.row(i).data();
+    if (squares) {
+      double* __restrict s2 = a.s2.row(i).data();
+      for (Index j = j0; j <= j1; ++j) {
+        const double x = std::abs(tv[j] - ri);
+        s2[j] += x * x;
+        out[j - j0] = s1[j] += x;
+      }
+    } else {
+      for (Index j = j0; j <= j1; ++j) out[j - j0] = s1[j] += std::abs(tv[j] - ri);
+    }
+  };
+}
+
+// Adds an already computed per-marker row to the sums (distance criterion).
+void addRow(Accum& a, Index i, Index j0, Index j1, double* __restrict out) {
+  double* __restrict s1 = a.s1.row(i).data();
+  double* __restrict s2 = a.s2.row(i).data();
+  for (Index j = j0; j <= j1; ++j) {
+    const double x = out[j - j0];
+    s2[j] += x * x;
+    out[j - j0] = s1[j] += x;
   }
 }
 
-void variance(const CostMatrix& s1, const CostMatrix& s2, int n, CostMatrix& out) {
+// Variance over the first n markers from the sums (already updated).
+RowFill varianceOf(const Accum& a, int n) {
   const double inv = 1.0 / n;
-  out = (s2.array() * inv - (s1.array() * inv).square()).max(0.0).matrix();
+  return [&a, inv](Index i, Index j0, Index j1, double* __restrict out) {
+    const double* __restrict s1 = a.s1.row(i).data();
+    const double* __restrict s2 = a.s2.row(i).data();
+    for (Index j = j0; j <= j1; ++j) {
+      const double m1 = s1[j] * inv;
+      out[j - j0] = std::max(s2[j] * inv - m1 * m1, 0.0);
+    }
+  };
 }
 
 void BM_PaperExperiment(benchmark::State& st) {
   const int segs = 20, markers = 8;
+  const Index n = 400;
   std::vector<Segment> ref, tgt;
   for (int k = 0; k < segs; ++k) ref.push_back(makeSegment(100 + k));
   for (int k = 0; k < segs; ++k) tgt.push_back(makeSegment(200 + k));
@@ -164,28 +204,43 @@ void BM_PaperExperiment(benchmark::State& st) {
     std::atomic<int> next{0};
     std::vector<double> sums(threads, 0.0);
     auto work = [&](unsigned w) {
-      const Index n = 400;
-      CostMatrix dS1(n, n), dS2(n, n), vel(n, n), acc(n, n), aS1(n, n), aS2(n, n), tmp(n, n);
+      Accum a;
+      Trajectories rk(n, 3), tk(n, 3);
       for (int pair; (pair = next.fetch_add(1)) < segs * segs;) {
         const Segment& r = ref[static_cast<std::size_t>(pair / segs)];
         const Segment& t = tgt[static_cast<std::size_t>(pair % segs)];
-        for (CostMatrix* m : {&dS1, &dS2, &vel, &acc, &aS1, &aS2}) m->setZero();
-        for (int k = 0; k < markers; ++k) {  // add the k-th attention marker
-          CostMatrix dk = CostMatrix::Zero(n, n);
-          accumulateMarkerDistance(r.pos, t.pos, k, dk);
-          dS1 += dk;
-          dS2.array() += dk.array().square();
-          addAbsDiff(r.speed.col(k), t.speed.col(k), vel, nullptr);
-          addAbsDiff(r.accel.col(k), t.accel.col(k), acc, nullptr);
-          addAbsDiff(r.angle.col(k), t.angle.col(k), aS1, &aS2);
-          double s = dtwCost(dS1).normalized + dtwCost(vel).normalized +
-                     dtwCost(acc).normalized + dtwCost(aS1).normalized;
-          variance(dS1, dS2, k + 1, tmp);
-          s += dtwCost(tmp).normalized;
-          variance(aS1, aS2, k + 1, tmp);
-          s += dtwCost(tmp).normalized;
-          sums[w] += s;
+        double s = 0;
+        // distance and distance variance: marker k's Euclidean distances.
+        a.reset(n, n, true);
+        for (int k = 0; k < markers; ++k) {
+          rk = r.pos.middleCols(3 * k, 3);
+          tk = t.pos.middleCols(3 * k, 3);
+          const CostView one = markerDistanceView(rk, tk);
+          const CostView dist =
+              CostView::rowFiller(n, n, [&](Index i, Index j0, Index j1, double* out) {
+                one.fill(i, j0, j1, out);
+                addRow(a, i, j0, j1, out);
+              });
+          s += dtwCost(dist).normalized;
+          s += dtwCost(CostView::rowFiller(n, n, varianceOf(a, k + 1))).normalized;
         }
+        // velocity, acceleration: sums of |speed differences|.
+        for (const Eigen::MatrixXd* f : {&r.speed, &r.accel}) {
+          const Eigen::MatrixXd& tf = f == &r.speed ? t.speed : t.accel;
+          a.reset(n, n, false);
+          for (int k = 0; k < markers; ++k) {
+            const Eigen::VectorXd rc = f->col(k), tc = tf.col(k);
+            s += dtwCost(CostView::rowFiller(n, n, absDiffSum(rc, tc, a, false))).normalized;
+          }
+        }
+        // angle and angle variance.
+        a.reset(n, n, true);
+        for (int k = 0; k < markers; ++k) {
+          const Eigen::VectorXd rc = r.angle.col(k), tc = t.angle.col(k);
+          s += dtwCost(CostView::rowFiller(n, n, absDiffSum(rc, tc, a, true))).normalized;
+          s += dtwCost(CostView::rowFiller(n, n, varianceOf(a, k + 1))).normalized;
+        }
+        sums[w] += s;
       }
     };
     {
@@ -196,6 +251,7 @@ void BM_PaperExperiment(benchmark::State& st) {
   }
   benchmark::DoNotOptimize(checksum);
   st.counters["threads"] = threads;
+  st.counters["dtws"] = 19200;
   st.counters["dtw_cells/s"] = benchmark::Counter(
       19200.0 * 160000.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
 }

@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace {
@@ -20,8 +21,10 @@ const md::Take& bigTake() {
     md::Take t;
     t.rate_hz = 200.0;
     for (int m = 0; m < kMarkers; ++m) {
-      t.labels.push_back("M" + std::to_string(m));
-      t.names.push_back(t.labels.back());
+      std::string label(1, 'M');  // appended, not "M" + ...: g++ 12 warns falsely (-Wrestrict)
+      label += std::to_string(m);
+      t.labels.push_back(label);
+      t.names.push_back(label);
     }
     t.resize(kFrames, kMarkers);
     for (int64_t f = 0; f < kFrames; ++f)

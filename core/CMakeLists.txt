@@ -2,7 +2,7 @@
 # Each stage (io, signal, body, features, match, segment, analysis) compiles
 # as its own object library so a stage builds and tests on its own;
 # motiondiff_core bundles them into the one static library the programs link.
-set(MD_STAGES io signal body features match segment analysis)
+# MD_STAGES (the stage folders, in dependency order) is set by the top-level CMakeLists.txt.
 set(_chain)
 set(_all)
 foreach(stage IN LISTS MD_STAGES)

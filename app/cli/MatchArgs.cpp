@@ -11,14 +11,19 @@
 
 namespace md::cli {
 
+std::string mirrorName(analysis::MatchSettings::Mirror m) {
+  using M = analysis::MatchSettings::Mirror;
+  return m == M::Off ? "off" : m == M::On ? "on" : "either";
+}
+
 std::vector<std::string> matchValuedOptions() {
   return {"criterion", "markers",     "marker-list", "cutoff",     "filter-order",
           "band",      "step",        "skip-label",  "spike-speed", "max-gap",
-          "waist-frame"};
+          "waist-frame", "mirror"};
 }
 
 std::vector<std::string> matchFlagOptions() {
-  return {"no-filter", "winter", "mirror", "normalize-size", "no-level", "json"};
+  return {"no-filter", "winter", "normalize-size", "no-level", "json"};
 }
 
 std::string matchOptionsUsage() {
@@ -41,7 +46,9 @@ std::string matchOptionsUsage() {
     << "  --band PERCENT       DTW band half-width, % of the longer side (0 = none) ["
     << d.dtw.band_percent << "]\n"
     << "  --step NAME          symmetric2, symmetric1 or asymmetric [symmetric2]\n"
-    << "  --mirror             reflect the target takes left<->right\n"
+    << "  --mirror MODE        off, on (reflect targets left<->right) or either (a target\n"
+    << "                       matches as recorded or reflected, whichever is closer) ["
+    << mirrorName(d.mirror) << "]\n"
     << "  --normalize-size     scale every take to a standard body size\n"
     << "  --no-level           skip the waist frame's tilt correction\n"
     << "  --waist-frame F      levelling posture frame (default: first valid of each segment)\n"
@@ -89,7 +96,12 @@ analysis::MatchSettings matchSettings(const Args& a) {
   s.dtw.band_percent = a.number("band", s.dtw.band_percent);
   if (s.dtw.band_percent < 0 || s.dtw.band_percent > 100)
     throw ArgError("--band must be between 0 and 100");
-  s.mirror_targets = a.flag("mirror");
+  if (auto m = a.value("mirror")) {
+    if (*m == "off") s.mirror = analysis::MatchSettings::Mirror::Off;
+    else if (*m == "on") s.mirror = analysis::MatchSettings::Mirror::On;
+    else if (*m == "either") s.mirror = analysis::MatchSettings::Mirror::Either;
+    else throw ArgError("--mirror takes off, on or either, not '" + *m + "'");
+  }
   s.features.normalise_size = a.flag("normalize-size");
   if (a.flag("no-level")) s.features.waist.level = false;
   if (auto f = a.value("waist-frame")) s.features.waist.reference_frame = a.integer("waist-frame", -1);

@@ -12,6 +12,8 @@
 
 namespace md::cli {
 
+std::string mirrorName(analysis::MatchSettings::Mirror m);
+
 // Option names (without "--") that take a value, and flags.
 std::vector<std::string> matchValuedOptions();
 std::vector<std::string> matchFlagOptions();

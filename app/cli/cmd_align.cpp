@@ -65,7 +65,22 @@ int run(const std::vector<std::string>& argv) {
   }
   const auto settings = matchSettings(a);
   auto loaded = loadTakes(takes, settings, false);
-  if (settings.mirror_targets) loaded[1] = analysis::mirroredCopy(loaded[1]);
+  // align shows one path: "either" picks the closer version of the target.
+  const Segment ra0 = resolve(loaded[0], specs[0]);
+  const Segment rb0 = resolve(loaded[1], specs[1]);
+  using M = analysis::MatchSettings::Mirror;
+  if (settings.mirror == M::On) {
+    loaded[1] = analysis::mirroredCopy(loaded[1]);
+  } else if (settings.mirror == M::Either) {
+    auto mirrored = analysis::mirroredCopy(loaded[1]);
+    try {
+      if (analysis::align(loaded[0], ra0, mirrored, rb0, settings).normalized <
+          analysis::align(loaded[0], ra0, loaded[1], rb0, settings).normalized)
+        loaded[1] = std::move(mirrored);
+    } catch (const std::invalid_argument& e) {
+      throw ArgError(e.what());
+    }
+  }
   const Segment ra = resolve(loaded[0], specs[0]);
   const Segment rb = resolve(loaded[1], specs[1]);
   analysis::Alignment al;

@@ -86,11 +86,13 @@ std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
     << ",\"names\":" << array(t.names, str)
     << ",\"gaps\":" << array(gaps, [](int64_t g) { return std::to_string(g); })
     << ",\"units\":" << quote(t.original_unit)
-    << ",\"vertical\":" << quote(std::string(1, md::axisName(t.vertical)))
-    << ",\"events\":" << array(t.events, [](const md::Event& e) {
-         return "{\"label\":" + quote(e.label) + ",\"context\":" + quote(e.context) +
-                ",\"time_s\":" + number(e.time_s) + ",\"frame\":" + std::to_string(e.frame) + "}";
-       })
+    << ",\"vertical\":" << quote(std::string(1, md::axisName(t.vertical))) << ",\"events\":"
+    << array(t.events,
+             [](const md::Event& e) {
+               return "{\"label\":" + quote(e.label) + ",\"context\":" + quote(e.context) +
+                      ",\"time_s\":" + number(e.time_s) + ",\"frame\":" + std::to_string(e.frame) +
+                      "}";
+             })
     << ",\"warnings\":" << array(t.warnings, str) << "}\n";
   return o.str();
 }

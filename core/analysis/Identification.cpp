@@ -9,6 +9,7 @@
 #include "match/Dtw.h"
 
 #include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -27,7 +28,7 @@ using features::SegmentFeatures;
 
 struct Item {
   SegmentId id;
-  std::string key;  // identity: canonical file + frames (+ mirrored)
+  std::string identity;  // canonical file + frames: the same clip, mirrored or not
   SegmentFeatures f;
 };
 
@@ -36,7 +37,13 @@ struct Item {
 struct Pool {
   std::vector<Item> items;
   std::vector<size_t> refs, targets;
+  // Mirror::Either: the reflected twin of each target (same order as targets).
+  std::vector<size_t> twins;
   std::vector<PreparedTake> mirrored;  // owns mirrored target takes
+
+  bool sameClip(size_t r, size_t t) const {
+    return items[refs[r]].identity == items[targets[t]].identity;
+  }
 };
 
 std::string canonicalName(const std::filesystem::path& p) {
@@ -61,23 +68,25 @@ Pool buildPool(const std::vector<PreparedTake>& references,
       throw std::runtime_error(t.file.string() + ": no segments (give its segment file)");
     for (const auto& s : t.segments) {
       if (!filter.accepts(s.label)) continue;
-      std::string key = canonicalName(t.file) + "#" + std::to_string(s.start) + ".." +
-                        std::to_string(s.end) + (mirrored ? "#mirrored" : "");
-      auto [it, fresh] = byKey.emplace(key, pool.items.size());
+      std::string identity = canonicalName(t.file) + "#" + std::to_string(s.start) + ".." +
+                             std::to_string(s.end);
+      auto [it, fresh] = byKey.emplace(identity + (mirrored ? "#mirrored" : ""), pool.items.size());
       if (fresh) {
-        pool.items.push_back({{t.file.string(), s.label, s.start, s.end}, key, {}});
+        pool.items.push_back({{t.file.string(), s.label, s.start, s.end}, identity, {}});
         jobs.push_back({&t, &s, mirrored});
       }
       side.push_back(it->second);
     }
   };
   for (const auto& t : references) add(t, false, pool.refs);
-  if (settings.mirror_targets) {
+  using Mirror = MatchSettings::Mirror;
+  if (settings.mirror != Mirror::On)
+    for (const auto& t : targets) add(t, false, pool.targets);
+  if (settings.mirror != Mirror::Off) {
     pool.mirrored.reserve(targets.size());  // keeps the pointers in jobs valid
     for (const auto& t : targets) pool.mirrored.push_back(mirroredCopy(t));
-    for (const auto& t : pool.mirrored) add(t, true, pool.targets);
-  } else {
-    for (const auto& t : targets) add(t, false, pool.targets);
+    for (const auto& t : pool.mirrored)
+      add(t, true, settings.mirror == Mirror::On ? pool.targets : pool.twins);
   }
   detail::parallelFor(jobs.size(), control.threads, [&](size_t i) {
     const auto& j = jobs[i];
@@ -104,13 +113,21 @@ std::vector<std::string> attentionNames(const SegmentFeatures& R, Criterion c,
   return names;
 }
 
+// The pair's cost: as recorded, or the cheaper of as recorded and reflected.
+template <class CostFn>
+double pairCost(const Pool& pool, size_t t, CostFn&& cost) {
+  double c = cost(pool.items[pool.targets[t]].f);
+  if (!pool.twins.empty()) c = std::min(c, cost(pool.items[pool.twins[t]].f));
+  return c;
+}
+
 // costs[r][t] (NaN where t is r itself) -> queries for scoring.
 std::vector<Query> toQueries(const Pool& pool, const std::vector<std::vector<double>>& costs) {
   std::vector<Query> qs;
   for (size_t r = 0; r < pool.refs.size(); ++r) {
     Query q{pool.items[pool.refs[r]].id.label, {}};
     for (size_t t = 0; t < pool.targets.size(); ++t)
-      if (pool.targets[t] != pool.refs[r])
+      if (!pool.sameClip(r, t))
         q.candidates.push_back({pool.items[pool.targets[t]].id.label, costs[r][t]});
     qs.push_back(std::move(q));
   }
@@ -164,12 +181,12 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
       attention[r] = attentionNames(ref, c, features::selectAttention(ref, c, settings.criterion));
     try {
       for (size_t t = 0; t < T; ++t) {
-        if (pool.targets[t] == pool.refs[r]) continue;
+        if (pool.sameClip(r, t)) continue;
         if (isCancelled(control)) throw match::Cancelled();
-        costs[r][t] = dtwNormalized(
-            features::segmentCost(ref, pool.items[pool.targets[t]].f, settings.criterion,
-                                  scales.get()),
-            dtw);
+        costs[r][t] = pairCost(pool, t, [&](const SegmentFeatures& tgt) {
+          return dtwNormalized(features::segmentCost(ref, tgt, settings.criterion, scales.get()),
+                               dtw);
+        });
       }
     } catch (const match::Cancelled&) {
       cancelled = true;
@@ -183,7 +200,7 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
   for (size_t r = 0; r < R; ++r) {
     ReferenceRanking rr{pool.items[pool.refs[r]].id, attention[r], {}};
     for (size_t t = 0; t < T; ++t)
-      if (pool.targets[t] != pool.refs[r])
+      if (!pool.sameClip(r, t))
         rr.targets.push_back({pool.items[pool.targets[t]].id, costs[r][t]});
     std::stable_sort(rr.targets.begin(), rr.targets.end(),
                      [](const auto& a, const auto& b) { return a.cost < b.cost; });
@@ -240,29 +257,37 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
       std::vector<int> rank;
       if (c != Criterion::Combined) rank = features::ranking(ref, c);
       for (size_t t = 0; t < T; ++t) {
-        if (pool.targets[t] == pool.refs[r]) continue;
+        if (pool.sameClip(r, t)) continue;
         if (isCancelled(control)) throw match::Cancelled();
-        const auto& tgt = pool.items[pool.targets[t]].f;
-        if (c == Criterion::Combined) {
-          for (int n = 1; n <= max_markers; ++n) {
-            auto o = settings.criterion;
-            o.criterion = c;
-            o.markers = n;
-            o.attention.clear();
-            costs[rowOf(c, n)][r][t] =
-                dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw);
+        // As recorded, then (Mirror::Either) the reflected twin: keep the cheaper.
+        std::vector<size_t> versions = {pool.targets[t]};
+        if (!pool.twins.empty()) versions.push_back(pool.twins[t]);
+        for (size_t v : versions) {
+          const auto& tgt = pool.items[v].f;
+          auto keep = [&](int row, double cost) {
+            double& slot = costs[row][r][t];
+            slot = std::isnan(slot) ? cost : std::min(slot, cost);
+          };
+          if (c == Criterion::Combined) {
+            for (int n = 1; n <= max_markers; ++n) {
+              auto o = settings.criterion;
+              o.criterion = c;
+              o.markers = n;
+              o.attention.clear();
+              keep(rowOf(c, n), dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw));
+            }
+            continue;
           }
-          continue;
-        }
-        // Nested top-n lists: add one marker at a time and read the cost after each.
-        features::CostAccumulator acc(ref, tgt, c);
-        const int limit = std::min<int>(max_markers, static_cast<int>(rank.size()));
-        for (int n = 1; n <= limit; ++n) {
-          acc.add(rank[n - 1]);
-          int row = rowOf(c, n);
-          if (row < 0) continue;
-          acc.cost(local);
-          costs[row][r][t] = dtwNormalized(local, dtw);
+          // Nested top-n lists: add one marker at a time and read the cost after each.
+          features::CostAccumulator acc(ref, tgt, c);
+          const int limit = std::min<int>(max_markers, static_cast<int>(rank.size()));
+          for (int n = 1; n <= limit; ++n) {
+            acc.add(rank[n - 1]);
+            int row = rowOf(c, n);
+            if (row < 0) continue;
+            acc.cost(local);
+            keep(row, dtwNormalized(local, dtw));
+          }
         }
       }
     } catch (const match::Cancelled&) {

@@ -16,7 +16,11 @@ struct MatchSettings {
   features::FeatureOptions features;      // waist levelling, bridging, size normalisation
   features::CriterionOptions criterion;   // criterion, n, attention list (features/Criterion.h)
   match::DtwOptions dtw;                  // step pattern, band (match/DtwOptions.h)
-  bool mirror_targets = false;            // reflect target takes left<->right before matching
+  // Partner dances: leader and follower dance mirror images of one figure.
+  // Off: compare as recorded; On: reflect every target left<->right;
+  // Either: a target matches as recorded or reflected, whichever costs less.
+  enum class Mirror { Off, On, Either };
+  Mirror mirror = Mirror::Off;
   // Takes at other rates are resampled to this one; 0: the first reference's rate.
   double common_rate_hz = 0.0;
 };

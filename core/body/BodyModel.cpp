@@ -91,10 +91,10 @@ BodyModel bind(const MarkerSet& set, const Take& take) {
     if (!ok) why.push_back(join(missing));
   }
   if (!ok)
-    throw std::runtime_error("marker set '" + set.name + "' does not fit take '" + take.name +
-                             "': the take lacks the waist markers " + join(why, "; or ") +
-                             (take.names.empty() ? std::string(" (the take has no markers)")
-                                                 : std::string()));
+    throw std::runtime_error(
+        "marker set '" + set.name + "' does not fit take '" + take.name +
+        "': the take lacks the waist markers " + join(why, "; or ") +
+        (take.names.empty() ? std::string(" (the take has no markers)") : std::string()));
 
   for (const auto& [a, b] : set.links) {
     int i = single(resolve(a, take)), j = single(resolve(b, take));
@@ -152,15 +152,14 @@ Recognition recognise(const std::vector<MarkerSet>& sets, const Take& take) {
     } catch (const std::runtime_error& e) {
       std::string w = e.what();
       auto p = w.find("lacks ");
-      reasons.push_back(sets[i].name + " lacks " +
-                        (p == std::string::npos ? w : w.substr(p + 6)));
+      reasons.push_back(sets[i].name + " lacks " + (p == std::string::npos ? w : w.substr(p + 6)));
     }
   }
   if (best.set_index < 0)
-    throw std::runtime_error("no marker set fits take '" + take.name + "' (" +
-                             std::to_string(take.markerCount()) + " markers): " +
-                             (sets.empty() ? std::string("no marker sets loaded")
-                                           : join(reasons, "; ")));
+    throw std::runtime_error(
+        "no marker set fits take '" + take.name + "' (" + std::to_string(take.markerCount()) +
+        " markers): " +
+        (sets.empty() ? std::string("no marker sets loaded") : join(reasons, "; ")));
   return best;
 }
 

@@ -87,8 +87,8 @@ class Builder {
       }
     if (const auto* v = root_.find("rigid_groups"))
       for (size_t i = 0; const auto& g : arr(*v, "rigid_groups"))
-        s.rigid_groups.push_back(points(g, "rigid_groups[" + std::to_string(i++) + "]", 3, 1000,
-                                        false));
+        s.rigid_groups.push_back(
+            points(g, "rigid_groups[" + std::to_string(i++) + "]", 3, 1000, false));
     if (const auto* v = root_.find("angles"))
       for (const auto& [name, tri] : obj(*v, "angles")) {
         auto p = points(tri, "angles." + name, 3, 3, true);

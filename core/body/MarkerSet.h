@@ -37,7 +37,7 @@ struct MarkerEntry {
 };
 
 struct AngleSpec {
-  std::string name;  // "left elbow"
+  std::string name;   // "left elbow"
   PointExpr a, b, c;  // angle at b between b->a and b->c, degrees
 };
 

@@ -30,9 +30,9 @@ struct SwapOptions {
 };
 
 struct MarkerSwap {
-  int a = -1, b = -1;        // take marker indices, a < b
+  int a = -1, b = -1;           // take marker indices, a < b
   int64_t first = 0, last = 0;  // stored frames (0-based, inclusive) with exchanged identity
-  double jump_mm = 0.0;      // residual of keeping the labels at `first`
+  double jump_mm = 0.0;         // residual of keeping the labels at `first`
 };
 
 // The candidate pairs of a model (deduplicated, a < b).

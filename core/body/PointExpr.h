@@ -18,11 +18,11 @@ namespace md::body {
 struct PointExpr {
   enum class Kind { Name, Mid, Alt };
   Kind kind = Kind::Name;
-  std::string name;                // Kind::Name
+  std::string name;                 // Kind::Name
   std::vector<PointExpr> children;  // Mid: averaged; Alt: first that resolves wins
-  std::string text;                // as written, for messages
+  std::string text;                 // as written, for messages
 
-  bool isPlainName() const;             // a name or alternatives of names (no mid)
+  bool isPlainName() const;                // a name or alternatives of names (no mid)
   std::vector<std::string> names() const;  // every marker name mentioned, in order
 };
 

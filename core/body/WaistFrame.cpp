@@ -90,18 +90,17 @@ int64_t firstValidWaistFrame(const Take& take, const BodyModel& model, int64_t f
   return -1;
 }
 
-WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t first,
-                              int64_t last, const WaistOptions& options) {
+WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t first, int64_t last,
+                              const WaistOptions& options) {
   if (first < 0 || last < first || last >= take.frameCount())
-    throw std::out_of_range("frame range [" + std::to_string(first) + ", " +
-                            std::to_string(last) + "] is outside take '" + take.name + "' (" +
+    throw std::out_of_range("frame range [" + std::to_string(first) + ", " + std::to_string(last) +
+                            "] is outside take '" + take.name + "' (" +
                             std::to_string(take.frameCount()) + " frames)");
   WaistCoordinates wc;
   wc.first = first;
   wc.last = last;
-  const int64_t ref = options.reference_frame >= 0
-                          ? options.reference_frame
-                          : firstValidWaistFrame(take, model, first, last);
+  const int64_t ref = options.reference_frame >= 0 ? options.reference_frame
+                                                   : firstValidWaistFrame(take, model, first, last);
   if (ref < 0)
     throw std::runtime_error("take '" + take.name + "': no frame in [" + std::to_string(first) +
                              ", " + std::to_string(last) + "] has all waist markers");
@@ -109,8 +108,8 @@ WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t 
     throw std::out_of_range("reference frame " + std::to_string(ref) + " is outside the take");
   auto refPose = waistPose(take, model.waist, ref);
   if (!refPose)
-    throw std::runtime_error("take '" + take.name + "': the waist is not valid at reference frame " +
-                             std::to_string(ref));
+    throw std::runtime_error("take '" + take.name +
+                             "': the waist is not valid at reference frame " + std::to_string(ref));
   wc.reference_frame = ref;
   wc.T0 = options.level ? tiltCorrection(refPose->R, options.up) : Eigen::Matrix3d::Identity();
 
@@ -130,7 +129,8 @@ WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t 
                                                              M);
     dst.noalias() = Q * (src.colwise() - pose->G);
     for (int m = 0; m < M; ++m)
-      if (!take.valid(first + k, m)) dst.col(m).setConstant(std::numeric_limits<double>::quiet_NaN());
+      if (!take.valid(first + k, m))
+        dst.col(m).setConstant(std::numeric_limits<double>::quiet_NaN());
   }
   return wc;
 }

@@ -40,8 +40,7 @@ Eigen::Matrix3d tiltCorrection(const Eigen::Matrix3d& A,
                                const Eigen::Vector3d& up = Eigen::Vector3d::UnitZ());
 
 // First frame of [first, last] (inclusive) with a valid waist; -1 when none.
-int64_t firstValidWaistFrame(const Take& take, const BodyModel& model, int64_t first,
-                             int64_t last);
+int64_t firstValidWaistFrame(const Take& take, const BodyModel& model, int64_t first, int64_t last);
 
 struct WaistOptions {
   // Stored-frame index (0-based) of the reference posture used for levelling;
@@ -58,7 +57,7 @@ struct WaistOptions {
 // [first, last] (inclusive).
 struct WaistCoordinates {
   int64_t first = 0, last = -1;
-  int64_t reference_frame = -1;                     // the frame T0 was taken at
+  int64_t reference_frame = -1;  // the frame T0 was taken at
   Eigen::Matrix3d T0 = Eigen::Matrix3d::Identity();
   Positions pos;  // (last - first + 1) x 3 * take markers; NaN at gaps and invalid waist
   Eigen::Array<bool, Eigen::Dynamic, 1> waist_valid;  // per frame of the range
@@ -66,7 +65,7 @@ struct WaistCoordinates {
 
 // Throws std::runtime_error when no frame of the range has a valid waist (or
 // the chosen reference frame has none), std::out_of_range for a bad range.
-WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t first,
-                              int64_t last, const WaistOptions& options = {});
+WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t first, int64_t last,
+                              const WaistOptions& options = {});
 
 }  // namespace md::body

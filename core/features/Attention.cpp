@@ -20,7 +20,8 @@ Eigen::VectorXd angleChanges(const SegmentFeatures& R) {
   Eigen::VectorXd ch = Eigen::VectorXd::Zero(R.joints);
   if (R.frames >= 2)
     for (int j = 0; j < R.joints; ++j)
-      ch(j) = (R.angle.col(j).tail(R.frames - 1) - R.angle.col(j).head(R.frames - 1)).cwiseAbs().sum();
+      ch(j) =
+          (R.angle.col(j).tail(R.frames - 1) - R.angle.col(j).head(R.frames - 1)).cwiseAbs().sum();
   return ch;
 }
 
@@ -62,8 +63,8 @@ std::vector<int> byName(const SegmentFeatures& R, Criterion c,
     std::string valid;
     for (const auto& s : space) valid += (valid.empty() ? "" : ", ") + s;
     throw std::invalid_argument(std::string("unknown attention ") +
-                                (usesJoints(c) ? "joint '" : "marker '") + n + "' (valid: " +
-                                valid + ")");
+                                (usesJoints(c) ? "joint '" : "marker '") + n +
+                                "' (valid: " + valid + ")");
   }
   return out;
 }

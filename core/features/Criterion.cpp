@@ -7,12 +7,9 @@ namespace md::features {
 
 namespace {
 constexpr std::pair<Criterion, std::string_view> kNames[] = {
-    {Criterion::Distance, "distance"},
-    {Criterion::DistanceVariance, "distance-variance"},
-    {Criterion::Velocity, "velocity"},
-    {Criterion::Acceleration, "acceleration"},
-    {Criterion::Angle, "angle"},
-    {Criterion::AngleVariance, "angle-variance"},
+    {Criterion::Distance, "distance"}, {Criterion::DistanceVariance, "distance-variance"},
+    {Criterion::Velocity, "velocity"}, {Criterion::Acceleration, "acceleration"},
+    {Criterion::Angle, "angle"},       {Criterion::AngleVariance, "angle-variance"},
     {Criterion::Combined, "combined"},
 };
 }  // namespace

@@ -21,9 +21,9 @@ enum class Criterion {
   Combined,          // weighted sum of the above, each divided by its CriterionScales scale
 };
 
-inline constexpr Criterion kBaseCriteria[] = {
-    Criterion::Distance, Criterion::DistanceVariance, Criterion::Velocity,
-    Criterion::Acceleration, Criterion::Angle, Criterion::AngleVariance};
+inline constexpr Criterion kBaseCriteria[] = {Criterion::Distance, Criterion::DistanceVariance,
+                                              Criterion::Velocity, Criterion::Acceleration,
+                                              Criterion::Angle,    Criterion::AngleVariance};
 
 // "distance", "distance-variance", "velocity", "acceleration", "angle",
 // "angle-variance", "combined".

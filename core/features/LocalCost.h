@@ -42,7 +42,7 @@ class CostAccumulator {
   int count() const { return n_; }
   Criterion criterion() const { return c_; }
 
-  const Eigen::MatrixXd& sum() const { return sum_; }      // sum over added of x
+  const Eigen::MatrixXd& sum() const { return sum_; }        // sum over added of x
   const Eigen::MatrixXd& sumSquares() const { return sq_; }  // sum of x^2 (variance criteria)
   // The criterion's cost over the markers added so far (zeros when none).
   void cost(Eigen::MatrixXd& out) const;

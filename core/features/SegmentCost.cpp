@@ -71,9 +71,9 @@ Eigen::MatrixXd segmentCost(const SegmentFeatures& R, const SegmentFeatures& T,
     return localCost(R, T, options.criterion, selectAttention(R, options.criterion, options));
   if (!scales) throw std::invalid_argument("the combined criterion needs CriterionScales");
   if (options.attention.empty() && scales->markers != options.markers)
-    throw std::invalid_argument("criterion scales were estimated for n = " +
-                                std::to_string(scales->markers) + ", not n = " +
-                                std::to_string(options.markers));
+    throw std::invalid_argument(
+        "criterion scales were estimated for n = " + std::to_string(scales->markers) +
+        ", not n = " + std::to_string(options.markers));
   if (options.combined.empty()) throw std::invalid_argument("combined criterion has no terms");
   Eigen::MatrixXd total = Eigen::MatrixXd::Zero(R.frames, T.frames);
   for (const auto& term : options.combined) {

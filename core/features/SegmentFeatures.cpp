@@ -20,8 +20,9 @@ int bridgeMarker(Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic
                             0, Eigen::OuterStride<>>
                      p) {
   const Eigen::Index n = p.rows();
-  auto ok = [&](Eigen::Index f) { return std::isfinite(p(f, 0)) && std::isfinite(p(f, 1)) &&
-                                         std::isfinite(p(f, 2)); };
+  auto ok = [&](Eigen::Index f) {
+    return std::isfinite(p(f, 0)) && std::isfinite(p(f, 1)) && std::isfinite(p(f, 2));
+  };
   Eigen::Index prev = -1;
   int filled = 0;
   for (Eigen::Index f = 0; f < n; ++f) {
@@ -45,8 +46,7 @@ int bridgeMarker(Eigen::Ref<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic
 
 }  // namespace
 
-double jointAngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                     const Eigen::Vector3d& c) {
+double jointAngleDeg(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c) {
   const Eigen::Vector3d u = a - b, v = c - b;
   return std::atan2(u.cross(v).norm(), u.dot(v)) * (180.0 / std::numbers::pi);
 }
@@ -65,8 +65,7 @@ int SegmentFeatures::jointIndex(const std::string& name) const {
 
 SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, int64_t first,
                                 int64_t last, const FeatureOptions& options) {
-  if (!(take.rate_hz > 0))
-    throw std::runtime_error("take '" + take.name + "' has no frame rate");
+  if (!(take.rate_hz > 0)) throw std::runtime_error("take '" + take.name + "' has no frame rate");
   body::WaistCoordinates wc = body::toWaistFrame(take, model, first, last, options.waist);
 
   SegmentFeatures s;
@@ -105,7 +104,8 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
 
   const Eigen::Index N = s.frames, M = s.markers;
   s.pos.resize(N, 3 * M);
-  for (Eigen::Index k = 0; k < M; ++k) s.pos.middleCols<3>(3 * k) = wc.pos.middleCols<3>(3 * model.markers[k]);
+  for (Eigen::Index k = 0; k < M; ++k)
+    s.pos.middleCols<3>(3 * k) = wc.pos.middleCols<3>(3 * model.markers[k]);
 
   // Derivatives of the waist-frame positions (method.md baseline).
   const double r = take.rate_hz;

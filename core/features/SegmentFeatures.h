@@ -45,7 +45,7 @@ struct SegmentFeatures {
   Eigen::MatrixXd accel;  // N x M, |a| in mm/s^2: 3-point second difference (ends: neighbour)
   Eigen::MatrixXd angle;  // N x J, degrees, in [0, 180]
 
-  std::vector<int> take_markers;  // take marker index of each feature marker
+  std::vector<int> take_markers;          // take marker index of each feature marker
   std::vector<std::string> marker_names;  // clean names (Take::names)
   std::vector<std::string> joint_names;
 

@@ -16,12 +16,12 @@ namespace md::io {
 
 namespace {
 
+using detail::excerpt;
 using detail::isBlank;
 using detail::isBlankLine;
 using detail::LineReader;
 using detail::parseDouble;
 using detail::parseInt64;
-using detail::excerpt;
 using detail::trim;
 
 struct Token {
@@ -75,8 +75,8 @@ class Tokenizer {
 enum class Channel : uint8_t { Xpos, Ypos, Zpos, Xrot, Yrot, Zrot };
 
 bool channelFromName(std::string_view name, Channel& c) {
-  static constexpr std::array<std::string_view, 6> kNames = {
-      "xposition", "yposition", "zposition", "xrotation", "yrotation", "zrotation"};
+  static constexpr std::array<std::string_view, 6> kNames = {"xposition", "yposition", "zposition",
+                                                             "xrotation", "yrotation", "zrotation"};
   if (name.size() != 9) return false;
   for (size_t i = 0; i < kNames.size(); ++i) {
     bool same = true;
@@ -201,8 +201,8 @@ class HierarchyParser {
                              excerpt(joints[open.back()].name) + " has no OFFSET; zero used");
         open.pop_back();
       } else if (t.text == "MOTION" || t.text == "ROOT") {
-        throw error(t.line, std::string(t.text) + " inside joint " + excerpt(cur.name) +
-                                ": missing '}'");
+        throw error(t.line,
+                    std::string(t.text) + " inside joint " + excerpt(cur.name) + ": missing '}'");
       } else {
         throw error(t.line, "unexpected " + excerpt(t.text) + " in joint " + excerpt(cur.name));
       }
@@ -260,8 +260,8 @@ class HierarchyParser {
     double d = 0;
     if (v.text.empty() || v.line != line || !parseDouble(v.text, d) || !std::isfinite(d))
       throw error(line, std::string(what) + " needs 3 numbers, found " +
-                              (v.text.empty() || v.line != line ? std::string("end of line")
-                                                                 : excerpt(v.text)));
+                            (v.text.empty() || v.line != line ? std::string("end of line")
+                                                              : excerpt(v.text)));
     return d;
   }
 
@@ -278,7 +278,8 @@ class HierarchyParser {
       const Token c = tk_.next();
       Channel ch;
       if (!channelFromName(c.text, ch))
-        throw error(c.line, "unknown channel " + excerpt(c.text) + " (expected Xposition .. Zrotation)");
+        throw error(c.line,
+                    "unknown channel " + excerpt(c.text) + " (expected Xposition .. Zrotation)");
       const int i = static_cast<int>(ch);
       if (seen[i]) throw error(c.line, "channel " + excerpt(c.text) + " listed twice");
       seen[i] = true;
@@ -297,8 +298,8 @@ class HierarchyParser {
 
 }  // namespace
 
-Take parseBvh(std::string_view text, const std::filesystem::path& source,
-              const BvhOptions& options, BvhSkeleton* skeleton) {
+Take parseBvh(std::string_view text, const std::filesystem::path& source, const BvhOptions& options,
+              BvhSkeleton* skeleton) {
   if (!(options.unit_mm > 0) || !std::isfinite(options.unit_mm))
     throw std::invalid_argument("BvhOptions::unit_mm must be a positive number of millimetres");
   HierarchyParser h(text, source);

@@ -32,10 +32,10 @@ struct BvhOptions {
 
 // The hierarchy behind a BVH Take, marker for marker (Take marker i = joint i).
 struct BvhSkeleton {
-  std::vector<int> parent;            // -1 for a root
-  std::vector<bool> end_site;         // true for End Sites ("<parent>_end")
-  std::vector<bool> has_translation;  // joint has position channels
-  std::vector<Eigen::Vector3d> offset_mm;  // OFFSET in mm, in the Take's z-up frame
+  std::vector<int> parent;                   // -1 for a root
+  std::vector<bool> end_site;                // true for End Sites ("<parent>_end")
+  std::vector<bool> has_translation;         // joint has position channels
+  std::vector<Eigen::Vector3d> offset_mm;    // OFFSET in mm, in the Take's z-up frame
   bool translation_replaces_offset = false;  // the mode actually used
 };
 

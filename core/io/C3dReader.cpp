@@ -94,8 +94,8 @@ double unitFactor(const std::string& raw, std::string& unit, std::vector<std::st
 // float outside the 16-bit range, or the exact triple (0,0,0)) becomes NaN
 // with valid = false.
 template <Processor P, bool Float>
-void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameBytes,
-                  double factor, double* pos, bool* valid) {
+void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameBytes, double factor,
+                  double* pos, bool* valid) {
   for (int64_t f = 0; f < frames; ++f) {
     const uint8_t* p = base + static_cast<size_t>(f) * frameBytes;
     double* out = pos + f * 3 * points;
@@ -138,11 +138,11 @@ void decodeAny(Processor p, bool isFloat, const uint8_t* base, int64_t frames, i
     case Processor::Dec:
       return isFloat ? decodeFrames<Processor::Dec, true>(base, frames, points, frameBytes, factor,
                                                           pos, valid)
-                     : decodeFrames<Processor::Dec, false>(base, frames, points, frameBytes,
-                                                           factor, pos, valid);
+                     : decodeFrames<Processor::Dec, false>(base, frames, points, frameBytes, factor,
+                                                           pos, valid);
     case Processor::Mips:
-      return isFloat ? decodeFrames<Processor::Mips, true>(base, frames, points, frameBytes,
-                                                           factor, pos, valid)
+      return isFloat ? decodeFrames<Processor::Mips, true>(base, frames, points, frameBytes, factor,
+                                                           pos, valid)
                      : decodeFrames<Processor::Mips, false>(base, frames, points, frameBytes,
                                                             factor, pos, valid);
   }
@@ -244,8 +244,7 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
 
   if (size == 0) throw ReadError(path, "empty file (0 bytes)");
   if (size < kBlock)
-    fail("file is " + std::to_string(size) + " bytes, too short for the 512-byte C3D header",
-         size);
+    fail("file is " + std::to_string(size) + " bytes, too short for the 512-byte C3D header", size);
   if (b[1] != 0x50) {
     char buf[8];
     std::snprintf(buf, sizeof buf, "0x%02x", b[1]);
@@ -426,8 +425,8 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
   if (auto ds = P.unsigned16("POINT", "DATA_START"); ds && *ds != h.dataStart) {
     const bool hOk = usableStart(h.dataStart), pOk = usableStart(*ds);
     if (hOk && pOk) {
-      const double ph = plausibility(file, (h.dataStart - 1) * kBlock, proc, isFloat, points,
-                                     frameBytes, factor);
+      const double ph =
+          plausibility(file, (h.dataStart - 1) * kBlock, proc, isFloat, points, frameBytes, factor);
       const double pp =
           plausibility(file, (*ds - 1) * kBlock, proc, isFloat, points, frameBytes, factor);
       if (pp > ph) dataBlock = *ds;
@@ -457,15 +456,17 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
   if (frameBytes == 0) frames = std::min<int64_t>(frames, 65535 * 65536LL);
   t.first_frame = first;
 
-  t.resize(frames, points);
+  // Every entry is written by the decoder, so skip Take::resize's NaN fill.
+  t.positions.resize(frames, 3 * static_cast<Eigen::Index>(points));
+  t.valid.resize(frames, points);
   decodeAny(proc, isFloat, b + dataOffset, frames, points, frameBytes, factor, t.positions.data(),
             t.valid.data());
 
   // Labels: only the first POINT:USED of POINT:LABELS (+ LABELS2, ...).
   const auto stored = allLabels(P);
   if (!P.empty() && stored.size() < static_cast<size_t>(points))
-    W.push_back("only " + std::to_string(stored.size()) + " labels for " +
-                std::to_string(points) + " points; the rest are blank");
+    W.push_back("only " + std::to_string(stored.size()) + " labels for " + std::to_string(points) +
+                " points; the rest are blank");
   t.labels.resize(points);
   t.names.resize(points);
   int blanks = 0;

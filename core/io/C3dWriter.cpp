@@ -110,7 +110,9 @@ class ParamSection {
 };
 
 std::string screenX(Axis v) { return v == Axis::X ? "+Y" : "+X"; }
-std::string screenY(Axis v) { return std::string("+") + (v == Axis::X ? 'X' : v == Axis::Y ? 'Y' : 'Z'); }
+std::string screenY(Axis v) {
+  return std::string("+") + (v == Axis::X ? 'X' : v == Axis::Y ? 'Y' : 'Z');
+}
 
 enum Group { kPoint = 1, kAnalog = 2, kTrial = 3, kEvent = 4 };
 

@@ -18,7 +18,7 @@ namespace {
 struct Format {
   const char* name;
   const char* extensions;                           // space separated, lower case
-  bool (*sniff)(std::span<const uint8_t> head);     // recognises the first bytes
+  bool (*sniff)(std::span<const uint8_t> head);     // recognises the first bytes (may be null)
   Take (*read)(const std::filesystem::path& path);  // the reader proper
 };
 
@@ -47,9 +47,9 @@ Take readTake(const std::filesystem::path& path) {
   for (const auto& f : kFormats)
     if (hasExtension(f, ext)) return f.read(path);
   for (const auto& f : kFormats)
-    if (f.sniff(head)) return f.read(path);
-  throw ReadError(path, "unsupported format" + (ext.empty() ? std::string(" (no extension)")
-                                                              : " '" + ext + "'") +
+    if (f.sniff && f.sniff(head)) return f.read(path);
+  throw ReadError(path, "unsupported format" +
+                            (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") +
                             "; MotionDiff reads C3D");
 }
 

@@ -15,13 +15,13 @@ namespace md::io {
 
 namespace {
 
+using detail::excerpt;
 using detail::forEachField;
 using detail::forEachToken;
 using detail::isBlankLine;
 using detail::LineReader;
 using detail::parseDouble;
 using detail::parseInt64;
-using detail::excerpt;
 using detail::trim;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -100,13 +100,13 @@ Axis detectTrcVertical(const Take& take, std::string* why) {
   // markers along the vertical, whatever direction the subject walks.
   std::vector<int> upper, feet;
   for (int i = 0; i < m; ++i) {
-    const std::string n = lower(i < static_cast<int>(take.names.size()) ? take.names[i]
-                                                                         : take.labels[i]);
-    if (containsAny(n, {"head", "c7", "clav", "shoulder", "acr", "asi", "psi", "sacr", "strn",
-                        "sternum"}))
+    const std::string n =
+        lower(i < static_cast<int>(take.names.size()) ? take.names[i] : take.labels[i]);
+    if (containsAny(
+            n, {"head", "c7", "clav", "shoulder", "acr", "asi", "psi", "sacr", "strn", "sternum"}))
       upper.push_back(i);
-    else if (containsAny(n, {"toe", "heel", "hee", "ankle", "mt1", "mt2", "mt5", "cal", "mall",
-                             "foot"}) ||
+    else if (containsAny(
+                 n, {"toe", "heel", "hee", "ankle", "mt1", "mt2", "mt5", "cal", "mall", "foot"}) ||
              n == "lank" || n == "rank")
       feet.push_back(i);
   }
@@ -185,8 +185,8 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
   if (!lines.next(line) || (isBlankLine(line) && isBlankLine(lines.rest())))
     throw ReadError(source, "empty file: not a TRC file");
   if (!trim(line).starts_with("PathFileType"))
-    throw errorAt(1, "not a TRC file: expected 'PathFileType' at the start, found " +
-                         excerpt(trim(line)));
+    throw errorAt(
+        1, "not a TRC file: expected 'PathFileType' at the start, found " + excerpt(trim(line)));
 
   // Lines 2 and 3: header keys and their values.
   std::string_view keyLine, valueLine;
@@ -205,15 +205,15 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
     return {};
   };
   if (value("DataRate").empty() && value("CameraRate").empty())
-    throw errorAt(2, "expected header keys such as DataRate and CameraRate, found " +
-                         excerpt(trim(keyLine)));
+    throw errorAt(
+        2, "expected header keys such as DataRate and CameraRate, found " + excerpt(trim(keyLine)));
 
   double rate = kNaN;
   if (!parseDouble(value("DataRate"), rate) || !(rate > 0) || !std::isfinite(rate)) {
     double camera = kNaN;
     if (!parseDouble(value("CameraRate"), camera) || !(camera > 0) || !std::isfinite(camera))
-      throw errorAt(3, "DataRate is missing or not a positive number: " +
-                           excerpt(value("DataRate")));
+      throw errorAt(3,
+                    "DataRate is missing or not a positive number: " + excerpt(value("DataRate")));
     take.warnings.push_back("line 3: DataRate " + excerpt(value("DataRate")) +
                             " is not usable; using CameraRate");
     rate = camera;
@@ -233,7 +233,8 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
   }
 
   int64_t headerFrames = -1, headerMarkers = -1;
-  for (auto [key, out] : {std::pair{"NumFrames", &headerFrames}, std::pair{"NumMarkers", &headerMarkers}}) {
+  for (auto [key, out] :
+       {std::pair{"NumFrames", &headerFrames}, std::pair{"NumMarkers", &headerMarkers}}) {
     const auto v = value(key);
     if (!v.empty() && !parseInt64(v, *out)) {
       take.warnings.push_back(std::string("line 3: ") + key + " " + excerpt(v) +
@@ -261,8 +262,8 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
   });
   // Names normally sit over their X column (cells 2, 5, 8, ...), which keeps
   // blank labels in place; files listing names one per cell are read in order.
-  const bool positional = std::all_of(named.begin(), named.end(),
-                                      [](const auto& n) { return (n.first - 2) % 3 == 0; });
+  const bool positional =
+      std::all_of(named.begin(), named.end(), [](const auto& n) { return (n.first - 2) % 3 == 0; });
   std::vector<std::string> names;
   for (const auto& [cell, name] : named) {
     const size_t slot = positional ? (cell - 2) / 3 : names.size();
@@ -299,7 +300,10 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
   }
   if (rows == 0) throw errorAt(dataLine, "no data rows after the header");
   const size_t dataMarkers = maxCells > 2 ? (maxCells - 2 + 2) / 3 : 0;
-  const size_t headerDeclared = std::min(names.size(), axisTriplets);
+  // Columns the header lays out (names, X/Y/Z labels) exist even when every
+  // row leaves them empty, as a writer does for a marker that is never seen.
+  const size_t headerDeclared =
+      axisTriplets == std::string_view::npos ? names.size() : std::max(names.size(), axisTriplets);
   const size_t markers = std::max(dataMarkers, headerDeclared);
   if (markers == 0) throw errorAt(dataLine, "the data rows hold no marker columns");
   if (static_cast<double>(rows) * static_cast<double>(markers) * 3.0 >
@@ -308,8 +312,9 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
                                 " markers are far more than the file's " +
                                 std::to_string(text.size()) + " bytes can hold");
   if (names.size() < markers) {
-    take.warnings.push_back("the data hold " + std::to_string(markers) + " markers but line 4 names " +
-                            std::to_string(names.size()) + "; the others have blank labels");
+    take.warnings.push_back("the data hold " + std::to_string(markers) +
+                            " markers but line 4 names " + std::to_string(names.size()) +
+                            "; the others have blank labels");
     names.resize(markers);
   } else if (names.size() > markers) {
     take.warnings.push_back("line 4 names " + std::to_string(names.size()) +

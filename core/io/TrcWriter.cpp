@@ -29,8 +29,9 @@ std::string formatTrc(const Take& take, const std::string& fileName) {
   out += "PathFileType\t4\t(X/Y/Z)\t";
   out += cellText(fileName);
   out += '\n';
-  out += "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\t"
-         "OrigNumFrames\n";
+  out +=
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\tOrigDataRate\tOrigDataStartFrame\t"
+      "OrigNumFrames\n";
   std::string r;
   detail::appendShortest(r, rate);
   out += r + "\t" + r + "\t" + std::to_string(n) + "\t" + std::to_string(m) + "\tmm\t" + r + "\t" +

@@ -41,15 +41,13 @@ DtwResult dtwCost(const CostRef& d, const DtwOptions& o) {
 
 DtwResult dtwCost(const CostView& d, const DtwOptions& o) {
   if (d.data)
-    return detail::costImpl(detail::MatrixRows{d.data, d.stride}, d.rows, d.cols, o,
-                            detail::kInf);
+    return detail::costImpl(detail::MatrixRows{d.data, d.stride}, d.rows, d.cols, o, detail::kInf);
   return detail::costImpl(detail::FillRows{&d.fill}, d.rows, d.cols, o, detail::kInf);
 }
 
 DtwResult dtwCostBounded(const CostView& d, double abandonAbove, const DtwOptions& o) {
   if (d.data)
-    return detail::costImpl(detail::MatrixRows{d.data, d.stride}, d.rows, d.cols, o,
-                            abandonAbove);
+    return detail::costImpl(detail::MatrixRows{d.data, d.stride}, d.rows, d.cols, o, abandonAbove);
   return detail::costImpl(detail::FillRows{&d.fill}, d.rows, d.cols, o, abandonAbove);
 }
 

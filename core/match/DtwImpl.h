@@ -91,8 +91,14 @@ class PackedDirs {
   }
   void setRow(Index i, Index lo, Index hi, const std::uint8_t* dir) {
     std::size_t c = off_[static_cast<std::size_t>(i - i0_)];
-    for (Index j = lo; j <= hi; ++j, ++c)
+    Index j = lo;
+    for (; j <= hi && (c & 3) != 0; ++j, ++c)
       bits_[c >> 2] |= static_cast<std::uint8_t>(dir[j] << ((c & 3) * 2));
+    // Whole bytes: four cells at a time, one plain store each.
+    for (; j + 3 <= hi; j += 4, c += 4)
+      bits_[c >> 2] =
+          static_cast<std::uint8_t>(dir[j] | dir[j + 1] << 2 | dir[j + 2] << 4 | dir[j + 3] << 6);
+    for (; j <= hi; ++j, ++c) bits_[c >> 2] |= static_cast<std::uint8_t>(dir[j] << ((c & 3) * 2));
   }
   int get(Index i, Index j) const {
     const std::size_t k = static_cast<std::size_t>(i - i0_);

@@ -197,8 +197,19 @@ const double* backwardRows(const Src& src, Index istop, Index i1, const Ranges& 
 // +inf. prev: g of the row above the strip (+inf outside its range, g[lo-1]
 // included); out receives g of the strip's last row on its range.
 template <StepPattern P, int K, bool Dirs>
-void stripRows(const double* const* rows, const Index* lo, const Index* hi, const double* prev,
-               double* out, std::uint8_t* const* dirs) {
+void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn,
+               const double* prev, double* out, std::uint8_t* const* dirsIn) {
+  // Local copies: byte stores (directions) may alias anything reachable
+  // through a pointer, which would force reloads every step.
+  const double* rows[K];
+  std::uint8_t* dirs[K];
+  Index lo[K], hi[K];
+  for (int r = 0; r < K; ++r) {
+    rows[r] = rowsIn[r];
+    dirs[r] = dirsIn[r];
+    lo[r] = loIn[r];
+    hi[r] = hiIn[r];
+  }
   double v1[K], v2[K];  // g of each strip row at steps t-1 and t-2
   for (int r = 0; r < K; ++r) v1[r] = v2[r] = kInf;
   auto step = [&]<bool Checked>(Index t) {
@@ -215,11 +226,12 @@ void stripRows(const double* const* rows, const Index* lo, const Index* hi, cons
       const double d = rows[r][c];
       const double a = P == StepPattern::Symmetric2 ? diag + d : diag;
       if constexpr (Dirs) {
-        const bool dg = a <= up;
-        const double mm = dg ? a : up;
-        const bool hz = v1[r] < mm;
-        dirs[r][c] = hz ? 2 : dg ? 0 : 1;
-        n[r] = d + (hz ? v1[r] : mm);
+        // Values by min (no blends), the code by flag arithmetic (no
+        // branches: random costs would mispredict half the time).
+        const double mm = std::min(up, a);  // equal values: either code is right
+        const unsigned dg = a <= up, hz = v1[r] < mm;
+        dirs[r][c] = static_cast<std::uint8_t>((hz << 1) | (~hz & ~dg & 1u));
+        n[r] = d + std::min(mm, v1[r]);
       } else {
         n[r] = d + std::min(std::min(up, a), v1[r]);
       }
@@ -272,8 +284,7 @@ struct StripWork {
 // Returns the last row's g.
 template <StepPattern P, bool Dirs, class Src, class DirRow, class StripEnd>
 const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg, StripWork& wk,
-                           DirRow&& dirRow, StripEnd&& stripEnd,
-                           const std::atomic<bool>* cancel) {
+                           DirRow&& dirRow, StripEnd&& stripEnd, const std::atomic<bool>* cancel) {
   constexpr int KMax = StripWork::KMax;
   double* prev = wk.a.data() + 2 - wk.j0;
   double* out = wk.b.data() + 2 - wk.j0;
@@ -294,10 +305,18 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
       dirs[r] = Dirs ? wk.dir.data() + r * wk.w - wk.j0 : nullptr;
     }
     switch (K) {
-      case 8: stripRows<P, 8, Dirs>(rows, lo, hi, prev, out, dirs); break;
-      case 4: stripRows<P, 4, Dirs>(rows, lo, hi, prev, out, dirs); break;
-      case 2: stripRows<P, 2, Dirs>(rows, lo, hi, prev, out, dirs); break;
-      default: stripRows<P, 1, Dirs>(rows, lo, hi, prev, out, dirs); break;
+      case 8:
+        stripRows<P, 8, Dirs>(rows, lo, hi, prev, out, dirs);
+        break;
+      case 4:
+        stripRows<P, 4, Dirs>(rows, lo, hi, prev, out, dirs);
+        break;
+      case 2:
+        stripRows<P, 2, Dirs>(rows, lo, hi, prev, out, dirs);
+        break;
+      default:
+        stripRows<P, 1, Dirs>(rows, lo, hi, prev, out, dirs);
+        break;
     }
     if (i == i0) prev[s0 - 1] = kInf;
     if constexpr (Dirs)

@@ -24,8 +24,8 @@ inline void markerRow(const double* a, const CostMatrix& soa, int m, Index j0, I
   auto y = soa.row(3 * m + 1).segment(j0, len).array();
   auto z = soa.row(3 * m + 2).segment(j0, len).array();
   Eigen::Map<Eigen::ArrayXd> o(out, len);
-  auto dist = ((x - a[3 * m]).square() + (y - a[3 * m + 1]).square() + (z - a[3 * m + 2]).square())
-                  .sqrt();
+  auto dist =
+      ((x - a[3 * m]).square() + (y - a[3 * m + 1]).square() + (z - a[3 * m + 2]).square()).sqrt();
   if (accumulate)
     o += dist;
   else
@@ -58,8 +58,8 @@ void accumulateMarkerDistance(const TrajRef& ref, const TrajRef& tgt, int marker
   if (out.rows() != ref.rows() || out.cols() != tgt.rows()) out.setZero(ref.rows(), tgt.rows());
   const CostMatrix soa = toSoa(tgt);
   for (Index i = 0; i < ref.rows(); ++i)
-    markerRow(ref.data() + i * ref.outerStride(), soa, marker, 0, tgt.rows() - 1,
-              out.row(i).data(), true);
+    markerRow(ref.data() + i * ref.outerStride(), soa, marker, 0, tgt.rows() - 1, out.row(i).data(),
+              true);
 }
 
 CostView markerDistanceView(const TrajRef& ref, const TrajRef& tgt) {

@@ -74,8 +74,8 @@ RankingResult rankTargets(const std::vector<CostView>& targets, const RankingOpt
   };
 
   const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
-  const unsigned nt =
-      static_cast<unsigned>(std::min<std::size_t>(o.threads ? o.threads : hw, std::max<std::size_t>(total, 1)));
+  const unsigned nt = static_cast<unsigned>(
+      std::min<std::size_t>(o.threads ? o.threads : hw, std::max<std::size_t>(total, 1)));
   if (nt <= 1) {
     work();
   } else {

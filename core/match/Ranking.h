@@ -12,7 +12,7 @@
 namespace md::match {
 
 struct RankingOptions {
-  DtwOptions dtw;  // step pattern, band; dtw.cancel stops the whole ranking
+  DtwOptions dtw;        // step pattern, band; dtw.cancel stops the whole ranking
   unsigned threads = 0;  // 0 = std::thread::hardware_concurrency()
   // 0 = full ranking (every target's cost is computed and reported).
   // k > 0 = only the k best: DTWs are abandoned early once they provably

@@ -110,10 +110,10 @@ std::vector<SubsequenceMatch> subsequenceDtw(const CostView& d, const Subsequenc
       if (d.data) {
         win = CostView{d.rows, len, d.data + mt.start, d.stride, {}};
       } else {
-        win = CostView::rowFiller(d.rows, len, [&d, s = mt.start](Index i, Index j0, Index j1,
-                                                                  double* out) {
-          d.fill(i, j0 + s, j1 + s, out);
-        });
+        win = CostView::rowFiller(d.rows, len,
+                                  [&d, s = mt.start](Index i, Index j0, Index j1, double* out) {
+                                    d.fill(i, j0 + s, j1 + s, out);
+                                  });
       }
       DtwPathResult pr = dtwPath(win, po);
       for (auto& p : pr.path) p.second += mt.start;

@@ -20,8 +20,8 @@ struct SubsequenceOptions {
   // "normalised by N" compares spans fairly; Symmetric2's weight sum N + span
   // favours short spans (docs/dtw.md). band_percent is ignored here.
   DtwOptions dtw{.step = StepPattern::Asymmetric};
-  std::size_t k = 1;        // number of best non-overlapping matches wanted
-  bool with_paths = true;   // also recover each match's warping path
+  std::size_t k = 1;       // number of best non-overlapping matches wanted
+  bool with_paths = true;  // also recover each match's warping path
 };
 
 struct SubsequenceMatch {
@@ -44,7 +44,6 @@ SubsequenceProfile subsequenceProfile(const CostView& d, const SubsequenceOption
 // feasible. Linear memory in M for the search; paths via dtwPath on the span.
 std::vector<SubsequenceMatch> subsequenceDtw(const CostView& d,
                                              const SubsequenceOptions& opts = {});
-std::vector<SubsequenceMatch> subsequenceDtw(const CostRef& d,
-                                             const SubsequenceOptions& opts = {});
+std::vector<SubsequenceMatch> subsequenceDtw(const CostRef& d, const SubsequenceOptions& opts = {});
 
 }  // namespace md::match

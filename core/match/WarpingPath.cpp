@@ -41,7 +41,8 @@ double pathCost(const WarpingPath& path, const CostRef& d, StepPattern step) {
 }
 
 double pathCost(const WarpingPath& path, const CostView& d, StepPattern step) {
-  if (d.data) return pathCostImpl(path, step, [&](Index i, Index j) { return d.data[i * d.stride + j]; });
+  if (d.data)
+    return pathCostImpl(path, step, [&](Index i, Index j) { return d.data[i * d.stride + j]; });
   return pathCostImpl(path, step, [&](Index i, Index j) {
     double v;
     d.fill(i, j, j, &v);

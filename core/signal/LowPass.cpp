@@ -22,30 +22,43 @@ FilterReport lowPass(Positions& positions, const Validity& valid, double rate_hz
   const int64_t default_pad = filter.defaultPadlen();
   const int64_t min_run = std::max(1, options.min_run_samples);
 
+  // Markers are processed in chunks: one sweep over the rows gathers the chunk's coordinates
+  // (adjacent in each row, so few cache lines) into per-marker contiguous blocks, the runs
+  // are filtered there, and one sweep scatters them back. Memory traffic stays near one read
+  // and one write of the take, instead of one cache line per marker per row.
+  constexpr int kChunk = 8;
   const int markers = static_cast<int>(valid.cols());
-  std::vector<double> run(static_cast<size_t>(3 * positions.rows()));
-  for (int m = 0; m < markers; ++m) {
-    forEachRun(valid, m, true, [&](int64_t b, int64_t e) {
-      const int64_t len = e - b;
-      if (len < min_run) {
-        report.unfiltered.push_back({m, {b, e}});
-        return;
+  const int64_t frames = positions.rows();
+  std::vector<double> block(static_cast<size_t>(kChunk * 3 * frames));
+  for (int m0 = 0; m0 < markers; m0 += kChunk) {
+    const int count = std::min(kChunk, markers - m0);
+    for (int64_t f = 0; f < frames; ++f) {
+      const double* row = &positions(f, 3 * m0);
+      for (int j = 0; j < count; ++j)
+        std::copy(row + 3 * j, row + 3 * j + 3, block.data() + 3 * (j * frames + f));
+    }
+    for (int j = 0; j < count; ++j) {
+      const int m = m0 + j;
+      double* track = block.data() + 3 * j * frames;
+      forEachRun(valid, m, true, [&](int64_t b, int64_t e) {
+        const int64_t len = e - b;
+        if (len < min_run) {
+          report.unfiltered.push_back({m, {b, e}});
+          return;
+        }
+        const int64_t pad = std::min(default_pad, len - 1);
+        if (pad < default_pad) report.reduced_padding.push_back({m, {b, e}});
+        filter.apply3(track + 3 * b, len, static_cast<int>(pad));
+        ++report.runs_filtered;
+      });
+    }
+    for (int64_t f = 0; f < frames; ++f) {
+      double* row = &positions(f, 3 * m0);
+      for (int j = 0; j < count; ++j) {
+        const double* src = block.data() + 3 * (j * frames + f);
+        std::copy(src, src + 3, row + 3 * j);
       }
-      const int64_t pad = std::min(default_pad, len - 1);
-      if (pad < default_pad) report.reduced_padding.push_back({m, {b, e}});
-      // Gather the marker's three coordinates (contiguous within a row) for cache-friendly,
-      // interleaved filtering of the three axes.
-      for (int64_t f = b; f < e; ++f) {
-        const double* src = &positions(f, 3 * m);
-        std::copy(src, src + 3, run.data() + 3 * (f - b));
-      }
-      filter.apply3(run.data(), len, static_cast<int>(pad));
-      for (int64_t f = b; f < e; ++f) {
-        const double* src = run.data() + 3 * (f - b);
-        std::copy(src, src + 3, &positions(f, 3 * m));
-      }
-      ++report.runs_filtered;
-    });
+    }
   }
   return report;
 }

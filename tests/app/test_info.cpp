@@ -14,7 +14,7 @@
 
 namespace {
 
-struct Run {
+struct CliRun {
   int code = -1;
   std::string out, err;
 };
@@ -32,14 +32,14 @@ std::string shellQuote(const std::string& s) {
   return q + "'";
 }
 
-Run run(const std::vector<std::string>& args) {
+CliRun runCli(const std::vector<std::string>& args) {
   static int n = 0;
   const auto dir = md::test::tempDir("cli-info-" + std::to_string(n++));
   std::string cmd = shellQuote(MD_CLI);
   for (const auto& a : args) cmd += " " + shellQuote(a);
   cmd += " >" + shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
   const int status = std::system(cmd.c_str());
-  Run r;
+  CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.out = slurp(dir / "out");
   r.err = slurp(dir / "err");
@@ -55,9 +55,9 @@ int lines(const std::string& s) {
 
 }  // namespace
 
-TEST(CliInfo, JsonHasTheKeyFacts) {
+TEST(cli_Info, JsonHasTheKeyFacts) {
   const auto file = md::test::testData("c3d/pc_real.c3d").string();
-  const Run r = run({"info", file, "--json"});
+  const CliRun r = runCli({"info", file, "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const md::json::Value v = md::json::parse(r.out);
   EXPECT_EQ(v.at("format").asString(), "c3d");
@@ -82,23 +82,23 @@ TEST(CliInfo, JsonHasTheKeyFacts) {
   EXPECT_TRUE(v.at("warnings").isArray());
 }
 
-TEST(CliInfo, IntegerFileAgrees) {
-  const Run a = run({"info", "--json", md::test::testData("c3d/pc_int.c3d").string()});
+TEST(cli_Info, IntegerFileAgrees) {
+  const CliRun a = runCli({"info", "--json", md::test::testData("c3d/pc_int.c3d").string()});
   ASSERT_EQ(a.code, 0) << a.err;
   const auto v = md::json::parse(a.out);
   EXPECT_EQ(v.at("frames").asInt(), 89);
   EXPECT_EQ(v.at("markers").asArray().size(), 36u);
 }
 
-TEST(CliInfo, TextOutput) {
-  const Run r = run({"info", md::test::testData("c3d/pc_real.c3d").string()});
+TEST(cli_Info, TextOutput) {
+  const CliRun r = runCli({"info", md::test::testData("c3d/pc_real.c3d").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   for (const char* s : {"c3d", "50 Hz", "89", "RFT1", "mm", "RHS"})
     EXPECT_NE(r.out.find(s), std::string::npos) << s;
   EXPECT_TRUE(r.err.empty());
 }
 
-TEST(CliInfo, RefusedFilesExitTwoWithOneLine) {
+TEST(cli_Info, RefusedFilesExitTwoWithOneLine) {
   const auto dir = md::test::tempDir("cli-info-refused");
   std::ofstream(dir / "empty.c3d").close();
   const std::vector<std::pair<std::string, std::string>> cases = {
@@ -109,7 +109,7 @@ TEST(CliInfo, RefusedFilesExitTwoWithOneLine) {
        "truncated: header promises 89 frames, file holds 40"},
   };
   for (const auto& [file, problem] : cases) {
-    const Run r = run({"info", file, "--json"});
+    const CliRun r = runCli({"info", file, "--json"});
     EXPECT_EQ(r.code, 2) << file;
     EXPECT_EQ(lines(r.err), 1) << r.err;
     EXPECT_NE(r.err.find(file), std::string::npos) << r.err;
@@ -119,22 +119,23 @@ TEST(CliInfo, RefusedFilesExitTwoWithOneLine) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(CliInfo, BadArgumentsExitOneWithUsage) {
+TEST(cli_Info, BadArgumentsExitOneWithUsage) {
   const auto file = md::test::testData("c3d/pc_real.c3d").string();
   for (const auto& args : std::vector<std::vector<std::string>>{
            {"info"}, {"info", "--frobnicate", file}, {"info", file, file}}) {
-    const Run r = run(args);
+    const CliRun r = runCli(args);
     EXPECT_EQ(r.code, 1);
     EXPECT_NE(r.err.find("usage: motiondiff-cli info"), std::string::npos) << r.err;
   }
-  const Run help = run({"info", "--help"});
+  const CliRun help = runCli({"info", "--help"});
   EXPECT_EQ(help.code, 0);
   EXPECT_NE(help.out.find("--json"), std::string::npos);
 }
 
-TEST(CliInfo, SharedFilesGapsAndBlankLabels) {
+TEST(cli_Info, SharedFilesGapsAndBlankLabels) {
   MD_REQUIRE_SHARED_DATA();
-  Run r = run({"info", "--json", md::test::sharedData("choreonet/c3d/mm_tg_03_1.c3d").string()});
+  CliRun r =
+      runCli({"info", "--json", md::test::sharedData("choreonet/c3d/mm_tg_03_1.c3d").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   auto v = md::json::parse(r.out);
   int64_t gaps = 0;
@@ -143,18 +144,19 @@ TEST(CliInfo, SharedFilesGapsAndBlankLabels) {
   EXPECT_EQ(v.at("markers").asArray()[0].asString(), "vskvsk:LFHD");
   EXPECT_EQ(v.at("names").asArray()[0].asString(), "LFHD");
   // MotionMonitor: a blank first label is kept as stored; duplicates are kept in order.
-  r = run({"info", "--json",
-           md::test::sharedData("c3d-org/sample_24/MotionMonitorC3D.c3d").string()});
+  r = runCli(
+      {"info", "--json", md::test::sharedData("c3d-org/sample_24/MotionMonitorC3D.c3d").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   v = md::json::parse(r.out);
   EXPECT_EQ(v.at("markers").asArray()[0].asString(), "");
   EXPECT_EQ(v.at("units").asString(), "m");
-  r = run({"info", "--json", md::test::sharedData("c3d-org/sample_16/giant.c3d").string()});
+  r = runCli({"info", "--json", md::test::sharedData("c3d-org/sample_16/giant.c3d").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   v = md::json::parse(r.out);
   EXPECT_EQ(v.at("markers").asArray().size(), 29u);
   // Events from the EVENT group carry contexts.
-  r = run({"info", "--json", md::test::sharedData("c3d-org/sample_23/Vicon_analysis.c3d").string()});
+  r = runCli(
+      {"info", "--json", md::test::sharedData("c3d-org/sample_23/Vicon_analysis.c3d").string()});
   ASSERT_EQ(r.code, 0) << r.err;
   v = md::json::parse(r.out);
   ASSERT_FALSE(v.at("events").asArray().empty());

@@ -17,7 +17,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   // The first byte picks the joint-translation mode so all three are explored.
   md::io::BvhOptions options;
-  if (size > 0) options.joint_translation = static_cast<md::io::BvhOptions::JointTranslation>(data[0] % 3);
+  if (size > 0)
+    options.joint_translation = static_cast<md::io::BvhOptions::JointTranslation>(data[0] % 3);
   try {
     md::io::BvhSkeleton skeleton;
     const md::Take t = md::io::parseBvh(text, "fuzz.bvh", options, &skeleton);

@@ -41,8 +41,10 @@ inline std::shared_ptr<md::Take> syntheticTake(const std::string& name, int64_t 
   t->format = "synthetic";
   t->rate_hz = rate_hz;
   for (int m = 0; m < markers; ++m) {
-    t->labels.push_back("M" + std::to_string(m));
-    t->names.push_back(t->labels.back());
+    std::string label = "M";  // not "M" + to_string(): GCC 12 warns falsely (-Wrestrict)
+    label += std::to_string(m);
+    t->labels.push_back(label);
+    t->names.push_back(label);
   }
   t->resize(frames, markers);
   for (int64_t f = 0; f < frames; ++f) {

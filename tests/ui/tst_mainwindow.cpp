@@ -127,6 +127,39 @@ class TestMainWindow : public QObject {
     QVERIFY2(orange > 200, "the novice's markers are not drawn");
   }
 
+  void playAdvancesInRealTime() {
+    w_->cursor()->setStep(100);
+    w_->togglePlay();
+    QTest::qWait(500);  // 0.5 s at 80 Hz: about 40 steps, fewer if frames were slow
+    w_->togglePlay();
+    const qint64 moved = w_->cursor()->step() - 100;
+    qInfo("played %lld steps in 0.5 s", static_cast<long long>(moved));
+    QVERIFY(moved >= 20 && moved <= 60);
+    QCOMPARE(w_->sceneView()->displayedFrame(Role::Reference), w_->cursor()->step());
+    const qint64 stopped = w_->cursor()->step();
+    QTest::qWait(100);
+    QCOMPARE(w_->cursor()->step(), stopped);  // paused
+  }
+
+  void mouseDragRotatesTheView() {
+    auto* v = w_->sceneView();
+    w_->cursor()->setStep(1200);
+    v->resetCamera();
+    const QImage before = v->grabFramebuffer();
+    const QPoint c = v->rect().center();
+    auto send = [v](QEvent::Type type, QPoint at, Qt::MouseButtons buttons) {
+      QMouseEvent e(type, at, v->mapToGlobal(at), Qt::LeftButton, buttons, Qt::NoModifier);
+      QApplication::sendEvent(v, &e);
+    };
+    send(QEvent::MouseButtonPress, c, Qt::LeftButton);
+    for (int i = 1; i <= 10; ++i) send(QEvent::MouseMove, c + QPoint(15 * i, 0), Qt::LeftButton);
+    send(QEvent::MouseButtonRelease, c + QPoint(150, 0), Qt::NoButton);
+    const QImage after = v->grabFramebuffer();
+    QVERIFY2(before != after, "dragging did not move the camera");
+    v->resetCamera();
+    QCOMPARE(v->grabFramebuffer(), before);  // R / View > Reset camera brings it back
+  }
+
   void brokenFileReportsNameAndReason() {
     const QString broken = writeGarbage(tmp_, QStringLiteral("broken.c3d"));
     const auto before = w_->document()->take(Role::Target);

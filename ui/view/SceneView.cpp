@@ -21,7 +21,6 @@
 #include <vtkLightKit.h>
 #include <vtkNew.h>
 #include <vtkOpenGLState.h>
-#include <vtkOpenGLFramebufferObject.h>  // DEBUG-TEMP
 #include <vtkPlaneSource.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -215,7 +214,12 @@ struct SceneView::Impl {
     // assumes not and draws nothing.
     *static_cast<bool*>(call) = q->context() && QOpenGLContext::currentContext() == q->context();
   }
-  void onMakeCurrent(vtkObject*, unsigned long, void*) { q->makeCurrent(); }
+  void onMakeCurrent(vtkObject*, unsigned long, void*) {
+    // Only when not current: QOpenGLWidget::makeCurrent() also rebinds Qt's
+    // framebuffer, and VTK calls MakeCurrent() in the middle of building its
+    // own framebuffers (it would attach its textures to Qt's one).
+    if (QOpenGLContext::currentContext() != q->context()) q->makeCurrent();
+  }
   void onRenderRequest(vtkObject*, unsigned long, void*) { q->update(); }
 
   void showFrame(Dancer& d, qint64 frame) {
@@ -302,13 +306,28 @@ struct SceneView::Impl {
     const double c[3] = {(b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, (b.lo[2] + b.hi[2]) / 2};
     vtkCamera* cam = renderer->GetActiveCamera();
     cam->SetFocalPoint(c);
-    // A coach's eye: in front and a little to the side, slightly from above.
-    cam->SetPosition(c[0] + 0.55, c[1] - 1.0, c[2] + 0.32);
+    // A coach's eye: in front, a little to the side, slightly from above.
+    cam->SetPosition(c[0] + 0.5, c[1] - 1.0, c[2] + 0.4);
     cam->SetViewUp(0, 0, 1);
     cam->SetViewAngle(30.0);
     const auto vb = b.vtk();
     renderer->ResetCamera(vb.data());
-    cam->Zoom(1.45);  // ResetCamera fits the bounding sphere: generous for a body
+    // ResetCamera fits the bounding sphere, loose for two people side by
+    // side: dolly until the box's corners span most of the view. A few
+    // rounds, as perspective makes near corners grow faster than far ones.
+    for (int round = 0; round < 4; ++round) {
+      double extent = 0.0;
+      for (int corner = 0; corner < 8; ++corner) {
+        renderer->SetWorldPoint((corner & 1) ? b.hi[0] : b.lo[0], (corner & 2) ? b.hi[1] : b.lo[1],
+                                (corner & 4) ? b.hi[2] : b.lo[2], 1.0);
+        renderer->WorldToView();
+        const double* v = renderer->GetViewPoint();
+        extent = std::max({extent, std::abs(v[0]), std::abs(v[1])});
+      }
+      if (!(extent > 0.0)) break;
+      cam->Dolly(std::clamp(0.94 / extent, 0.5, 2.0));
+      renderer->ResetCameraClippingRange();
+    }
     renderer->ResetCameraClippingRange();
   }
 
@@ -435,10 +454,6 @@ void SceneView::initializeGL() {
   d->window->OpenGLInitContext();
   d->interactor->Initialize();
   d->window->SetReadyForRendering(false);
-  if (qEnvironmentVariableIsSet("MD_DEBUG_GL"))  // DEBUG-TEMP
-    qDebug("DEBUG-TEMP init: vtkfbo=%u,%u qtfbo=%u",
-      d->window->GetRenderFramebuffer() ? d->window->GetRenderFramebuffer()->GetFBOIndex() : 0u,
-      d->window->GetDisplayFramebuffer() ? d->window->GetDisplayFramebuffer()->GetFBOIndex() : 0u, defaultFramebufferObject());
 }
 
 void SceneView::resizeGL(int w, int h) {
@@ -457,21 +472,12 @@ void SceneView::paintGL() {
   }
   d->renderer->ResetCameraClippingRange();
 
-  // Qt changed GL state since the last frame; VTK's state cache must re-read
-  // it. Qt leaves GL_LESS, VTK expects GL_LEQUAL.
+  // Qt changed GL state (and bound its framebuffer) since the last frame:
+  // VTK's state cache must re-read it. Qt leaves GL_LESS, VTK expects GL_LEQUAL.
   vtkOpenGLState* state = d->window->GetState();
   state->Reset();
-  state->ResetFramebufferBindings();
   state->Push();
   state->vtkglDepthFunc(GL_LEQUAL);
-  if (qEnvironmentVariableIsSet("MD_DEBUG_GL")) {  // DEBUG-TEMP
-    auto* g = context()->functions();
-    GLint drawFb = 0, readFb = 0;
-    g->glGetIntegerv(0x8CA6, &drawFb);
-    g->glGetIntegerv(0x8CAA, &readFb);
-    qDebug("DEBUG-TEMP before: status=%x draw=%d read=%d err=%x ver=%s fmt=%d.%d prof=%d", g->glCheckFramebufferStatus(GL_FRAMEBUFFER), drawFb, readFb, g->glGetError(),
-           reinterpret_cast<const char*>(g->glGetString(GL_VERSION)), context()->format().majorVersion(), context()->format().minorVersion(), int(context()->format().profile()));
-  }
   d->window->SetReadyForRendering(true);
   const auto r0 = Clock::now();
   d->window->Render();
@@ -480,15 +486,6 @@ void SceneView::paintGL() {
   d->timing.render_ms = msSince(r0);
   d->window->SetReadyForRendering(false);
   state->Pop();
-  if (qEnvironmentVariableIsSet("MD_DEBUG_GL")) {  // DEBUG-TEMP
-    auto* g = context()->functions();
-    GLint drawFb = 0, readFb = 0;
-    g->glGetIntegerv(0x8CA6, &drawFb);
-    g->glGetIntegerv(0x8CAA, &readFb);
-    qDebug("DEBUG-TEMP after: status=%x draw=%d read=%d err=%x vtkfbo=%u,%u", g->glCheckFramebufferStatus(GL_FRAMEBUFFER), drawFb, readFb, g->glGetError(),
-      d->window->GetRenderFramebuffer() ? d->window->GetRenderFramebuffer()->GetFBOIndex() : 0u,
-      d->window->GetDisplayFramebuffer() ? d->window->GetDisplayFramebuffer()->GetFBOIndex() : 0u);
-  }
 
   // VTK leaves alpha 0; Qt would then blend the view with the window behind.
   gl->glBindFramebuffer(GL_FRAMEBUFFER, defaultFramebufferObject());
@@ -499,18 +496,6 @@ void SceneView::paintGL() {
   gl->glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
   if (d->finishForTiming) gl->glFinish();
   d->timing.paint_ms = msSince(t0);
-  if (qEnvironmentVariableIsSet("MD_DEBUG_GL")) {  // DEBUG-TEMP
-    unsigned char px[4] = {0, 0, 0, 0};
-    gl->glReadPixels(width() / 2, height() / 2, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
-    int w[2];
-    d->window->GetSize();
-    w[0] = d->window->GetSize()[0];
-    w[1] = d->window->GetSize()[1];
-    qDebug("DEBUG-TEMP paint fbo=%u current=%d isCurrent=%d size=%dx%d px=%d,%d,%d,%d err=%x vis=%d,%d",
-           defaultFramebufferObject(), QOpenGLContext::currentContext() == context(),
-           int(d->window->IsCurrent()), w[0], w[1], px[0], px[1], px[2], px[3], gl->glGetError(),
-           d->dancers[0].visible, d->dancers[1].visible);
-  }
   emit frameRendered();
 }
 

@@ -282,6 +282,8 @@ void MainWindow::updateTitle() {
 }
 
 QImage MainWindow::renderWindow() {
+  // Lay out what changed just before (legend text, status) so the grab shows it.
+  QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
   QPixmap shot = grab();
   // Draw the GL view's own framebuffer over its place in the window grab.
   const QImage gl = view_->grabFramebuffer();

@@ -104,8 +104,8 @@ C3dParameters C3dParameters::parse(std::span<const uint8_t> file, size_t start, 
         q += ndim;
         const size_t bytes = p.count * static_cast<size_t>(std::abs(p.type));
         if (q + bytes > end || (!last && q + bytes > recordEnd)) {
-          warnings.push_back("parameter '" + printable(name) + "' data runs past its record; skipped" +
-                             at(pos));
+          warnings.push_back("parameter '" + printable(name) +
+                             "' data runs past its record; skipped" + at(pos));
         } else {
           p.data = b + q;
           out.params_.push_back(std::move(p));
@@ -150,8 +150,8 @@ std::optional<double> C3dParameters::number(const std::string& group, const std:
   return element(*p, i);
 }
 
-std::optional<uint32_t> C3dParameters::unsigned16(const std::string& group,
-                                                  const std::string& name, size_t i) const {
+std::optional<uint32_t> C3dParameters::unsigned16(const std::string& group, const std::string& name,
+                                                  size_t i) const {
   const auto* p = find(group, name);
   if (!p || p->type == -1 || i >= p->count) return std::nullopt;
   if (p->type == 2) return loadU16(p->data + 2 * i, proc_);

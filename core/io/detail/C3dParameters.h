@@ -15,13 +15,13 @@
 namespace md::io::detail {
 
 struct C3dParameter {
-  std::string group;     // upper-cased group name ("" if the group was never declared)
-  std::string name;      // upper-cased parameter name
-  int type = 0;          // -1 char, 1 byte, 2 int16, 4 float
+  std::string group;      // upper-cased group name ("" if the group was never declared)
+  std::string name;       // upper-cased parameter name
+  int type = 0;           // -1 char, 1 byte, 2 int16, 4 float
   std::vector<int> dims;  // dimensions as stored (first varies fastest)
   const uint8_t* data = nullptr;
-  size_t count = 0;      // number of elements (product of dims; 1 for a scalar)
-  int64_t offset = 0;    // byte offset of the record in the file, for messages
+  size_t count = 0;    // number of elements (product of dims; 1 for a scalar)
+  int64_t offset = 0;  // byte offset of the record in the file, for messages
   bool locked = false;
 };
 

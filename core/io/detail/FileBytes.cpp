@@ -26,9 +26,9 @@ std::vector<uint8_t> readFileBytes(const std::filesystem::path& path, size_t lim
   std::vector<uint8_t> bytes(want);
   const size_t got = std::fread(bytes.data(), 1, want, f.get());
   if (got != want)
-    throw ReadError(path, "read error after " + std::to_string(got) + " of " +
-                              std::to_string(want) + " bytes",
-                    ReadError::Where::Byte, static_cast<int64_t>(got));
+    throw ReadError(
+        path, "read error after " + std::to_string(got) + " of " + std::to_string(want) + " bytes",
+        ReadError::Where::Byte, static_cast<int64_t>(got));
   return bytes;
 }
 

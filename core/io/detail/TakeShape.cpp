@@ -9,12 +9,11 @@ void requireConsistentShape(const Take& take, const char* what) {
   const auto m = static_cast<Eigen::Index>(take.labels.size());
   if (take.positions.cols() != 3 * m || take.valid.cols() != m ||
       take.valid.rows() != take.positions.rows())
-    throw std::invalid_argument(std::string(what) + ": take '" + take.name + "' has " +
-                                std::to_string(m) + " labels but positions of " +
-                                std::to_string(take.positions.rows()) + " x " +
-                                std::to_string(take.positions.cols()) + " and validity of " +
-                                std::to_string(take.valid.rows()) + " x " +
-                                std::to_string(take.valid.cols()));
+    throw std::invalid_argument(
+        std::string(what) + ": take '" + take.name + "' has " + std::to_string(m) +
+        " labels but positions of " + std::to_string(take.positions.rows()) + " x " +
+        std::to_string(take.positions.cols()) + " and validity of " +
+        std::to_string(take.valid.rows()) + " x " + std::to_string(take.valid.cols()));
 }
 
 double frameTime(const Take& take, int64_t index) {

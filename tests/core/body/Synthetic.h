@@ -26,15 +26,17 @@ inline const std::vector<std::pair<std::string, Eigen::Vector3d>>& dance41Templa
   using V = Eigen::Vector3d;
   // Left side written once; the right side mirrors x.
   static const std::vector<std::pair<std::string, Eigen::Vector3d>> t = [] {
-    std::vector<std::pair<std::string, V>> centre = {
-        {"C7", V(0, -60, 500)},  {"T10", V(0, -110, 250)}, {"CLAV", V(0, 60, 450)},
-        {"STRN", V(0, 90, 320)}, {"RBAC", V(80, -100, 380)}};
+    std::vector<std::pair<std::string, V>> centre = {{"C7", V(0, -60, 500)},
+                                                     {"T10", V(0, -110, 250)},
+                                                     {"CLAV", V(0, 60, 450)},
+                                                     {"STRN", V(0, 90, 320)},
+                                                     {"RBAC", V(80, -100, 380)}};
     std::vector<std::pair<std::string, V>> left = {
-        {"FHD", V(-60, 80, 700)},   {"BHD", V(-60, -80, 700)},  {"SHO", V(-180, 0, 460)},
-        {"UPA", V(-200, 0, 330)},   {"ELB", V(-220, 0, 200)},   {"FRM", V(-220, 30, 100)},
-        {"WRA", V(-220, 40, -30)},  {"WRB", V(-240, 10, -30)},  {"FIN", V(-230, 30, -110)},
-        {"FWT", V(-120, 70, 20)},   {"BWT", V(-90, -100, 60)},  {"THI", V(-130, 40, -250)},
-        {"KNE", V(-110, 30, -480)}, {"SHN", V(-110, 40, -700)}, {"ANK", V(-110, -10, -920)},
+        {"FHD", V(-60, 80, 700)},    {"BHD", V(-60, -80, 700)},   {"SHO", V(-180, 0, 460)},
+        {"UPA", V(-200, 0, 330)},    {"ELB", V(-220, 0, 200)},    {"FRM", V(-220, 30, 100)},
+        {"WRA", V(-220, 40, -30)},   {"WRB", V(-240, 10, -30)},   {"FIN", V(-230, 30, -110)},
+        {"FWT", V(-120, 70, 20)},    {"BWT", V(-90, -100, 60)},   {"THI", V(-130, 40, -250)},
+        {"KNE", V(-110, 30, -480)},  {"SHN", V(-110, 40, -700)},  {"ANK", V(-110, -10, -920)},
         {"HEE", V(-110, -60, -960)}, {"TOE", V(-110, 140, -970)}, {"MT5", V(-150, 80, -965)}};
     std::vector<std::pair<std::string, V>> all = centre;
     for (const auto& [n, p] : left) {

@@ -1,7 +1,7 @@
-#include "body/BodyModel.h"
-#include "body/MarkerSet.h"
 #include "Synthetic.h"
 #include "TestData.h"
+#include "body/BodyModel.h"
+#include "body/MarkerSet.h"
 
 #include <gtest/gtest.h>
 
@@ -53,7 +53,7 @@ std::string messageOf(const std::function<void()>& fn) {
 
 }  // namespace
 
-TEST(MarkerSet, LoadsTheShippedDefinitions) {
+TEST(BodyMarkerSet, LoadsTheShippedDefinitions) {
   ASSERT_EQ(sets().size(), 4u);
   std::vector<std::string> names;
   for (const auto& s : sets()) names.push_back(s.name);
@@ -79,7 +79,7 @@ TEST(MarkerSet, LoadsTheShippedDefinitions) {
   }
 }
 
-TEST(MarkerSet, SyntaxErrorNamesFileLineAndColumn) {
+TEST(BodyMarkerSet, SyntaxErrorNamesFileLineAndColumn) {
   try {
     parseMarkerSet("{\n  \"name\": \"x\",\n  \"markers\": {\"A\": }\n}", "broken.json");
     FAIL() << "no error";
@@ -92,7 +92,7 @@ TEST(MarkerSet, SyntaxErrorNamesFileLineAndColumn) {
   }
 }
 
-TEST(MarkerSet, ContentErrorsNameTheProblem) {
+TEST(BodyMarkerSet, ContentErrorsNameTheProblem) {
   const std::string head = R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c", "D": "d"},
     "waist": {"right_front": "A", "left_front": "B", "right_back": "C", "left_back": "D"})";
   auto parse = [&](const std::string& tail) { parseMarkerSet(head + tail + "}", "t.json"); };
@@ -115,7 +115,7 @@ TEST(MarkerSet, ContentErrorsNameTheProblem) {
   EXPECT_NE(m.find("/nonexistent/x.json: cannot open the file"), std::string::npos);
 }
 
-TEST(MarkerSet, LoaderReportsTheBadFileOfADirectory) {
+TEST(BodyMarkerSet, LoaderReportsTheBadFileOfADirectory) {
   auto dir = md::test::tempDir("markersets");
   std::ofstream(dir / "a.json") << R"({"name": "a", "markers": {"A": "a"}, "waist": 3})";
   const std::string m = messageOf([&] { loadMarkerSets(dir); });
@@ -123,7 +123,7 @@ TEST(MarkerSet, LoaderReportsTheBadFileOfADirectory) {
   EXPECT_NE(m.find("waist: expected an object"), std::string::npos) << m;
 }
 
-TEST(PointExpr, ParsesAndResolvesVirtualPointsAndAlternatives) {
+TEST(BodyPointExpr, ParsesAndResolvesVirtualPointsAndAlternatives) {
   md::Take t = takeWithNames({"A", "B", "C"});
   BodyPoint p = resolve(parsePointExpr("mid(A, X|C)"), t);
   ASSERT_EQ(p.terms.size(), 2u);
@@ -141,7 +141,7 @@ TEST(PointExpr, ParsesAndResolvesVirtualPointsAndAlternatives) {
   EXPECT_THROW(parsePointExpr("A,B"), std::invalid_argument);
 }
 
-TEST(Recognition, ChoosesDance41ForTheDanceMarkers) {
+TEST(BodyRecognition, ChoosesDance41ForTheDanceMarkers) {
   md::Take t = md::test::syntheticDance({.frames = 4});
   Recognition r = recognise(sets(), t);
   EXPECT_EQ(sets()[r.set_index].name, "dance41");
@@ -154,8 +154,8 @@ TEST(Recognition, ChoosesDance41ForTheDanceMarkers) {
   EXPECT_EQ(r.model.waist.right_back.terms.at(0).first, t.find("RBWT"));
 }
 
-TEST(Recognition, PlugInGaitWithPsisOrSacrum) {
-  std::vector<std::string> pig = {"LFHD", "RFHD", "C7", "LSHO", "RSHO", "LELB", "RELB",
+TEST(BodyRecognition, PlugInGaitWithPsisOrSacrum) {
+  std::vector<std::string> pig = {"LFHD", "RFHD", "C7",   "LSHO", "RSHO", "LELB", "RELB",
                                   "LASI", "RASI", "LKNE", "RKNE", "LANK", "RANK", "LHipAngles"};
   auto withPsis = pig;
   withPsis.insert(withPsis.end(), {"LPSI", "RPSI"});
@@ -172,16 +172,16 @@ TEST(Recognition, PlugInGaitWithPsisOrSacrum) {
   EXPECT_EQ(r.model.waist.right_back.terms, r.model.waist.left_back.terms);
 }
 
-TEST(Recognition, OpenSimSacralAndBvhSkeletons) {
+TEST(BodyRecognition, OpenSimSacralAndBvhSkeletons) {
   Recognition r = recognise(sets(), takeWithNames({"R.ASIS", "L.ASIS", "V.Sacral", "R.Elbow",
                                                    "L.Elbow", "R.Heel", "L.Heel", "Top.Head"}));
   EXPECT_EQ(sets()[r.set_index].name, "opensim");
   EXPECT_EQ(r.model.waist.kind, WaistKind::Sacral);
 
-  r = recognise(sets(), takeWithNames({"Hips", "LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot",
-                                       "RightUpLeg", "RightLeg", "RightFoot", "LowerBack",
-                                       "Spine", "Neck", "Head", "LeftShoulder", "LeftArm",
-                                       "LeftForeArm", "LeftHand"}));
+  r = recognise(
+      sets(), takeWithNames({"Hips", "LHipJoint", "LeftUpLeg", "LeftLeg", "LeftFoot", "RightUpLeg",
+                             "RightLeg", "RightFoot", "LowerBack", "Spine", "Neck", "Head",
+                             "LeftShoulder", "LeftArm", "LeftForeArm", "LeftHand"}));
   EXPECT_EQ(sets()[r.set_index].name, "bvh");
   EXPECT_EQ(r.model.waist.kind, WaistKind::Hips);
   // "LeftShoulder" is the clavicle of this skeleton: the shoulder is LeftArm.
@@ -196,15 +196,16 @@ TEST(Recognition, OpenSimSacralAndBvhSkeletons) {
     }
   EXPECT_TRUE(found);
 
-  r = recognise(sets(), takeWithNames({"hip", "abdomen", "chest", "neck", "head", "lThigh",
-                                       "lShin", "lFoot", "rThigh", "rShin", "rFoot"}));
+  r = recognise(sets(), takeWithNames({"hip", "abdomen", "chest", "neck", "head", "lThigh", "lShin",
+                                       "lFoot", "rThigh", "rShin", "rFoot"}));
   EXPECT_EQ(sets()[r.set_index].name, "bvh");
   EXPECT_EQ(r.model.size_chains.size(), 2u);
 }
 
-TEST(Recognition, NoFitNamesTheMissingWaistMarkers) {
-  const std::string m =
-      messageOf([] { recognise(sets(), takeWithNames({"LELB", "RELB", "LKNE", "RKNE"})); });
+TEST(BodyRecognition, NoFitNamesTheMissingWaistMarkers) {
+  const std::string m = messageOf([] {
+    recognise(sets(), takeWithNames({"LELB", "RELB", "LKNE", "RKNE"}));
+  });
   EXPECT_NE(m.find("no marker set fits take 'named'"), std::string::npos) << m;
   EXPECT_NE(m.find("dance41 lacks the waist markers RFWT, LFWT, RBWT, LBWT"), std::string::npos)
       << m;

@@ -1,11 +1,11 @@
+#include "Synthetic.h"
+#include "TestData.h"
 #include "body/BodyModel.h"
 #include "body/BodySize.h"
 #include "body/MarkerSet.h"
 #include "body/MarkerSwap.h"
 #include "body/Mirror.h"
 #include "body/WaistFrame.h"
-#include "Synthetic.h"
-#include "TestData.h"
 
 #include <gtest/gtest.h>
 
@@ -38,7 +38,7 @@ std::string mirrorName(const std::string& n) {
 
 }  // namespace
 
-TEST(Mirror, TwiceIsTheIdentity) {
+TEST(BodyMirror, TwiceIsTheIdentity) {
   md::Take t = md::test::syntheticDance({.frames = 50});
   t.valid(7, 3) = false;
   t.positions.row(7).segment<3>(9).setConstant(NAN);
@@ -53,7 +53,7 @@ TEST(Mirror, TwiceIsTheIdentity) {
   EXPECT_EQ(twice.names, t.names);
 }
 
-TEST(Mirror, ReflectsAndSwapsLabels) {
+TEST(BodyMirror, ReflectsAndSwapsLabels) {
   md::Take t = md::test::syntheticDance({.frames = 5});
   BodyModel m = bind(dance41(), t);
   md::Take u = mirrored(t, m);
@@ -66,7 +66,7 @@ TEST(Mirror, ReflectsAndSwapsLabels) {
 
 // The template pelvis is symmetric, so the mirrored take's waist coordinates
 // are the original's with x negated and left/right exchanged.
-TEST(Mirror, WaistCoordinatesAreMirroredAndSwapped) {
+TEST(BodyMirror, WaistCoordinatesAreMirroredAndSwapped) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
   const auto a = toWaistFrame(t, m, 0, 239);
@@ -93,8 +93,8 @@ TEST(BodySize, LegLengthOfTheTemplate) {
       if (name == n) return p;
     return Vector3d(NAN, NAN, NAN);
   };
-  const double leg = (0.5 * (P("LFWT") + P("LBWT")) - P("LKNE")).norm() +
-                     (P("LKNE") - P("LANK")).norm();
+  const double leg =
+      (0.5 * (P("LFWT") + P("LBWT")) - P("LKNE")).norm() + (P("LKNE") - P("LANK")).norm();
   EXPECT_NEAR(bodySize(t, m), leg, 1e-9);
 }
 
@@ -122,7 +122,7 @@ void injectSwap(md::Take& t, int a, int b, int64_t first, int64_t last) {
 
 }  // namespace
 
-TEST(MarkerSwap, FindsAnInjectedLeftRightSwap) {
+TEST(BodyMarkerSwap, FindsAnInjectedLeftRightSwap) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
   ASSERT_TRUE(detectSwaps(t, m).empty());  // no false positive on the clean take
@@ -140,7 +140,7 @@ TEST(MarkerSwap, FindsAnInjectedLeftRightSwap) {
   EXPECT_TRUE(samePositions(s.positions, t.positions));
 }
 
-TEST(MarkerSwap, FindsASwapInsideARigidGroupRunningToTheEnd) {
+TEST(BodyMarkerSwap, FindsASwapInsideARigidGroupRunningToTheEnd) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
   const int a = t.find("LWRA"), b = t.find("LWRB");
@@ -153,7 +153,7 @@ TEST(MarkerSwap, FindsASwapInsideARigidGroupRunningToTheEnd) {
   EXPECT_EQ(found[0].last, 239);
 }
 
-TEST(MarkerSwap, IgnoresASpikeAndTwoSeparateSwaps) {
+TEST(BodyMarkerSwap, IgnoresASpikeAndTwoSeparateSwaps) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
   md::Take s = t;

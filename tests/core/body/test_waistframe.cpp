@@ -1,8 +1,8 @@
+#include "Synthetic.h"
+#include "TestData.h"
 #include "body/BodyModel.h"
 #include "body/MarkerSet.h"
 #include "body/WaistFrame.h"
-#include "Synthetic.h"
-#include "TestData.h"
 
 #include <gtest/gtest.h>
 
@@ -58,7 +58,7 @@ md::Take transformed(md::Take t, const Eigen::Matrix3d& R, const Vector3d& s) {
 }  // namespace
 
 // Pelvis facing +y, back markers 50 mm higher than the front ones.
-TEST(WaistFrame, HandConstructedTiltedPelvis) {
+TEST(BodyWaistFrame, HandConstructedTiltedPelvis) {
   const std::array<Vector3d, 5> f0 = {Vector3d(100, 200, 0), Vector3d(-100, 200, 0),
                                       Vector3d(100, 0, 50), Vector3d(-100, 0, 50),
                                       Vector3d(0, 100, 525)};
@@ -92,7 +92,7 @@ TEST(WaistFrame, HandConstructedTiltedPelvis) {
 
 // The same tilted pelvis turned to face -x and moved: p'' is unchanged; a later
 // frame where the dancer has turned again keeps the same waist coordinates.
-TEST(WaistFrame, HeadingAndPositionDropOut) {
+TEST(BodyWaistFrame, HeadingAndPositionDropOut) {
   const std::array<Vector3d, 5> f0 = {Vector3d(100, 200, 0), Vector3d(-100, 200, 0),
                                       Vector3d(100, 0, 50), Vector3d(-100, 0, 50),
                                       Vector3d(30, 120, 525)};
@@ -102,8 +102,8 @@ TEST(WaistFrame, HeadingAndPositionDropOut) {
     for (int k = 0; k < 5; ++k) b[k] = R * a[k] + s;
     return b;
   };
-  md::Take t = waistTake({move(f0, M_PI / 2, Vector3d(1000, -300, 7)),
-                          move(f0, -2.0, Vector3d(-50, 800, 7))});
+  md::Take t = waistTake(
+      {move(f0, M_PI / 2, Vector3d(1000, -300, 7)), move(f0, -2.0, Vector3d(-50, 800, 7))});
   BodyModel m = bind(dance41(), t);
   auto w = toWaistFrame(t, m, 0, 1);
   for (int f = 0; f < 2; ++f) {
@@ -113,7 +113,7 @@ TEST(WaistFrame, HeadingAndPositionDropOut) {
   }
 }
 
-TEST(WaistFrame, InvariantToTurningAndMovingTheWholeTake) {
+TEST(BodyWaistFrame, InvariantToTurningAndMovingTheWholeTake) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
   const auto ref = toWaistFrame(t, m, 10, 200);
@@ -136,13 +136,12 @@ TEST(WaistFrame, InvariantToTurningAndMovingTheWholeTake) {
 // unchanged; p'' is unchanged when the lab vertical it levels to turns with the
 // take (levelling refers to gravity, so turning the data but not the vertical
 // is a different posture relative to gravity).
-TEST(WaistFrame, InvariantToAGeneral3DRotation) {
+TEST(BodyWaistFrame, InvariantToAGeneral3DRotation) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
-  const Eigen::Matrix3d Q =
-      (Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()) *
-       Eigen::AngleAxisd(-1.9, Vector3d(-2, 0.5, 1).normalized()))
-          .toRotationMatrix();
+  const Eigen::Matrix3d Q = (Eigen::AngleAxisd(0.7, Vector3d(1, 2, 3).normalized()) *
+                             Eigen::AngleAxisd(-1.9, Vector3d(-2, 0.5, 1).normalized()))
+                                .toRotationMatrix();
   md::Take u = transformed(t, Q, Vector3d(300, -200, 100));
   EXPECT_LT(relDiff(toWaistFrame(u, m, 0, 239, {.level = false}).pos,
                     toWaistFrame(t, m, 0, 239, {.level = false}).pos),
@@ -153,7 +152,7 @@ TEST(WaistFrame, InvariantToAGeneral3DRotation) {
 }
 
 // At the reference frame p'' = B^T (p - G): heights above the pelvis centre are lab heights.
-TEST(WaistFrame, ReferenceFrameIsLevel) {
+TEST(BodyWaistFrame, ReferenceFrameIsLevel) {
   md::Take t = md::test::syntheticDance();
   BodyModel m = bind(dance41(), t);
   const int64_t ref = 77;
@@ -168,7 +167,7 @@ TEST(WaistFrame, ReferenceFrameIsLevel) {
             1.0);
 }
 
-TEST(WaistFrame, InvalidWaistGivesNaNAndLevelsAtFirstValidFrame) {
+TEST(BodyWaistFrame, InvalidWaistGivesNaNAndLevelsAtFirstValidFrame) {
   md::Take t = md::test::syntheticDance({.frames = 30});
   BodyModel m = bind(dance41(), t);
   const int lf = t.find("LFWT"), elb = t.find("LELB");
@@ -191,10 +190,11 @@ TEST(WaistFrame, InvalidWaistGivesNaNAndLevelsAtFirstValidFrame) {
   EXPECT_THROW(toWaistFrame(t, m, 0, 29, {.reference_frame = 12}), std::runtime_error);
 }
 
-TEST(WaistFrame, SacralAndHipsKindsGiveARightHandedUpFrame) {
+TEST(BodyWaistFrame, SacralAndHipsKindsGiveARightHandedUpFrame) {
   // Sacral: front markers and one sacral marker, dancer facing +y.
   MarkerSet s = parseMarkerSet(R"({"name": "s", "markers": {"RA": "", "LA": "", "S": ""},
-      "waist": {"right_front": "RA", "left_front": "LA", "sacral": "S"}})", "s.json");
+      "waist": {"right_front": "RA", "left_front": "LA", "sacral": "S"}})",
+                               "s.json");
   md::Take t;
   t.names = t.labels = {"RA", "LA", "S"};
   t.resize(1, 3);
@@ -209,7 +209,8 @@ TEST(WaistFrame, SacralAndHipsKindsGiveARightHandedUpFrame) {
   EXPECT_TRUE(pose->G.isApprox(Vector3d(0, 20, 15)));
   // Hips: hip joints level with the root (as the walk-cycle BVH), spine above.
   MarkerSet h = parseMarkerSet(R"({"name": "h", "markers": {"L": "", "R": "", "Root": "", "Up": ""},
-      "waist": {"left_hip": "L", "right_hip": "R", "root": "Root", "up": "Up"}})", "h.json");
+      "waist": {"left_hip": "L", "right_hip": "R", "root": "Root", "up": "Up"}})",
+                               "h.json");
   md::Take b;
   b.names = b.labels = {"L", "R", "Root", "Up"};
   b.resize(1, 4);

@@ -1,4 +1,5 @@
 #include "../body/Synthetic.h"
+#include "TestData.h"
 #include "body/BodyModel.h"
 #include "body/MarkerSet.h"
 #include "body/WaistFrame.h"
@@ -7,7 +8,6 @@
 #include "features/SegmentCost.h"
 #include "features/SegmentFeatures.h"
 #include "io/ReadTake.h"
-#include "TestData.h"
 
 #include <gtest/gtest.h>
 
@@ -34,8 +34,8 @@ void setMarker(md::Take& t, int m, int f, const Vector3d& p) {
 // A still, upright template body (pelvis level in heading, facing +y) whose
 // left hand follows p(t) = c + (a t^2 / 2, w t, 0): p'' = p - G exactly.
 md::Take accelerating(double a, double w, int frames = 40) {
-  md::Take t = md::test::syntheticDance({.frames = frames, .limb_amplitude = 0.0,
-                                         .pelvis_moves = false});
+  md::Take t =
+      md::test::syntheticDance({.frames = frames, .limb_amplitude = 0.0, .pelvis_moves = false});
   const int fin = t.find("LFIN");
   for (int f = 0; f < frames; ++f) {
     const double s = f / t.rate_hz;
@@ -50,17 +50,16 @@ double maxAbsDiff(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
 
 }  // namespace
 
-TEST(SegmentFeatures, JointAngleOfARightAngleIs90) {
+TEST(FeaturesSegment, JointAngleOfARightAngleIs90) {
   EXPECT_NEAR(jointAngleDeg(Vector3d(5, 0, 0), Vector3d(0, 0, 0), Vector3d(0, 3, 0)), 90.0, 1e-12);
   EXPECT_NEAR(jointAngleDeg(Vector3d(1, 1, 0), Vector3d(0, 0, 0), Vector3d(2, 0, 0)), 45.0, 1e-12);
   EXPECT_NEAR(jointAngleDeg(Vector3d(1, 0, 0), Vector3d(0, 0, 0), Vector3d(-1, 1e-9, 0)), 180.0,
               1e-6);
 }
 
-TEST(SegmentFeatures, ElbowHeldAtARightAngleWhileTheDancerMoves) {
+TEST(FeaturesSegment, ElbowHeldAtARightAngleWhileTheDancerMoves) {
   md::Take t = md::test::syntheticDance({.frames = 60});
-  const int sho = t.find("LSHO"), elb = t.find("LELB"), wra = t.find("LWRA"),
-            wrb = t.find("LWRB");
+  const int sho = t.find("LSHO"), elb = t.find("LELB"), wra = t.find("LWRA"), wrb = t.find("LWRB");
   for (int f = 0; f < 60; ++f) {
     // Upper arm along the lab's -z from the shoulder, forearm along a turning horizontal.
     const Vector3d e = t.positions.row(f).segment<3>(3 * elb).transpose();
@@ -78,7 +77,7 @@ TEST(SegmentFeatures, ElbowHeldAtARightAngleWhileTheDancerMoves) {
   EXPECT_LE((s.angle.col(j).array() - 90.0).abs().maxCoeff(), 1e-9);
 }
 
-TEST(SegmentFeatures, SpeedAndAccelerationOfAKnownTrajectory) {
+TEST(FeaturesSegment, SpeedAndAccelerationOfAKnownTrajectory) {
   const double a = 2000.0, w = 300.0;
   md::Take t = accelerating(a, w);
   const auto model = md::body::bind(dance41(), t);
@@ -104,7 +103,7 @@ TEST(SegmentFeatures, SpeedAndAccelerationOfAKnownTrajectory) {
   EXPECT_TRUE(s.pos.row(7).segment<3>(3 * k).transpose().isApprox(p, 1e-12));
 }
 
-TEST(SegmentFeatures, LevelsAtTheFirstValidFrameOfTheSegment) {
+TEST(FeaturesSegment, LevelsAtTheFirstValidFrameOfTheSegment) {
   md::Take t = md::test::syntheticDance();
   const auto model = md::body::bind(dance41(), t);
   const SegmentFeatures s = computeFeatures(t, model, 100, 149);
@@ -125,7 +124,7 @@ TEST(SegmentFeatures, LevelsAtTheFirstValidFrameOfTheSegment) {
   EXPECT_LE(maxAbsDiff(su.angle, s.angle), 1e-9);
 }
 
-TEST(SegmentFeatures, BridgesGapsLinearlyAndHoldsAtTheEnds) {
+TEST(FeaturesSegment, BridgesGapsLinearlyAndHoldsAtTheEnds) {
   const double w = 400.0;
   md::Take t = accelerating(0.0, w);  // uniform motion: the bridge reproduces it exactly
   const auto model = md::body::bind(dance41(), t);
@@ -148,18 +147,21 @@ TEST(SegmentFeatures, BridgesGapsLinearlyAndHoldsAtTheEnds) {
   EXPECT_TRUE(s.angle.allFinite());
   EXPECT_NEAR(s.speed(12, k), w, 1e-9);
   // Without bridging the gaps stay NaN.
-  const SegmentFeatures raw = computeFeatures(g, model, 0, 39, {.bridge_gaps = false});
+  FeatureOptions nobridge;
+  nobridge.bridge_gaps = false;
+  const SegmentFeatures raw = computeFeatures(g, model, 0, 39, nobridge);
   EXPECT_TRUE(std::isnan(raw.pos(12, 3 * k)));
   EXPECT_TRUE(std::isnan(raw.speed(12, k)));
   EXPECT_EQ(raw.bridged, 0);
 }
 
-TEST(SegmentFeatures, SizeNormalisationMakesAScaledDancerEqual) {
+TEST(FeaturesSegment, SizeNormalisationMakesAScaledDancerEqual) {
   md::Take t = md::test::syntheticDance();
   const auto model = md::body::bind(dance41(), t);
   md::Take big = t;
   big.positions *= 1.2;
-  const FeatureOptions norm{.normalise_size = true};
+  FeatureOptions norm;
+  norm.normalise_size = true;
   const SegmentFeatures a = computeFeatures(t, model, 20, 120, norm);
   const SegmentFeatures b = computeFeatures(big, model, 20, 120, norm);
   EXPECT_NEAR(a.scale / b.scale, 1.2, 1e-9);
@@ -172,13 +174,14 @@ TEST(SegmentFeatures, SizeNormalisationMakesAScaledDancerEqual) {
   EXPECT_EQ(c.scale, 1.0);
   EXPECT_LE(maxAbsDiff(1.2 * c.pos, d.pos), 1e-9 * d.pos.cwiseAbs().maxCoeff());
   // A given standard: the normalised leg is that long.
-  const SegmentFeatures e = computeFeatures(t, model, 20, 120, {.normalise_size = true,
-                                                                .standard_size_mm = 1000.0,
-                                                                .body_size_mm = 500.0});
+  FeatureOptions given = norm;
+  given.standard_size_mm = 1000.0;
+  given.body_size_mm = 500.0;
+  const SegmentFeatures e = computeFeatures(t, model, 20, 120, given);
   EXPECT_DOUBLE_EQ(e.scale, 2.0);
 }
 
-TEST(SegmentFeatures, OnlyTheSetsMarkersAndClearErrors) {
+TEST(FeaturesSegment, OnlyTheSetsMarkersAndClearErrors) {
   md::Take t = md::test::syntheticDance({.frames = 10});
   // A model output stored as a point (Plug-in Gait style) is not a feature marker.
   md::Take u;
@@ -202,7 +205,7 @@ TEST(SegmentFeatures, OnlyTheSetsMarkersAndClearErrors) {
 
 // The attention ranking on a real waist-frame segment: the one marker that
 // clearly moves most (the left hand waving) comes first.
-TEST(SegmentFeatures, AttentionFindsTheMarkerThatMovesMost) {
+TEST(FeaturesSegment, AttentionFindsTheMarkerThatMovesMost) {
   md::Take t = md::test::syntheticDance({.frames = 120, .limb_amplitude = 0.2});
   const int fin = t.find("RFIN");
   for (int f = 0; f < 120; ++f)
@@ -244,12 +247,11 @@ std::vector<Clip> readClips(const std::filesystem::path& p) {
 
 }  // namespace
 
-TEST(SegmentFeaturesRealData, ChaChaTake15) {
+TEST(FeaturesRealData, ChaChaTake15) {
   MD_REQUIRE_SHARED_DATA();
   const auto file = md::test::sharedData("choreonet/c3d/15.c3d");
   const md::Take take = md::io::readTake(file);
-  const auto sets =
-      md::body::loadMarkerSets(md::test::sourceDir() / "resources" / "markersets");
+  const auto sets = md::body::loadMarkerSets(md::test::sourceDir() / "resources" / "markersets");
   const auto rec = md::body::recognise(sets, take);
   EXPECT_EQ(sets[rec.set_index].name, "dance41");
   EXPECT_EQ(rec.matched, 41);

@@ -30,8 +30,10 @@ SegmentFeatures randomFeatures(int frames, int markers, int joints, unsigned see
   for (Eigen::Index i = 0; i < s.speed.size(); ++i) s.speed.data()[i] = 3000 * pos(g);
   for (Eigen::Index i = 0; i < s.accel.size(); ++i) s.accel.data()[i] = 50000 * pos(g);
   for (Eigen::Index i = 0; i < s.angle.size(); ++i) s.angle.data()[i] = 180 * pos(g);
-  for (int m = 0; m < markers; ++m) s.marker_names.push_back("M" + std::to_string(m));
-  for (int j = 0; j < joints; ++j) s.joint_names.push_back("J" + std::to_string(j));
+  for (int m = 0; m < markers; ++m)
+    s.marker_names.push_back(std::string(1, 'M').append(std::to_string(m)));
+  for (int j = 0; j < joints; ++j)
+    s.joint_names.push_back(std::string(1, 'J').append(std::to_string(j)));
   return s;
 }
 
@@ -80,10 +82,11 @@ Eigen::MatrixXd bruteForce(const SegmentFeatures& R, const SegmentFeatures& T, C
 
 }  // namespace
 
-TEST(LocalCost, EveryCriterionMatchesBruteForce) {
+TEST(FeaturesLocalCost, EveryCriterionMatchesBruteForce) {
   const SegmentFeatures R = randomFeatures(7, 6, 5, 1), T = randomFeatures(9, 6, 5, 2);
   for (Criterion c : kBaseCriteria) {
-    const std::vector<int> att = usesJoints(c) ? std::vector<int>{4, 0, 2} : std::vector<int>{5, 1, 3, 0};
+    const std::vector<int> att =
+        usesJoints(c) ? std::vector<int>{4, 0, 2} : std::vector<int>{5, 1, 3, 0};
     const Eigen::MatrixXd fast = localCost(R, T, c, att);
     const Eigen::MatrixXd slow = bruteForce(R, T, c, att);
     ASSERT_EQ(fast.rows(), 7);
@@ -99,7 +102,7 @@ TEST(LocalCost, EveryCriterionMatchesBruteForce) {
   }
 }
 
-TEST(LocalCost, AccumulatorWalksNestedTopNLists) {
+TEST(FeaturesLocalCost, AccumulatorWalksNestedTopNLists) {
   const SegmentFeatures R = randomFeatures(11, 8, 6, 3), T = randomFeatures(5, 8, 6, 4);
   for (Criterion c : kBaseCriteria) {
     const auto rank = ranking(R, c);
@@ -110,7 +113,9 @@ TEST(LocalCost, AccumulatorWalksNestedTopNLists) {
       const Eigen::MatrixXd slow = bruteForce(R, T, c, topN(rank, n));
       EXPECT_LE((acc.cost() - slow).cwiseAbs().maxCoeff(), 1e-9 * (1 + slow.cwiseAbs().maxCoeff()))
           << criterionName(c) << " n=" << n;
-      if (isVariance(c) && n == 1) EXPECT_EQ(acc.cost().cwiseAbs().maxCoeff(), 0.0);
+      if (isVariance(c) && n == 1) {
+        EXPECT_EQ(acc.cost().cwiseAbs().maxCoeff(), 0.0);
+      }
       EXPECT_GE(acc.cost().minCoeff(), 0.0);
     }
   }
@@ -118,7 +123,7 @@ TEST(LocalCost, AccumulatorWalksNestedTopNLists) {
 
 // E[x^2] - E[x]^2 cancels badly when the spread is tiny against the mean: it must
 // still agree with the two-pass variance to round-off and never go negative.
-TEST(LocalCost, VarianceAccumulatorEqualsTwoPassVariance) {
+TEST(FeaturesLocalCost, VarianceAccumulatorEqualsTwoPassVariance) {
   SegmentFeatures R = randomFeatures(4, 3, 4, 5), T = randomFeatures(4, 3, 4, 6);
   T.angle = R.angle.array() + 100.0;  // every |dtheta| = 100 exactly: variance 0
   for (int j = 0; j < 4; ++j) T.angle(j, 2) += 1e-7;
@@ -137,7 +142,7 @@ TEST(LocalCost, VarianceAccumulatorEqualsTwoPassVariance) {
   EXPECT_NEAR(v(1, 3), var, 1e-9);
 }
 
-TEST(LocalCost, MatchesMarkersByNameAndRejectsBadIndices) {
+TEST(FeaturesLocalCost, MatchesMarkersByNameAndRejectsBadIndices) {
   SegmentFeatures R = randomFeatures(3, 3, 2, 7), T = randomFeatures(4, 3, 2, 8);
   // The target stores its markers in another order (a take with a different layout).
   SegmentFeatures T2 = T;
@@ -147,11 +152,11 @@ TEST(LocalCost, MatchesMarkersByNameAndRejectsBadIndices) {
         T.pos.row(f).segment<3>(3);
     T2.speed.row(f) << T.speed(f, 2), T.speed(f, 0), T.speed(f, 1);
   }
-  EXPECT_LE((localCost(R, T, Criterion::Distance, {0, 1}) -
-             localCost(R, T2, Criterion::Distance, {0, 1}))
-                .cwiseAbs()
-                .maxCoeff(),
-            1e-12);
+  EXPECT_LE(
+      (localCost(R, T, Criterion::Distance, {0, 1}) - localCost(R, T2, Criterion::Distance, {0, 1}))
+          .cwiseAbs()
+          .maxCoeff(),
+      1e-12);
   EXPECT_LE((localCost(R, T, Criterion::Velocity, {2}) - localCost(R, T2, Criterion::Velocity, {2}))
                 .cwiseAbs()
                 .maxCoeff(),
@@ -163,7 +168,7 @@ TEST(LocalCost, MatchesMarkersByNameAndRejectsBadIndices) {
   EXPECT_THROW(CostAccumulator(R, T, Criterion::Combined), std::invalid_argument);
 }
 
-TEST(LocalCost, NaNPropagates) {
+TEST(FeaturesLocalCost, NaNPropagates) {
   SegmentFeatures R = randomFeatures(3, 2, 1, 9), T = randomFeatures(3, 2, 1, 10);
   R.speed(1, 0) = NAN;
   const Eigen::MatrixXd d = localCost(R, T, Criterion::Velocity, {0, 1});
@@ -174,7 +179,7 @@ TEST(LocalCost, NaNPropagates) {
   EXPECT_TRUE(std::isnan(v(2, 0)));
 }
 
-TEST(Criterion, NamesRoundTrip) {
+TEST(FeaturesCriterion, NamesRoundTrip) {
   for (Criterion c : kBaseCriteria) EXPECT_EQ(parseCriterion(criterionName(c)), c);
   EXPECT_EQ(parseCriterion("combined"), Criterion::Combined);
   EXPECT_EQ(criterionName(Criterion::DistanceVariance), "distance-variance");
@@ -194,7 +199,7 @@ TEST(Criterion, NamesRoundTrip) {
   EXPECT_EQ(d.markers, 8);
 }
 
-TEST(Attention, RanksByPathAndAngleChange) {
+TEST(FeaturesAttention, RanksByPathAndAngleChange) {
   SegmentFeatures R = randomFeatures(20, 4, 3, 11);
   // Marker 2 travels far, the others barely; joint 1 swings, the others are still.
   for (int f = 0; f < 20; ++f) {
@@ -228,7 +233,7 @@ TEST(Attention, RanksByPathAndAngleChange) {
   EXPECT_EQ(selectAttention(R, Criterion::Angle, o), (std::vector<int>{1, 2}));
 }
 
-TEST(Combined, ScalesFromReferencesAndWeightedSum) {
+TEST(FeaturesCombined, ScalesFromReferencesAndWeightedSum) {
   std::vector<SegmentFeatures> refs = {randomFeatures(6, 5, 4, 20), randomFeatures(8, 5, 4, 21),
                                        randomFeatures(7, 5, 4, 22)};
   CriterionOptions o;
@@ -242,8 +247,8 @@ TEST(Combined, ScalesFromReferencesAndWeightedSum) {
   for (size_t a = 0; a < 3; ++a)
     for (size_t b = 0; b < 3; ++b) {
       if (a == b) continue;
-      const Eigen::MatrixXd d =
-          localCost(refs[a], refs[b], Criterion::Distance, topN(ranking(refs[a], Criterion::Distance), 3));
+      const Eigen::MatrixXd d = localCost(refs[a], refs[b], Criterion::Distance,
+                                          topN(ranking(refs[a], Criterion::Distance), 3));
       cells.insert(cells.end(), d.data(), d.data() + d.size());
     }
   std::nth_element(cells.begin(), cells.begin() + cells.size() / 2, cells.end());
@@ -267,8 +272,8 @@ TEST(Combined, ScalesFromReferencesAndWeightedSum) {
   CriterionOptions a;
   a.criterion = Criterion::Velocity;
   a.markers = 2;
-  EXPECT_LE((segmentCost(refs[1], T, a) -
-             localCost(refs[1], T, Criterion::Velocity, topN(ranking(refs[1], Criterion::Velocity), 2)))
+  EXPECT_LE((segmentCost(refs[1], T, a) - localCost(refs[1], T, Criterion::Velocity,
+                                                    topN(ranking(refs[1], Criterion::Velocity), 2)))
                 .cwiseAbs()
                 .maxCoeff(),
             0.0);

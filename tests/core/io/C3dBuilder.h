@@ -6,6 +6,7 @@
 
 #include "io/detail/C3dBinary.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <cstring>
@@ -49,8 +50,8 @@ struct C3dBuilder {
   std::optional<int> headerPoints, headerLast, paramDataStart, headerDataStart, headerAnalog;
   std::optional<int> pointUsed;  // POINT:USED if different from points
   bool writePointFrames = true;
-  std::optional<uint16_t> pointFramesWord;  // stored int16 POINT:FRAMES
-  std::optional<float> pointFramesFloat;    // POINT:FRAMES as float instead
+  std::optional<uint16_t> pointFramesWord;             // stored int16 POINT:FRAMES
+  std::optional<float> pointFramesFloat;               // POINT:FRAMES as float instead
   std::optional<std::pair<uint32_t, uint32_t>> trial;  // ACTUAL_START/END_FIELD
   bool noParameters = false;
   size_t labelsPerParam = 255;
@@ -115,9 +116,15 @@ struct C3dBuilder {
     ps.push_back({2, "USED", 2, {}, i16s({analogChannels})});
     ps.push_back({2, "RATE", 4, {}, f32s({rate * analogRatio})});
     if (trial) {
-      ps.push_back({3, "ACTUAL_START_FIELD", 2, {2},
+      ps.push_back({3,
+                    "ACTUAL_START_FIELD",
+                    2,
+                    {2},
                     i16s({int(trial->first & 0xffff), int(trial->first >> 16)})});
-      ps.push_back({3, "ACTUAL_END_FIELD", 2, {2},
+      ps.push_back({3,
+                    "ACTUAL_END_FIELD",
+                    2,
+                    {2},
                     i16s({int(trial->second & 0xffff), int(trial->second >> 16)})});
     }
     for (auto& e : extra) ps.push_back(e);
@@ -150,15 +157,15 @@ struct C3dBuilder {
   }
 
   std::vector<uint8_t> build() const {
-    std::vector<uint8_t> par = noParameters ? std::vector<uint8_t>{1, 0x50, 0, uint8_t(proc)}
-                                            : params(0);
+    std::vector<uint8_t> par =
+        noParameters ? std::vector<uint8_t>{1, 0x50, 0, uint8_t(proc)} : params(0);
     par.resize((par.size() + 511) / 512 * 512, 0);
     const int dataStart = 2 + int(par.size() / 512);
     if (!noParameters) par = params(dataStart);
     const size_t word = isFloat ? 4 : 2;
     const size_t analog = size_t(analogChannels) * analogRatio;
     const size_t frameBytes = (size_t(points) * 4 + analog) * word;
-    std::vector<uint8_t> out(512, 0);
+    std::vector<uint8_t> out(size_t(dataStart - 1) * 512 + size_t(frames) * frameBytes, 0);
     out[0] = 2;
     out[1] = 0x50;
     u16(&out[2], uint16_t(headerPoints.value_or(points)));
@@ -169,8 +176,7 @@ struct C3dBuilder {
     u16(&out[16], uint16_t(headerDataStart.value_or(dataStart)));
     u16(&out[18], uint16_t(analogRatio));
     f32(&out[20], rate);
-    out.insert(out.end(), par.begin(), par.end());
-    out.resize(size_t(dataStart - 1) * 512 + size_t(frames) * frameBytes, 0);
+    std::copy(par.begin(), par.end(), out.begin() + 512);
     uint8_t* p = out.data() + size_t(dataStart - 1) * 512;
     for (int64_t f = 0; f < frames; ++f) {
       for (int m = 0; m < points; ++m) {

@@ -11,8 +11,8 @@
 #include <Eigen/Geometry>
 
 #include <chrono>
-#include <iostream>
 #include <cmath>
+#include <iostream>
 
 namespace {
 
@@ -40,8 +40,8 @@ Eigen::Vector3d at(const Take& t, int f, int m) {
 }
 
 void expectNear(const Eigen::Vector3d& got, const Eigen::Vector3d& want, const char* what) {
-  EXPECT_LE((got - want).norm(), 1e-9) << what << ": got " << got.transpose() << ", want "
-                                       << want.transpose();
+  EXPECT_LE((got - want).norm(), 1e-9)
+      << what << ": got " << got.transpose() << ", want " << want.transpose();
 }
 
 bool anyWarningHas(const Take& t, const std::string& s) {
@@ -185,8 +185,10 @@ Frame Time: .0083333
 
 TEST(BvhReader, RateFromFrameTime) {
   auto rate = [](const std::string& ft) {
-    const std::string text = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\n"
-                             "MOTION\nFrames: 1\nFrame Time: " + ft + "\n0\n";
+    const std::string text =
+        "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xposition\n}\n"
+        "MOTION\nFrames: 1\nFrame Time: " +
+        ft + "\n0\n";
     return parseBvh(text, "r.bvh").rate_hz;
   };
   EXPECT_DOUBLE_EQ(rate("0.041667"), 24.0);
@@ -240,7 +242,8 @@ TEST(BvhReader, MalformedFilesThrowReadErrorsNamingFileAndLine) {
     int64_t line;
     std::string message;
   };
-  const std::string root = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 2 Xposition Zrotation\n}\n";
+  const std::string root =
+      "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 2 Xposition Zrotation\n}\n";
   const std::vector<Case> cases = {
       {"empty", "", -1, "empty file"},
       {"not bvh", "PathFileType\t4\n", 1, "not a BVH file"},
@@ -363,8 +366,8 @@ TEST(BvhConformance, BonesKeepTheirLengthInEveryFrame) {
 
 TEST(BvhConformance, ForwardKinematicsIsFast) {
   MD_REQUIRE_SHARED_DATA();
-  const auto path = md::test::sharedData(
-      "bvh/example-processing-alternate/stefang_MocapBVH/data/94_01.bvh");
+  const auto path =
+      md::test::sharedData("bvh/example-processing-alternate/stefang_MocapBVH/data/94_01.bvh");
   const std::string text = md::io::detail::readTextFile(path);
   const auto t0 = std::chrono::steady_clock::now();
   const Take t = parseBvh(text, path);

@@ -71,7 +71,7 @@ double unitFactor(const std::string& u) {
 
 }  // namespace
 
-TEST(C3dConformance, TableCoversEverySharedC3dFile) {
+TEST(io_C3dConformance, TableCoversEverySharedC3dFile) {
   MD_REQUIRE_SHARED_DATA();
   std::set<std::string> listed;
   for (const auto& r : table()) {
@@ -90,7 +90,7 @@ TEST(C3dConformance, TableCoversEverySharedC3dFile) {
   EXPECT_EQ(found, static_cast<int>(listed.size()));
 }
 
-TEST(C3dConformance, EveryFileGivesItsDocumentedOutcome) {
+TEST(io_C3dConformance, EveryFileGivesItsDocumentedOutcome) {
   MD_REQUIRE_SHARED_DATA();
   const auto rows = table();
   ASSERT_GT(rows.size(), 100u);
@@ -113,11 +113,17 @@ TEST(C3dConformance, EveryFileGivesItsDocumentedOutcome) {
     EXPECT_EQ(t.first_frame, r.first);
     EXPECT_NEAR(t.rate_hz, r.rate, 1e-4 * r.rate);
     ASSERT_EQ(t.markerCount(), r.points);
-    if (r.points > 0) EXPECT_EQ(t.labels[0], r.firstLabel == "(blank)" ? "" : r.firstLabel);
+    if (r.points > 0) {
+      EXPECT_EQ(t.labels[0], r.firstLabel == "(blank)" ? "" : r.firstLabel);
+    }
     const double k = unitFactor(r.unit);
     EXPECT_EQ(t.original_unit, k == 1000.0 ? "m" : k == 10.0 ? "cm" : "mm");
-    if (r.outcome == "warns") EXPECT_FALSE(t.warnings.empty());
-    if (r.outcome == "all-gaps") EXPECT_FALSE(t.valid.any());
+    if (r.outcome == "warns") {
+      EXPECT_FALSE(t.warnings.empty());
+    }
+    if (r.outcome == "all-gaps") {
+      EXPECT_FALSE(t.valid.any());
+    }
     if (r.sample != "-") {
       int m = 0;
       double x = 0, y = 0, z = 0;
@@ -133,7 +139,7 @@ TEST(C3dConformance, EveryFileGivesItsDocumentedOutcome) {
 
 // sample01 and sample02: one trial in all six encodings. Float files agree to
 // float precision, integer files to one POINT:SCALE step (readme: 0.08 / 0.28).
-TEST(C3dConformance, SixEncodingsGiveIdenticalCoordinates) {
+TEST(io_C3dConformance, SixEncodingsGiveIdenticalCoordinates) {
   MD_REQUIRE_SHARED_DATA();
   struct Set {
     std::string ref;
@@ -144,7 +150,8 @@ TEST(C3dConformance, SixEncodingsGiveIdenticalCoordinates) {
       {"c3d-org/sample_01/Eb015pr.c3d",
        {"Eb015pi", "Eb015si", "Eb015sr", "Eb015vi", "Eb015vr"},
        0.0834},
-      {"c3d-org/sample_02/pc_real.c3d", {"pc_int", "sgi_int", "sgi_real", "dec_int", "dec_real"},
+      {"c3d-org/sample_02/pc_real.c3d",
+       {"pc_int", "sgi_int", "sgi_real", "dec_int", "dec_real"},
        0.2812},
   };
   for (const auto& s : sets) {
@@ -182,7 +189,7 @@ TEST(C3dConformance, SixEncodingsGiveIdenticalCoordinates) {
 
 // mm_tg_03_1: 74 gap samples stored as (0,0,0) with residual 32768.0, the
 // longest a 31-frame RTHI gap. Checked against the raw bytes too.
-TEST(C3dConformance, ChoreonetGaps) {
+TEST(io_C3dConformance, ChoreonetGaps) {
   MD_REQUIRE_SHARED_DATA();
   const auto path = md::test::sharedData("choreonet/c3d/mm_tg_03_1.c3d");
   const Take t = md::io::readTake(path);
@@ -217,7 +224,7 @@ TEST(C3dConformance, ChoreonetGaps) {
     }
 }
 
-TEST(C3dConformance, ChoreonetHasNoOtherGapsAndPrefixedLabels) {
+TEST(io_C3dConformance, ChoreonetHasNoOtherGapsAndPrefixedLabels) {
   MD_REQUIRE_SHARED_DATA();
   const std::vector<std::string> expected = {
       "LFHD", "RFHD", "LBHD", "RBHD", "C7",   "T10",  "CLAV", "STRN", "RBAC", "LSHO", "LUPA",
@@ -227,7 +234,9 @@ TEST(C3dConformance, ChoreonetHasNoOtherGapsAndPrefixedLabels) {
   for (const auto& e : std::filesystem::directory_iterator(md::test::sharedData("choreonet/c3d"))) {
     SCOPED_TRACE(e.path().string());
     const Take t = md::io::readTake(e.path());
-    if (e.path().filename() != "mm_tg_03_1.c3d") EXPECT_TRUE(t.valid.all());
+    if (e.path().filename() != "mm_tg_03_1.c3d") {
+      EXPECT_TRUE(t.valid.all());
+    }
     std::vector<std::string> names(t.names);
     std::sort(names.begin(), names.end());
     auto want = expected;

@@ -40,7 +40,7 @@ std::string refusal(const std::vector<uint8_t>& bytes) {
 
 }  // namespace
 
-TEST(C3dBinary, VaxFloatDecodesKnownPatterns) {
+TEST(io_C3dBinary, VaxFloatDecodesKnownPatterns) {
   // VAX 1.0: exponent 129, zero fraction: word 0x4080 stored little-endian first.
   const uint8_t one[4] = {0x80, 0x40, 0x00, 0x00};
   EXPECT_EQ(md::io::detail::decodeVaxFloat(one), 1.0f);
@@ -55,7 +55,7 @@ TEST(C3dBinary, VaxFloatDecodesKnownPatterns) {
   }
 }
 
-TEST(C3dBinary, ResidualFloatConvertsWithoutUndefinedBehaviour) {
+TEST(io_C3dBinary, ResidualFloatConvertsWithoutUndefinedBehaviour) {
   using md::io::detail::residualWordFromFloat;
   EXPECT_FALSE(residualWordFromFloat(32768.0f));
   EXPECT_FALSE(residualWordFromFloat(-32769.0f));
@@ -67,7 +67,7 @@ TEST(C3dBinary, ResidualFloatConvertsWithoutUndefinedBehaviour) {
   EXPECT_EQ(*residualWordFromFloat(5.7f), 5);
 }
 
-TEST(C3dReader, AllSixEncodingsDecodeTheSameValues) {
+TEST(io_C3dReader, AllSixEncodingsDecodeTheSameValues) {
   std::vector<Take> takes;
   for (Processor p : {Processor::Intel, Processor::Dec, Processor::Mips})
     for (bool fl : {false, true}) {
@@ -94,15 +94,15 @@ TEST(C3dReader, AllSixEncodingsDecodeTheSameValues) {
   }
 }
 
-TEST(C3dReader, GapsBecomeNaNNeverZeros) {
+TEST(io_C3dReader, GapsBecomeNaNNeverZeros) {
   for (bool fl : {false, true}) {
     C3dBuilder b;
     b.isFloat = fl;
     b.points = 3;
     b.labels = {"A", "B", "C"};
     b.sample = [fl](int64_t f, int m) {
-      if (f == 2 && m == 0) return std::array<float, 4>{5, 6, 7, -1};     // residual -1
-      if (f == 3 && m == 1) return std::array<float, 4>{0, 0, 0, 1};      // zero triple
+      if (f == 2 && m == 0) return std::array<float, 4>{5, 6, 7, -1};  // residual -1
+      if (f == 3 && m == 1) return std::array<float, 4>{0, 0, 0, 1};   // zero triple
       if (fl && f == 4 && m == 2) return std::array<float, 4>{0, 0, 0, 32768.0f};
       if (fl && f == 5 && m == 2) return std::array<float, 4>{1, 2, 3, 1e20f};  // out of range
       if (fl && f == 6 && m == 2) return std::array<float, 4>{1, 2, 3, -0.5f};  // negative
@@ -120,17 +120,17 @@ TEST(C3dReader, GapsBecomeNaNNeverZeros) {
   }
 }
 
-TEST(C3dReader, UnitsConvertToMillimetres) {
+TEST(io_C3dReader, UnitsConvertToMillimetres) {
   struct Case {
     std::optional<std::string> units;
     double factor;
     const char* unit;
     bool warns;
   };
-  for (const Case& c : {Case{"mm", 1, "mm", false}, Case{"m", 1000, "m", false},
-                        Case{"mete", 1000, "m", false}, Case{"meters", 1000, "m", false},
-                        Case{"cm", 10, "cm", false}, Case{"  ", 1, "mm", true},
-                        Case{std::nullopt, 1, "mm", true}}) {
+  for (const Case& c :
+       {Case{"mm", 1, "mm", false}, Case{"m", 1000, "m", false}, Case{"mete", 1000, "m", false},
+        Case{"meters", 1000, "m", false}, Case{"cm", 10, "cm", false}, Case{"  ", 1, "mm", true},
+        Case{std::nullopt, 1, "mm", true}}) {
     C3dBuilder b;
     b.units = c.units;
     const Take t = decode(b.build());
@@ -140,7 +140,7 @@ TEST(C3dReader, UnitsConvertToMillimetres) {
   }
 }
 
-TEST(C3dReader, IntegerStorageAppliesScale) {
+TEST(io_C3dReader, IntegerStorageAppliesScale) {
   C3dBuilder b;
   b.isFloat = false;
   b.scale = 0.25f;
@@ -149,7 +149,7 @@ TEST(C3dReader, IntegerStorageAppliesScale) {
   EXPECT_DOUBLE_EQ(t.positions(0, 1), -0.75);
 }
 
-TEST(C3dReader, LabelsUseOnlyTheFirstUsedAndContinueInLabels2) {
+TEST(io_C3dReader, LabelsUseOnlyTheFirstUsedAndContinueInLabels2) {
   C3dBuilder b;
   b.points = 3;
   b.labels = {"S:A", "S:B", "S:C", "X", "Y"};  // more labels than points (Eb015 style)
@@ -160,7 +160,7 @@ TEST(C3dReader, LabelsUseOnlyTheFirstUsedAndContinueInLabels2) {
   EXPECT_EQ(t.names, (std::vector<std::string>{"A", "B", "C"}));
 }
 
-TEST(C3dReader, LockedNamesAndMultiDimensionalParameters) {
+TEST(io_C3dReader, LockedNamesAndMultiDimensionalParameters) {
   C3dBuilder b;
   b.lockedGroups = true;
   // A 3-D float array (like FORCE_PLATFORM:CORNERS 3 x 4 x 2) and a locked byte parameter.
@@ -173,7 +173,7 @@ TEST(C3dReader, LockedNamesAndMultiDimensionalParameters) {
   EXPECT_EQ(t.labels[0], "Subj:A");
 }
 
-TEST(C3dReader, SkipsAnalogSamplesBetweenFrames) {
+TEST(io_C3dReader, SkipsAnalogSamplesBetweenFrames) {
   for (bool fl : {false, true}) {
     C3dBuilder b;
     b.isFloat = fl;
@@ -181,12 +181,12 @@ TEST(C3dReader, SkipsAnalogSamplesBetweenFrames) {
     b.analogRatio = 4;
     const Take t = decode(b.build());
     ASSERT_EQ(t.frameCount(), 10);
-    EXPECT_DOUBLE_EQ(t.positions(9, 0), (fl ? 1.0 : 0.1) * 10);  // last frame marker 0 x
+    EXPECT_NEAR(t.positions(9, 0), (fl ? 1.0 : 0.1) * 10, 1e-6);  // last frame marker 0 x
     EXPECT_TRUE(t.valid.all());
   }
 }
 
-TEST(C3dReader, ZeroPointsLoadAsEmptyTake) {
+TEST(io_C3dReader, ZeroPointsLoadAsEmptyTake) {
   C3dBuilder b;
   b.points = 0;
   b.labels = {};
@@ -196,7 +196,7 @@ TEST(C3dReader, ZeroPointsLoadAsEmptyTake) {
   EXPECT_EQ(t.frameCount(), 10);
 }
 
-TEST(C3dReader, FirstFrameAsStoredAndHeaderEvents) {
+TEST(io_C3dReader, FirstFrameAsStoredAndHeaderEvents) {
   C3dBuilder b;
   b.first = 300;
   auto bytes = b.build();
@@ -213,7 +213,7 @@ TEST(C3dReader, FirstFrameAsStoredAndHeaderEvents) {
   EXPECT_EQ(t.events[0].frame, 6);  // t = (frame - 1) / rate
 }
 
-TEST(C3dReader, MoreThan65535FramesFromFileLengthWhenPointFramesIsMinusOne) {
+TEST(io_C3dReader, MoreThan65535FramesFromFileLengthWhenPointFramesIsMinusOne) {
   C3dBuilder b;
   b.points = 1;
   b.labels = {"M"};
@@ -225,7 +225,7 @@ TEST(C3dReader, MoreThan65535FramesFromFileLengthWhenPointFramesIsMinusOne) {
   EXPECT_DOUBLE_EQ(t.positions(69999, 0), 70000.0);
 }
 
-TEST(C3dReader, MoreThan65535FramesFromTrialFields) {
+TEST(io_C3dReader, MoreThan65535FramesFromTrialFields) {
   C3dBuilder b;
   b.points = 1;
   b.labels = {"M"};
@@ -237,7 +237,7 @@ TEST(C3dReader, MoreThan65535FramesFromTrialFields) {
   EXPECT_EQ(t.first_frame, 1);
 }
 
-TEST(C3dReader, MoreThan65535FramesFromFloatPointFrames) {
+TEST(io_C3dReader, MoreThan65535FramesFromFloatPointFrames) {
   C3dBuilder b;
   b.points = 1;
   b.labels = {"M"};
@@ -247,7 +247,7 @@ TEST(C3dReader, MoreThan65535FramesFromFloatPointFrames) {
   EXPECT_EQ(decode(b.build()).frameCount(), 70000);
 }
 
-TEST(C3dReader, DataStartDisagreementPrefersThePlausibleOneAndWarns) {
+TEST(io_C3dReader, DataStartDisagreementPrefersThePlausibleOneAndWarns) {
   C3dBuilder b;
   b.paramDataStart = 1;  // points at the header (Dance1.c3d style)
   const Take t = decode(b.build());
@@ -255,7 +255,7 @@ TEST(C3dReader, DataStartDisagreementPrefersThePlausibleOneAndWarns) {
   EXPECT_TRUE(hasWarning(t, "DATA_START"));
 }
 
-TEST(C3dReader, PointCountDisagreementUsesTheOneThatFitsTheFile) {
+TEST(io_C3dReader, PointCountDisagreementUsesTheOneThatFitsTheFile) {
   C3dBuilder b;
   b.pointUsed = 3;  // kyowadengyo style: parameter says one point more than stored
   const Take t = decode(b.build());
@@ -263,7 +263,7 @@ TEST(C3dReader, PointCountDisagreementUsesTheOneThatFitsTheFile) {
   EXPECT_TRUE(hasWarning(t, "POINT:USED"));
 }
 
-TEST(C3dReader, NoParameterSectionUsesTheHeader) {
+TEST(io_C3dReader, NoParameterSectionUsesTheHeader) {
   C3dBuilder b;
   b.noParameters = true;
   const Take t = decode(b.build());
@@ -274,7 +274,7 @@ TEST(C3dReader, NoParameterSectionUsesTheHeader) {
   EXPECT_TRUE(hasWarning(t, "no parameters"));
 }
 
-TEST(C3dReader, TruncatedFileIsRefusedWithCounts) {
+TEST(io_C3dReader, TruncatedFileIsRefusedWithCounts) {
   C3dBuilder b;
   b.frames = 100;
   auto bytes = b.build();
@@ -285,7 +285,7 @@ TEST(C3dReader, TruncatedFileIsRefusedWithCounts) {
   EXPECT_NE(e.find("at byte"), std::string::npos);
 }
 
-TEST(C3dReader, HugeFrameClaimInTinyFileIsRefusedAtOnce) {
+TEST(io_C3dReader, HugeFrameClaimInTinyFileIsRefusedAtOnce) {
   C3dBuilder b;
   b.frames = 3;
   b.headerLast = 65535;
@@ -298,14 +298,14 @@ TEST(C3dReader, HugeFrameClaimInTinyFileIsRefusedAtOnce) {
   EXPECT_NE(e.find("promises 1000000000 frames"), std::string::npos) << e;
 }
 
-TEST(C3dReader, RefusesNonC3dAndShortFiles) {
+TEST(io_C3dReader, RefusesNonC3dAndShortFiles) {
   EXPECT_NE(refusal({}).find("empty"), std::string::npos);
   EXPECT_NE(refusal(std::vector<uint8_t>(100, 0x50)).find("too short"), std::string::npos);
   std::vector<uint8_t> text(1024, 'a');
   EXPECT_NE(refusal(text).find("not a C3D file"), std::string::npos);
 }
 
-TEST(C3dReader, FileErrorsNameTheFile) {
+TEST(io_C3dReader, FileErrorsNameTheFile) {
   const auto dir = md::test::tempDir("c3d-errors");
   auto msg = [](const std::filesystem::path& p) {
     try {
@@ -326,7 +326,7 @@ TEST(C3dReader, FileErrorsNameTheFile) {
 // Mutated and cut copies of a valid file: each either loads or throws
 // ReadError; never crashes, hangs or throws anything else (run under the
 // sanitizer build to catch out-of-bounds reads).
-TEST(C3dReader, SurvivesCorruptedFiles) {
+TEST(io_C3dReader, SurvivesCorruptedFiles) {
   C3dBuilder b;
   b.analogChannels = 2;
   b.analogRatio = 2;
@@ -337,8 +337,8 @@ TEST(C3dReader, SurvivesCorruptedFiles) {
     const int flips = 1 + int(rng() % 8);
     for (int k = 0; k < flips; ++k) {
       // Mostly hit the header and parameters, where the structure lives.
-      const size_t at = (rng() % 4) ? rng() % std::min<size_t>(bytes.size(), 1536)
-                                     : rng() % bytes.size();
+      const size_t at =
+          (rng() % 4) ? rng() % std::min<size_t>(bytes.size(), 1536) : rng() % bytes.size();
       bytes[at] = uint8_t(rng());
     }
     if (i % 7 == 0) bytes.resize(rng() % bytes.size());

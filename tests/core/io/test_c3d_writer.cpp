@@ -18,8 +18,10 @@ Take makeTake(int64_t frames, int markers) {
   t.rate_hz = 120.0;
   t.first_frame = 7;
   for (int m = 0; m < markers; ++m) {
-    t.labels.push_back("Subj:M" + std::to_string(m));
-    t.names.push_back("M" + std::to_string(m));
+    std::string name = "M";
+    name += std::to_string(m);
+    t.names.push_back(name);
+    t.labels.push_back(std::string("Subj:").append(name));
   }
   t.resize(frames, markers);
   for (int64_t f = 0; f < frames; ++f)
@@ -56,7 +58,7 @@ void expectSameTake(const Take& a, const Take& b) {
 
 }  // namespace
 
-TEST(C3dWriter, RoundTripKeepsEverything) {
+TEST(io_C3dWriter, RoundTripKeepsEverything) {
   const Take t = makeTake(500, 5);
   const auto dir = md::test::tempDir("c3d-writer");
   const auto path = dir / "take.c3d";
@@ -82,7 +84,7 @@ TEST(C3dWriter, RoundTripKeepsEverything) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(C3dWriter, GapsAreStoredAsZeroWithResidualMinusOne) {
+TEST(io_C3dWriter, GapsAreStoredAsZeroWithResidualMinusOne) {
   const Take t = makeTake(20, 2);
   const auto bytes = md::io::encodeC3d(t);
   const size_t data = (size_t(bytes[16] | (bytes[17] << 8)) - 1) * 512;
@@ -96,7 +98,7 @@ TEST(C3dWriter, GapsAreStoredAsZeroWithResidualMinusOne) {
   EXPECT_EQ(v[3], -1.0f);
 }
 
-TEST(C3dWriter, MoreThan65535Frames) {
+TEST(io_C3dWriter, MoreThan65535Frames) {
   const Take t = makeTake(70000, 2);
   const auto dir = md::test::tempDir("c3d-long");
   const auto path = dir / "long.c3d";
@@ -108,7 +110,7 @@ TEST(C3dWriter, MoreThan65535Frames) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(C3dWriter, ZeroMarkersAndManyLabels) {
+TEST(io_C3dWriter, ZeroMarkersAndManyLabels) {
   const Take empty = makeTake(5, 0);
   const Take r0 = md::io::decodeC3d(md::io::encodeC3d(empty), "empty.c3d");
   EXPECT_EQ(r0.markerCount(), 0);
@@ -118,12 +120,12 @@ TEST(C3dWriter, ZeroMarkersAndManyLabels) {
   expectSameTake(many, r1);
 }
 
-TEST(C3dWriter, UnwritableTargetThrows) {
+TEST(io_C3dWriter, UnwritableTargetThrows) {
   const Take t = makeTake(5, 1);
   EXPECT_THROW(md::io::writeC3d(t, "/nonexistent-dir/x/take.c3d"), std::runtime_error);
 }
 
-TEST(C3dWriter, RealFilesRoundTrip) {
+TEST(io_C3dWriter, RealFilesRoundTrip) {
   MD_REQUIRE_SHARED_DATA();
   for (const char* f : {"c3d-org/sample_02/pc_real.c3d", "c3d-org/sample_01/Eb015vi.c3d",
                         "choreonet/c3d/mm_tg_03_1.c3d"}) {

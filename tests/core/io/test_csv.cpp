@@ -43,8 +43,7 @@ TEST(CsvExport, QuotesAwkwardNamesAndNamesBlankLabels) {
   t.rate_hz = 0;  // unknown rate: empty time cells
   const std::string csv = md::io::formatCsv(t);
   const std::string header = csv.substr(0, csv.find('\n'));
-  EXPECT_EQ(header,
-            "frame,time_s,\"a,b_x\",\"a,b_y\",\"a,b_z\",marker2_x,marker2_y,marker2_z");
+  EXPECT_EQ(header, "frame,time_s,\"a,b_x\",\"a,b_y\",\"a,b_z\",marker2_x,marker2_y,marker2_z");
   EXPECT_EQ(csv.substr(csv.find('\n') + 1, 4), "10,,");
   t.labels = {"say \"hi\"", "x"};
   EXPECT_EQ(md::io::formatCsv(t).substr(13, 14), "\"say \"\"hi\"\"_x\"");

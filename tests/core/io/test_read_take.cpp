@@ -18,7 +18,7 @@ std::string refusal(const std::filesystem::path& p) {
 }
 }  // namespace
 
-TEST(ReadTake, ReadsC3dByExtensionAndByContent) {
+TEST(io_ReadTake, ReadsC3dByExtensionAndByContent) {
   const auto local = md::test::testData("c3d/pc_real.c3d");
   const md::Take t = md::io::readTake(local);
   EXPECT_EQ(t.format, "c3d");
@@ -31,7 +31,7 @@ TEST(ReadTake, ReadsC3dByExtensionAndByContent) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ReadTake, RefusesUnsupportedEmptyMissingAndDirectories) {
+TEST(io_ReadTake, RefusesUnsupportedEmptyMissingAndDirectories) {
   const auto dir = md::test::tempDir("read-take-bad");
   std::ofstream(dir / "notes.txt") << "hello, not motion capture\n";
   EXPECT_NE(refusal(dir / "notes.txt").find("unsupported format"), std::string::npos);
@@ -42,7 +42,7 @@ TEST(ReadTake, RefusesUnsupportedEmptyMissingAndDirectories) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(ReadTake, DemoFilesLoad) {
+TEST(io_ReadTake, DemoFilesLoad) {
   for (const char* f : {"resources/demo/15.c3d", "resources/demo/ll_qq_02_2.c3d"}) {
     const md::Take t = md::io::readTake(md::test::sourceDir() / f);
     EXPECT_EQ(t.markerCount(), 41) << f;

@@ -2,8 +2,8 @@
 // z-up rotation being a proper rotation (never an axis swap).
 #include "io/VerticalAxis.h"
 
-#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+#include <Eigen/Geometry>
 
 #include <cmath>
 
@@ -38,7 +38,7 @@ Take figure(Axis up, bool named) {
 
 }  // namespace
 
-TEST(VerticalAxis, ParsesScreenAxes) {
+TEST(io_VerticalAxis, ParsesScreenAxes) {
   EXPECT_EQ(md::io::parseScreenAxis("+Z"), Axis::Z);
   EXPECT_EQ(md::io::parseScreenAxis("-Y"), Axis::Y);
   EXPECT_EQ(md::io::parseScreenAxis(" x "), Axis::X);
@@ -46,7 +46,7 @@ TEST(VerticalAxis, ParsesScreenAxes) {
   EXPECT_FALSE(md::io::parseScreenAxis(""));
 }
 
-TEST(VerticalAxis, DetectsHeadAboveFeet) {
+TEST(io_VerticalAxis, DetectsHeadAboveFeet) {
   for (Axis a : {Axis::X, Axis::Y, Axis::Z}) {
     std::string why;
     EXPECT_EQ(md::io::detectVerticalAxis(figure(a, true), &why), a);
@@ -54,18 +54,18 @@ TEST(VerticalAxis, DetectsHeadAboveFeet) {
   }
 }
 
-TEST(VerticalAxis, DetectsFromPointCloudWithoutNames) {
+TEST(io_VerticalAxis, DetectsFromPointCloudWithoutNames) {
   std::string why;
   EXPECT_EQ(md::io::detectVerticalAxis(figure(Axis::Y, false), &why), Axis::Y);
   EXPECT_NE(why.find("extent"), std::string::npos);
 }
 
-TEST(VerticalAxis, EmptyTakeDefaultsToZ) {
+TEST(io_VerticalAxis, EmptyTakeDefaultsToZ) {
   Take t;
   EXPECT_EQ(md::io::detectVerticalAxis(t), Axis::Z);
 }
 
-TEST(VerticalAxis, RotationIsProperAndMapsUpToZ) {
+TEST(io_VerticalAxis, RotationIsProperAndMapsUpToZ) {
   Take t = figure(Axis::Y, true);
   t.vertical = Axis::Y;
   // A right-handed triad stored as three markers of frame 0, plus a gap.

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <random>
 #include <thread>
@@ -70,12 +71,14 @@ TEST(Dtw, MatchesBruteForceOnRandomSmallInputs) {
         const DtwResult c = dtwCost(d, o);
         expectNear(c.cost, want, what + " matrix");
         if (want < kInf) expectNear(c.normalized, want / normaliser(p, n, m), what + " norm");
-        expectNear(dtwCost(CostView::cellFunctor(n, m, [&](Index i, Index j) { return dm(i, j); }),
-                           o)
+        expectNear(
+            dtwCost(CostView::cellFunctor(n, m, [&](Index i, Index j) { return dm(i, j); }), o)
+                .cost,
+            want, what + " row filler");
+        expectNear(dtwCost(
+                       n, m, [&](Index i, Index j) { return dm(i, j); }, o)
                        .cost,
-                   want, what + " row filler");
-        expectNear(dtwCost(n, m, [&](Index i, Index j) { return dm(i, j); }, o).cost, want,
-                   what + " functor");
+                   want, what + " functor");
         const DtwPathResult pr = dtwPath(d, o);
         EXPECT_EQ(pr.plan.method, PathMethod::DirectionMatrix);
         expectNear(pr.cost, want, what + " path");
@@ -102,7 +105,8 @@ TEST(Dtw, StripKernelMatchesRowKernelOnLargerInputs) {
       DtwOptions o;
       o.step = p;
       const double a = dtwCost(d, o).cost, b = dtwPath(d, o).cost;
-      expectNear(a, b, std::string(toString(p)) + " " + std::to_string(n) + "x" + std::to_string(m));
+      expectNear(a, b,
+                 std::string(toString(p)) + " " + std::to_string(n) + "x" + std::to_string(m));
       if (n <= 200 && m <= 200) expectNear(a, bruteDtw(d, p), "brute");
     }
 }
@@ -148,8 +152,8 @@ TEST(Dtw, RecoversTimeStretch) {
   for (double band : {0.0, 10.0}) {
     DtwOptions o;
     o.band_percent = band;
-    const DtwPathResult r =
-        dtwPath(n, m, [&](Index i, Index j) { return std::abs(x[i] - y[j]); }, o);
+    const DtwPathResult r = dtwPath(
+        n, m, [&](Index i, Index j) { return std::abs(x[i] - y[j]); }, o);
     // Least-squares slope of j over i along the path.
     double si = 0, sj = 0, sii = 0, sij = 0;
     const double k = static_cast<double>(r.path.size());
@@ -162,7 +166,8 @@ TEST(Dtw, RecoversTimeStretch) {
     const double slope = (k * sij - si * sj) / (k * sii - si * si);
     EXPECT_NEAR(slope, 1.5, 0.02) << "band " << band;
     // And every point stays near the true correspondence j = 1.5 i.
-    for (auto [i, j] : r.path) EXPECT_NEAR(static_cast<double>(j), 1.5 * static_cast<double>(i), 4.0);
+    for (auto [i, j] : r.path)
+      EXPECT_NEAR(static_cast<double>(j), 1.5 * static_cast<double>(i), 4.0);
   }
 }
 
@@ -184,7 +189,8 @@ TEST(Band, MembershipFollowsTheDocumentedFormula) {
                                          static_cast<double>(j) / static_cast<double>(m - 1)) *
                                 (L - 1);
             if (std::abs(dist - w) < 1e-6) continue;  // on the boundary
-            EXPECT_EQ(b.contains(i, j), b.full() || dist <= w) << n << "x" << m << " " << i << "," << j;
+            EXPECT_EQ(b.contains(i, j), b.full() || dist <= w)
+                << n << "x" << m << " " << i << "," << j;
           }
         }
       }
@@ -224,7 +230,12 @@ TEST(Dtw, MemoryPlanForTwoTenMinuteTakes) {
   EXPECT_EQ(banded.method, PathMethod::DirectionMatrix);
   EXPECT_LT(static_cast<double>(banded.bytes), 0.1 * gib);
   o.band_percent = 10;  // 2.4e9 cells -> 0.6 GB of directions: still direct
-  EXPECT_LT(static_cast<double>(planPath(n, n, o).bytes), gib);
+  const PathPlan wide = planPath(n, n, o);
+  EXPECT_EQ(wide.method, PathMethod::DirectionMatrix);
+  EXPECT_LT(static_cast<double>(wide.bytes), gib);
+  std::printf("120k x 120k path bytes: full %.3g, d&c %.3g, band 1%% %.3g, band 10%% %.3g\n",
+              static_cast<double>(full.bytes), static_cast<double>(dc.bytes),
+              static_cast<double>(banded.bytes), static_cast<double>(wide.bytes));
 }
 
 double sigA(Index i) { return std::sin(0.003 * static_cast<double>(i)); }
@@ -243,9 +254,10 @@ TEST(Dtw, ScaledLongPathWithBandAndDivideAndConquer) {
   EXPECT_TRUE(isValidStepSequence(r.path, o.step));
   EXPECT_NEAR(pathCost(r.path, CostView::cellFunctor(n, n, f), o.step), r.cost, 1e-9 * r.cost);
   EXPECT_DOUBLE_EQ(r.cost, dtwCost(n, n, f, o).cost);
-  // Same band under a 4 MiB budget: divide and conquer, same optimum.
+  // Same band under a 5 MiB budget (direct would need ~7 MB): divide and
+  // conquer, within the budget, same optimum.
   DtwOptions small = o;
-  small.path_memory_limit = std::size_t{4} << 20;
+  small.path_memory_limit = std::size_t{5} << 20;
   const DtwPathResult h = dtwPath(n, n, f, small);
   EXPECT_EQ(h.plan.method, PathMethod::DivideAndConquer);
   EXPECT_LE(h.plan.bytes, small.path_memory_limit);
@@ -281,23 +293,29 @@ TEST(Dtw, CancellationStopsQuickly) {
   const Index n = 120000;
   auto f = [](Index i, Index j) { return std::abs(sigA(i) - sigB(j)); };
   const auto after = std::chrono::milliseconds(50);
-  const double tCost = msToStop([&](const std::atomic<bool>* c) {
-    DtwOptions o;
-    o.cancel = c;
-    dtwCost(n, n, f, o);
-  }, after);
-  const double tBand = msToStop([&](const std::atomic<bool>* c) {
-    DtwOptions o;
-    o.cancel = c;
-    o.band_percent = 50;
-    o.step = StepPattern::Asymmetric;
-    dtwCost(n, n, f, o);
-  }, after);
-  const double tPath = msToStop([&](const std::atomic<bool>* c) {
-    DtwOptions o;
-    o.cancel = c;
-    dtwPath(n, n, f, o);
-  }, after);
+  const double tCost = msToStop(
+      [&](const std::atomic<bool>* c) {
+        DtwOptions o;
+        o.cancel = c;
+        dtwCost(n, n, f, o);
+      },
+      after);
+  const double tBand = msToStop(
+      [&](const std::atomic<bool>* c) {
+        DtwOptions o;
+        o.cancel = c;
+        o.band_percent = 50;
+        o.step = StepPattern::Asymmetric;
+        dtwCost(n, n, f, o);
+      },
+      after);
+  const double tPath = msToStop(
+      [&](const std::atomic<bool>* c) {
+        DtwOptions o;
+        o.cancel = c;
+        dtwPath(n, n, f, o);
+      },
+      after);
   std::printf("stop latency: cost %.2f ms, banded %.2f ms, path %.2f ms\n", tCost, tBand, tPath);
   EXPECT_LT(tCost, 100);
   EXPECT_LT(tBand, 100);

@@ -8,6 +8,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -37,19 +38,20 @@ Pool makePool(int count, unsigned seed) {
     Eigen::VectorXd s(m);
     const double amp = 0.2 + 0.05 * (k % 13);
     for (Index j = 0; j < m; ++j)
-      s[j] = std::sin(0.1 * static_cast<double>(j) * 100.0 / static_cast<double>(m)) + amp * noise(rng);
+      s[j] = std::sin(0.1 * static_cast<double>(j) * 100.0 / static_cast<double>(m)) +
+             amp * noise(rng);
     p.sigs[static_cast<std::size_t>(k)] = s;
   }
   p.mats.reserve(static_cast<std::size_t>(count));
   for (int k = 0; k < count; ++k) {
     const Eigen::VectorXd& s = p.sigs[static_cast<std::size_t>(k)];
     if (k % 2 == 0) {
-      p.mats.emplace_back((p.ref.replicate(1, s.size()) - s.transpose().replicate(n, 1)).cwiseAbs());
+      p.mats.emplace_back(
+          (p.ref.replicate(1, s.size()) - s.transpose().replicate(n, 1)).cwiseAbs());
       p.views.push_back(CostView::matrix(p.mats.back()));
     } else {
-      p.views.push_back(CostView::cellFunctor(n, s.size(), [&r = p.ref, &s](Index i, Index j) {
-        return std::abs(r[i] - s[j]);
-      }));
+      p.views.push_back(CostView::cellFunctor(
+          n, s.size(), [&r = p.ref, &s](Index i, Index j) { return std::abs(r[i] - s[j]); }));
     }
   }
   return p;
@@ -139,7 +141,8 @@ TEST(Ranking, CancellationStopsAllWorkersQuickly) {
   // Four 30,000 x 30,000 on-the-fly targets: ~minutes of work.
   const Index n = 30000;
   auto f = [](Index i, Index j) {
-    return std::abs(std::sin(0.001 * static_cast<double>(i)) - std::cos(0.001 * static_cast<double>(j)));
+    return std::abs(std::sin(0.001 * static_cast<double>(i)) -
+                    std::cos(0.001 * static_cast<double>(j)));
   };
   std::vector<CostView> v(4, CostView::cellFunctor(n, n, f));
   std::atomic<bool> stop{false};

@@ -28,8 +28,8 @@ TEST(SubsequenceDtw, MatchesBruteForceOverAllSpans) {
       o.dtw.step = p;
       const double want = test::bruteSubsequence(dm, p);
       const auto got = subsequenceDtw(d, o);
-      const std::string what = std::string(toString(p)) + " " + std::to_string(n) + "x" +
-                               std::to_string(m);
+      const std::string what =
+          std::string(toString(p)) + " " + std::to_string(n) + "x" + std::to_string(m);
       if (want == kInf) {
         EXPECT_TRUE(got.empty()) << what;
         continue;
@@ -38,8 +38,7 @@ TEST(SubsequenceDtw, MatchesBruteForceOverAllSpans) {
       const SubsequenceMatch& mt = got[0];
       EXPECT_NEAR(mt.normalized, want, 1e-12) << what;
       // The reported span really has that closed-DTW cost.
-      EXPECT_NEAR(test::bruteDtw(dm.middleCols(mt.start, mt.end - mt.start + 1), p), mt.cost,
-                  1e-12)
+      EXPECT_NEAR(test::bruteDtw(dm.middleCols(mt.start, mt.end - mt.start + 1), p), mt.cost, 1e-12)
           << what;
       ASSERT_FALSE(mt.path.empty());
       EXPECT_EQ(mt.path.front(), PathPoint(0, mt.start)) << what;
@@ -62,7 +61,9 @@ TEST(SubsequenceDtw, MatchesBruteForceOverAllSpans) {
   }
 }
 
-double wave(double t) { return std::sin(t) + 0.6 * std::sin(2.3 * t + 0.4) + 0.3 * std::cos(5.1 * t); }
+double wave(double t) {
+  return std::sin(t) + 0.6 * std::sin(2.3 * t + 0.4) + 0.3 * std::cos(5.1 * t);
+}
 
 TEST(SubsequenceDtw, FindsEmbeddedSegments) {
   // Target: noise-like background with the query inserted at 300 as is, and
@@ -77,7 +78,8 @@ TEST(SubsequenceDtw, FindsEmbeddedSegments) {
   const Index len2 = 156;  // 1.3 x 120
   for (Index k = 0; k < len2; ++k)
     t[1200 + k] = wave(0.1 * static_cast<double>(k) / 1.3) + 0.01 * noise(rng);
-  const CostView d = CostView::cellFunctor(n, m, [&](Index i, Index j) { return std::abs(q[i] - t[j]); });
+  const CostView d =
+      CostView::cellFunctor(n, m, [&](Index i, Index j) { return std::abs(q[i] - t[j]); });
   SubsequenceOptions o;
   o.k = 2;
   const auto got = subsequenceDtw(d, o);

@@ -23,8 +23,10 @@ Take makeTake(int64_t frames, int markers, double rate, F f) {
   t.name = "synthetic";
   t.rate_hz = rate;
   for (int m = 0; m < markers; ++m) {
-    t.labels.push_back("M" + std::to_string(m));
-    t.names.push_back("M" + std::to_string(m));
+    std::string label(1, 'M');  // appended, not "M" + ...: g++ 12 warns falsely (-Wrestrict)
+    label += std::to_string(m);
+    t.labels.push_back(label);
+    t.names.push_back(label);
   }
   t.resize(frames, markers);
   for (int64_t i = 0; i < frames; ++i)
