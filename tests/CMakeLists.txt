@@ -19,10 +19,11 @@ foreach(stage IN LISTS MD_STAGES)
 endforeach()
 
 # Tests of the command-line tool (tests/app/*.cpp, GoogleTest, run the real binary).
-file(GLOB _app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/*.cpp)
+file(GLOB _app_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/app/test_*.cpp)
 if(_app_tests)
-  add_executable(test_cli ${_app_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp)
-  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support)
+  add_executable(test_cli ${_app_tests} ${CMAKE_CURRENT_SOURCE_DIR}/support/TestData.cpp
+    ${CMAKE_CURRENT_SOURCE_DIR}/app/CliRun.cpp)
+  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${CMAKE_CURRENT_SOURCE_DIR}/app)
   target_link_libraries(test_cli PRIVATE motiondiff_core GTest::gtest GTest::gtest_main)
   target_compile_definitions(test_cli PRIVATE
     MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}" MD_TEST_DATA="${MD_TEST_DATA}"

@@ -3,10 +3,9 @@
 #include "io/ReadError.h"
 #include "io/detail/TextParse.h"
 
-#include <Eigen/Geometry>
-
 #include <array>
 #include <cmath>
+#include <map>
 #include <numbers>
 #include <set>
 #include <stdexcept>
@@ -238,9 +237,15 @@ class HierarchyParser {
                               (b.text.empty() ? std::string("end of file") : excerpt(b.text)));
   }
 
+  // "<parent>_end", then "_end2", "_end3", ...: the per-parent counter keeps
+  // this linear even for thousands of End Sites under one joint.
   std::string endSiteName(const std::string& parent) {
-    std::string name = parent + "_end";
-    for (int k = 2; used_.count(name); ++k) name = parent + "_end" + std::to_string(k);
+    int& k = endSites_[parent];
+    std::string name;
+    do {
+      ++k;
+      name = parent + "_end" + (k == 1 ? std::string() : std::to_string(k));
+    } while (used_.count(name));
     return name;
   }
 
@@ -294,6 +299,7 @@ class HierarchyParser {
   Tokenizer tk_;
   const std::filesystem::path& source_;
   std::set<std::string> used_;
+  std::map<std::string, int> endSites_;
 };
 
 }  // namespace

@@ -28,8 +28,14 @@ struct CostView {
   Index stride = 0;              // distance between rows of data
   RowFill fill;                  // used when data is null
 
-  static CostView matrix(const CostRef& c) {
-    return CostView{c.rows(), c.cols(), c.data(), c.outerStride(), {}};
+  // Keeps a pointer: the matrix must outlive the view. Takes a CostMatrix (not
+  // a CostRef) so that a column-major argument cannot bind to a temporary copy.
+  static CostView matrix(const CostMatrix& c) {
+    return raw(c.data(), c.rows(), c.cols(), c.cols());
+  }
+  // Any row-major storage: element (i, j) at data[i * stride + j].
+  static CostView raw(const double* data, Index rows, Index cols, Index stride) {
+    return CostView{rows, cols, data, stride, {}};
   }
   static CostView rowFiller(Index rows, Index cols, RowFill f) {
     return CostView{rows, cols, nullptr, 0, std::move(f)};

@@ -124,7 +124,7 @@ std::vector<SubsequenceMatch> subsequenceDtw(const CostView& d, const Subsequenc
 }
 
 std::vector<SubsequenceMatch> subsequenceDtw(const CostRef& d, const SubsequenceOptions& o) {
-  return subsequenceDtw(CostView::matrix(d), o);
+  return subsequenceDtw(CostView::raw(d.data(), d.rows(), d.cols(), d.outerStride()), o);
 }
 
 }  // namespace md::match

@@ -23,7 +23,7 @@ void checkTake(const md::Take& t) {
   check(t.frameCount() > 0 && t.rate_hz > 0);
   for (Eigen::Index f = 0; f < t.positions.rows(); ++f)
     for (Eigen::Index c = 0; c < t.positions.cols(); ++c)
-      check(t.valid(f, c / 3) == std::isfinite(t.positions(f, c)) || t.valid(f, c / 3));
+      check(t.valid(f, c / 3) ? std::isfinite(t.positions(f, c)) : std::isnan(t.positions(f, c)));
 }
 }  // namespace
 

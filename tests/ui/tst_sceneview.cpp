@@ -7,6 +7,7 @@
 #include "UiTestSupport.h"
 
 #include <QElapsedTimer>
+#include <QSignalSpy>
 
 #include <algorithm>
 #include <vector>
@@ -121,23 +122,27 @@ class TestSceneView : public QObject {
     v.setTake(Role::Reference, ref_);
     v.setTake(Role::Target, tgt_);
     v.setFinishForTiming(true);  // wait for llvmpipe, so the numbers are the real cost
-    std::vector<double> render, paint, whole;
-    for (int i = 0; i < 40; ++i) {
-      v.showFrames(i, i);
-      QElapsedTimer t;
-      t.start();
-      v.repaint();  // synchronous: paintGL plus Qt's composition and swap
-      whole.push_back(t.nsecsElapsed() * 1e-6);
+    QTest::qWait(200);           // let the first frame (shader compilation) pass
+    // Play: each rendered frame asks for the next, as playback does, so the
+    // period between frames includes Qt's composition and buffer swap.
+    constexpr int kFrames = 40;
+    std::vector<double> render, paint;
+    int n = 0;
+    connect(&v, &SceneView::frameRendered, this, [&] {
       render.push_back(v.lastTiming().render_ms);
       paint.push_back(v.lastTiming().paint_ms);
-    }
+      if (++n < kFrames) v.showFrames(n, n);
+    });
+    QElapsedTimer period;
+    period.start();
+    v.showFrames(0, 0);
+    QTRY_VERIFY_WITH_TIMEOUT(n >= kFrames, 60000);
+    const double whole = period.nsecsElapsed() * 1e-6 / kFrames;
     qInfo(
-        "1280x720, 2 x 41 markers: Render() median %.1f ms, paintGL median %.1f ms, "
-        "repaint (with Qt) median %.1f ms (min %.1f / %.1f / %.1f)",
-        median(render), median(paint), median(whole),
-        *std::min_element(render.begin(), render.end()),
-        *std::min_element(paint.begin(), paint.end()),
-        *std::min_element(whole.begin(), whole.end()));
+        "1280x720, 2 x 41 markers, %d frames: Render() median %.1f ms (min %.1f), "
+        "paintGL median %.1f ms (min %.1f), frame period with Qt %.1f ms",
+        kFrames, median(render), *std::min_element(render.begin(), render.end()), median(paint),
+        *std::min_element(paint.begin(), paint.end()), whole);
     QVERIFY(median(render) > 0.0);
     QVERIFY(median(paint) >= median(render));
     QVERIFY2(median(paint) < 500.0, "a frame takes longer than half a second");

@@ -183,6 +183,16 @@ Frame Time: .0083333
   EXPECT_DOUBLE_EQ(t.rate_hz, 120.0) << "1 / .0083333 snapped to whole hertz";
 }
 
+TEST(BvhReader, ManyEndSitesUnderOneJointStayLinear) {
+  // Found while reviewing for the fuzzer: naming must not rescan all previous names.
+  std::string text = "HIERARCHY\nROOT A\n{\nOFFSET 0 0 0\nCHANNELS 1 Xrotation\n";
+  for (int i = 0; i < 20000; ++i) text += "End Site { OFFSET 0 1 0 }\n";
+  text += "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0\n";
+  const Take t = parseBvh(text, "ends.bvh");
+  ASSERT_EQ(t.markerCount(), 20001);
+  EXPECT_EQ(t.labels.back(), "A_end20000");
+}
+
 TEST(BvhReader, RateFromFrameTime) {
   auto rate = [](const std::string& ft) {
     const std::string text =

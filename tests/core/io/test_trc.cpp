@@ -261,6 +261,22 @@ TEST(TrcWriter, RoundTripIsExactToTheWrittenPrecision) {
   EXPECT_EQ(files, 2);
 }
 
+TEST(TrcWriter, KeepsAnUnnamedMarkerThatIsNeverSeen) {
+  // Found by fuzz_trc: a last marker with a blank label and no data at all is
+  // written as empty cells only; the X/Y/Z line must keep it in the take.
+  Take t;
+  t.rate_hz = 60;
+  t.labels = {"A", ""};
+  t.names = {"A", ""};
+  t.resize(3, 2);
+  t.positions.block(0, 0, 3, 3).setConstant(1.0);
+  t.valid.col(0).setConstant(true);
+  const Take back = parseTrc(md::io::formatTrc(t), "x.trc");
+  ASSERT_EQ(back.markerCount(), 2);
+  EXPECT_EQ(back.labels, t.labels);
+  EXPECT_TRUE((back.valid == t.valid).all());
+}
+
 TEST(TrcWriter, ReplacesAnExistingFileAndReportsFailures) {
   const auto dir = md::test::tempDir("trc-write");
   const auto p = dir / "t.trc";

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <mutex>
 #include <random>
 #include <thread>
@@ -23,9 +24,11 @@ struct Pool {
   std::vector<CostView> views;
 };
 
-// Half the targets as precomputed matrices, half as on-the-fly functors.
-Pool makePool(int count, unsigned seed) {
-  Pool p;
+// Half the targets as precomputed matrices, half as on-the-fly functors. On
+// the heap: the views point into the pool, which must not move.
+std::unique_ptr<Pool> makePool(int count, unsigned seed) {
+  auto pp = std::make_unique<Pool>();
+  Pool& p = *pp;
   std::mt19937 rng(seed);
   std::uniform_int_distribution<int> len(40, 160);
   std::normal_distribution<double> noise(0, 1);
@@ -54,11 +57,12 @@ Pool makePool(int count, unsigned seed) {
           n, s.size(), [&r = p.ref, &s](Index i, Index j) { return std::abs(r[i] - s[j]); }));
     }
   }
-  return p;
+  return pp;
 }
 
 TEST(Ranking, ParallelEqualsSerialAndDirectDtw) {
-  const Pool p = makePool(40, 1);
+  const auto pp = makePool(40, 1);
+  const Pool& p = *pp;
   for (double band : {0.0, 10.0}) {
     RankingOptions o;
     o.dtw.band_percent = band;
@@ -84,7 +88,8 @@ TEST(Ranking, ParallelEqualsSerialAndDirectDtw) {
 }
 
 TEST(Ranking, PrunedTopKEqualsFullRankingTopK) {
-  const Pool p = makePool(60, 2);
+  const auto pp = makePool(60, 2);
+  const Pool& p = *pp;
   for (StepPattern st : {StepPattern::Symmetric2, StepPattern::Symmetric1, StepPattern::Asymmetric})
     for (double band : {0.0, 15.0})
       for (std::size_t k : {1u, 2u, 5u}) {
@@ -123,7 +128,8 @@ TEST(Ranking, TiesAreBrokenByIndexAndKeptByPruning) {
 }
 
 TEST(Ranking, ReportsProgress) {
-  const Pool p = makePool(25, 3);
+  const auto pp = makePool(25, 3);
+  const Pool& p = *pp;
   RankingOptions o;
   std::mutex mu;
   std::vector<std::size_t> seen;

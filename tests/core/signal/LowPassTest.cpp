@@ -26,16 +26,16 @@ std::vector<double> column(const Take& t, int m, int a, int64_t b, int64_t e) {
   return v;
 }
 
-struct Run {
+struct RunSpan {
   int m;
   int64_t b, e;
 };
 
 // Each run must equal the plain filtfilt of that run alone with padlen min(default, L - 1).
 void expectRunsMatchBruteForce(const Take& before, const Take& after, const FilterCoefficients& c,
-                               const std::vector<Run>& runs) {
+                               const std::vector<RunSpan>& runs) {
   const int def = 3 * static_cast<int>(c.a.size());
-  for (const Run& run : runs)
+  for (const RunSpan& run : runs)
     for (int a = 0; a < 3; ++a) {
       const auto in = column(before, run.m, a, run.b, run.e);
       const int pad = std::min<int>(def, static_cast<int>(in.size()) - 1);
@@ -66,6 +66,23 @@ TEST(SignalLowPass, FiltersEachValidRunSeparatelyLikeFiltfiltOnThatRun) {
   }
   // Filtering across the gap would differ: the run boundary matters.
   EXPECT_NE(t.positions(99, 0), before.positions(99, 0));
+}
+
+// More markers than one processing chunk, each with its own gap, still filtered run by run.
+TEST(SignalLowPass, ManyMarkersWithDifferentGapsEachMatchTheBruteForce) {
+  Take t = makeTake(120, 19, 100.0, noisyValue);
+  std::vector<RunSpan> runs;
+  for (int m = 0; m < 19; ++m) {
+    const int64_t b = 5 * m, e = 5 * m + 1 + m % 4;  // gap [b, e)
+    makeGap(t, m, b, e);
+    if (b > 0) runs.push_back({m, 0, b});
+    runs.push_back({m, e, 120});
+  }
+  const Take before = t;
+  const FilterReport r = lowPass(t, FilterOptions{});
+  EXPECT_EQ(r.runs_filtered + static_cast<int64_t>(r.unfiltered.size()),
+            static_cast<int64_t>(runs.size()));
+  expectRunsMatchBruteForce(before, t, butterworthLowpass(2, 6.0, 100.0), runs);
 }
 
 TEST(SignalLowPass, ShortRunsUseTheLongestPaddingAndTinyRunsStayAsTheyAre) {

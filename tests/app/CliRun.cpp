@@ -1,0 +1,51 @@
+#include "CliRun.h"
+
+#include "TestData.h"
+
+#include <sys/wait.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace md::test {
+
+namespace {
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string shellQuote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+}  // namespace
+
+CliRun runCli(const std::vector<std::string>& args) {
+  static std::atomic<int> n{0};
+  const auto dir = tempDir("cli-" + std::to_string(n++));
+  std::string cmd = shellQuote(MD_CLI);
+  for (const auto& a : args) cmd += " " + shellQuote(a);
+  cmd += " </dev/null >" + shellQuote((dir / "out").string()) + " 2>" +
+         shellQuote((dir / "err").string());
+  const int status = std::system(cmd.c_str());
+  CliRun r;
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = slurp(dir / "out");
+  r.err = slurp(dir / "err");
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+int lineCount(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n';
+  return n;
+}
+
+}  // namespace md::test

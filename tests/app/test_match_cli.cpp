@@ -1,0 +1,91 @@
+// identify, sweep and align through the real binary on the bundled demo takes.
+#include "CliRun.h"
+#include "TestData.h"
+#include "io/Json.h"
+
+#include <gtest/gtest.h>
+
+using md::test::runCli;
+namespace json = md::json;
+
+namespace {
+std::string demo(const std::string& f) { return (md::test::sourceDir() / "resources/demo" / f).string(); }
+}  // namespace
+
+TEST(cli_Identify, JsonHoldsScoresAndRanking) {
+  auto r = runCli({"identify", "--reference", demo("15.c3d"), "--reference-segments", demo("15.csv"),
+                   "--target", demo("15.c3d"), "--criterion", "velocity", "--markers", "3",
+                   "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto v = json::parse(r.out);
+  for (const char* k : {"rate", "top1", "balanced", "references", "skipped", "criterion", "markers",
+                        "ranking"})
+    EXPECT_NE(v.find(k), nullptr) << k;
+  EXPECT_EQ(v.at("criterion").asString(), "velocity");
+  EXPECT_EQ(v.at("markers").asInt(), 3);
+  const auto& ranking = v.at("ranking").asArray();
+  ASSERT_EQ(ranking.size(), 21u);  // 15.csv: 21 clips; the sibling 15.csv is used for the target
+  const auto& first = ranking[0];
+  EXPECT_EQ(first.at("label").asString(), "C-1");
+  EXPECT_EQ(first.at("start_frame").asInt(), 1105);
+  const auto& targets = first.at("targets").asArray();
+  ASSERT_EQ(targets.size(), 20u);
+  for (size_t i = 1; i < targets.size(); ++i)
+    EXPECT_LE(targets[i - 1].at("cost").asNumber(), targets[i].at("cost").asNumber());
+  EXPECT_EQ(v.at("references").asInt() + v.at("skipped").asInt(), 21);
+  const double rate = v.at("rate").asNumber();
+  EXPECT_GE(rate, 0.0);
+  EXPECT_LE(rate, 100.0);
+}
+
+TEST(cli_Identify, BadArgumentsExitOneAndRefusedFilesExitTwo) {
+  EXPECT_EQ(runCli({"identify"}).code, 1);
+  EXPECT_EQ(runCli({"identify", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
+                    "--criterion", "nonsense"})
+                .code,
+            1);
+  EXPECT_EQ(runCli({"identify", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
+                    "--markers", "0"})
+                .code,
+            1);
+  auto r = runCli({"identify", "--reference", "/nonexistent/a.c3d", "--reference-segments",
+                   demo("15.csv"), "--target", demo("15.c3d")});
+  EXPECT_EQ(r.code, 2);
+  EXPECT_NE(r.err.find("/nonexistent/a.c3d"), std::string::npos) << r.err;
+  EXPECT_EQ(md::test::lineCount(r.err), 1) << r.err;
+}
+
+TEST(cli_Sweep, JsonListsEveryCriterionAndMarkerCount) {
+  auto r = runCli({"sweep", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
+                   "--criteria", "distance,angle-variance", "--max-markers", "3", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto doc = json::parse(r.out);
+  const auto& rows = doc.at("results").asArray();
+  ASSERT_EQ(rows.size(), 5u);  // distance n=1..3, angle-variance n=2..3
+  EXPECT_EQ(rows[0].at("criterion").asString(), "distance");
+  EXPECT_EQ(rows[0].at("markers").asInt(), 1);
+  EXPECT_EQ(rows[3].at("criterion").asString(), "angle-variance");
+  EXPECT_EQ(rows[3].at("markers").asInt(), 2);
+  for (const auto& row : rows)
+    for (const char* k : {"rate", "top1", "balanced"}) EXPECT_TRUE(row.at(k).isNumber());
+}
+
+TEST(cli_Align, JsonHasPathAndPerMarkerDifferences) {
+  auto r = runCli({"align", demo("15.c3d"), "--segment", "3032..3178", demo("ll_qq_02_2.c3d"),
+                   "--segment", "C-10", "--criterion", "distance", "--markers", "3", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  auto v = json::parse(r.out);
+  const auto& path = v.at("path").asArray();
+  ASSERT_FALSE(path.empty());
+  EXPECT_EQ(path.front().asArray()[0].asInt(), 0);
+  EXPECT_EQ(path.back().asArray()[0].asInt(), 3178 - 3032);
+  EXPECT_EQ(path.back().asArray()[1].asInt(), 2520 - 2364);  // C-10 of ll_qq_02_2: 2364..2520
+  const auto& markers = v.at("markers").asArray();
+  ASSERT_EQ(markers.size(), 3u);
+  for (const auto& m : markers)
+    EXPECT_EQ(v.at("per_marker").at(m.asString()).asArray().size(), path.size());
+  EXPECT_NEAR(v.at("normalized_cost").asNumber(),
+              v.at("cost").asNumber() / ((3178 - 3032 + 1) + (2520 - 2364 + 1)), 1e-6);
+  EXPECT_EQ(runCli({"align", demo("15.c3d"), "--segment", "10..5", demo("15.c3d")}).code, 1);
+  EXPECT_EQ(runCli({"align", demo("15.c3d")}).code, 1);
+}
