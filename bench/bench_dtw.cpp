@@ -2,6 +2,7 @@
 // matrix, path recovery, local-cost matrices for n = 1, 2, 4, 8 markers, and
 // the paper-sized identification experiment.
 #include "match/Dtw.h"
+#include "match/DtwStream.h"
 #include "match/LocalCost.h"
 #include "match/Ranking.h"
 
@@ -105,8 +106,10 @@ BENCHMARK(BM_DtwMarkerFunctor<8>)->Unit(benchmark::kMicrosecond);
 // The paper's experiment at full size: 20 reference x 20 target segments of
 // 400 frames, 8 attention markers, six criteria (distance, distance
 // variance, velocity, acceleration, angle, angle variance), n = 1..8 with
-// nested top-n marker lists: each marker's cost matrix is computed once per
-// pair and criterion and added to a running sum, then DTW for that n.
+// nested top-n marker lists: each marker's cost row is computed once per pair
+// and criterion and added to running sums (and sums of squares, for the
+// variances), which feed one DtwStream per n, row by row: no N x M matrix
+// is stored or re-read.
 // 20 x 20 x 6 x 8 = 19,200 DTWs of 400 x 400 = 3.1e9 cells, on all cores.
 struct Segment {
   Trajectories pos;       // 400 x 24
@@ -136,62 +139,6 @@ Segment makeSegment(unsigned seed) {
   return s;
 }
 
-// Nested top-n accumulation fused into the DTW's row source: when the DTW
-// asks for row i, marker n's row (computed once, here) is added to the running
-// sums, so each sum row is read while still in cache. s1/s2 hold the sums of
-// the per-marker costs and of their squares over the first n markers.
-struct Accum {
-  CostMatrix s1, s2;
-  void reset(Index n, Index m, bool squares) {
-    s1.setZero(n, m);
-    if (squares) s2.setZero(n, m);
-  }
-};
-
-// Per-marker row: |r_k(i) - t_k(j)| of a scalar feature (speed, angle...).
-// Plain loops over raw rows: they auto-vectorise.
-RowFill absDiffSum(const Eigen::VectorXd& r, const Eigen::VectorXd& t, Accum& a, bool squares) {
-  return [&r, &t, &a, squares](Index i, Index j0, Index j1, double* __restrict out) {
-    const double ri = r[i];
-    const double* __restrict tv = t.data();
-    double* __restrict s1 = a.s1.row(i).data();
-    if (squares) {
-      double* __restrict s2 = a.s2.row(i).data();
-      for (Index j = j0; j <= j1; ++j) {
-        const double x = std::abs(tv[j] - ri);
-        s2[j] += x * x;
-        out[j - j0] = s1[j] += x;
-      }
-    } else {
-      for (Index j = j0; j <= j1; ++j) out[j - j0] = s1[j] += std::abs(tv[j] - ri);
-    }
-  };
-}
-
-// Adds an already computed per-marker row to the sums (distance criterion).
-void addRow(Accum& a, Index i, Index j0, Index j1, double* __restrict out) {
-  double* __restrict s1 = a.s1.row(i).data();
-  double* __restrict s2 = a.s2.row(i).data();
-  for (Index j = j0; j <= j1; ++j) {
-    const double x = out[j - j0];
-    s2[j] += x * x;
-    out[j - j0] = s1[j] += x;
-  }
-}
-
-// Variance over the first n markers from the sums (already updated).
-RowFill varianceOf(const Accum& a, int n) {
-  const double inv = 1.0 / n;
-  return [&a, inv](Index i, Index j0, Index j1, double* __restrict out) {
-    const double* __restrict s1 = a.s1.row(i).data();
-    const double* __restrict s2 = a.s2.row(i).data();
-    for (Index j = j0; j <= j1; ++j) {
-      const double m1 = s1[j] * inv;
-      out[j - j0] = std::max(s2[j] * inv - m1 * m1, 0.0);
-    }
-  };
-}
-
 void BM_PaperExperiment(benchmark::State& st) {
   const int segs = 20, markers = 8;
   const Index n = 400;
@@ -204,42 +151,72 @@ void BM_PaperExperiment(benchmark::State& st) {
     std::atomic<int> next{0};
     std::vector<double> sums(threads, 0.0);
     auto work = [&](unsigned w) {
-      Accum a;
-      Trajectories rk(n, 3), tk(n, 3);
+      std::vector<double> one(n), s1(n), s2(n), var(n);
+      Trajectories tk(n, 3);
+      // One criterion group: per reference row i, perMarker(k, i, out) gives
+      // marker k's cost row; the running sums over k = 0..n-1 feed the
+      // streams of n = 1..8 (and of the variance when wanted).
+      auto group = [&](bool withVariance, auto&& perMarker) {
+        std::vector<DtwStream> sum, vars;
+        for (int k = 0; k < markers; ++k) {
+          sum.emplace_back(n, n);
+          if (withVariance) vars.emplace_back(n, n);
+        }
+        for (Index i = 0; i < n; ++i) {
+          std::fill(s1.begin(), s1.end(), 0.0);
+          std::fill(s2.begin(), s2.end(), 0.0);
+          for (int k = 0; k < markers; ++k) {
+            perMarker(k, i, one.data());
+            if (withVariance) {
+              for (Index j = 0; j < n; ++j) {
+                s1[j] += one[j];
+                s2[j] += one[j] * one[j];
+              }
+            } else {
+              for (Index j = 0; j < n; ++j) s1[j] += one[j];
+            }
+            sum[k].push(s1.data());
+            if (withVariance) {
+              const double inv = 1.0 / (k + 1);
+              for (Index j = 0; j < n; ++j) {
+                const double m1 = s1[j] * inv;
+                var[j] = std::max(s2[j] * inv - m1 * m1, 0.0);
+              }
+              vars[k].push(var.data());
+            }
+          }
+        }
+        double s = 0;
+        for (auto& x : sum) s += x.result().normalized;
+        for (auto& x : vars) s += x.result().normalized;
+        return s;
+      };
       for (int pair; (pair = next.fetch_add(1)) < segs * segs;) {
         const Segment& r = ref[static_cast<std::size_t>(pair / segs)];
         const Segment& t = tgt[static_cast<std::size_t>(pair % segs)];
-        double s = 0;
-        // distance and distance variance: marker k's Euclidean distances.
-        a.reset(n, n, true);
+        // Marker k's Euclidean distances, on the fly (the view copies the
+        // target; rks keeps the reference columns alive).
+        std::vector<CostView> dist;
+        std::vector<Trajectories> rks;
+        rks.reserve(markers);
         for (int k = 0; k < markers; ++k) {
-          rk = r.pos.middleCols(3 * k, 3);
+          rks.push_back(r.pos.middleCols(3 * k, 3));
           tk = t.pos.middleCols(3 * k, 3);
-          const CostView one = markerDistanceView(rk, tk);
-          const CostView dist =
-              CostView::rowFiller(n, n, [&](Index i, Index j0, Index j1, double* out) {
-                one.fill(i, j0, j1, out);
-                addRow(a, i, j0, j1, out);
-              });
-          s += dtwCost(dist).normalized;
-          s += dtwCost(CostView::rowFiller(n, n, varianceOf(a, k + 1))).normalized;
+          dist.push_back(markerDistanceView(rks.back(), tk));
         }
-        // velocity, acceleration: sums of |speed differences|.
-        for (const Eigen::MatrixXd* f : {&r.speed, &r.accel}) {
-          const Eigen::MatrixXd& tf = f == &r.speed ? t.speed : t.accel;
-          a.reset(n, n, false);
-          for (int k = 0; k < markers; ++k) {
-            const Eigen::VectorXd rc = f->col(k), tc = tf.col(k);
-            s += dtwCost(CostView::rowFiller(n, n, absDiffSum(rc, tc, a, false))).normalized;
-          }
-        }
-        // angle and angle variance.
-        a.reset(n, n, true);
-        for (int k = 0; k < markers; ++k) {
-          const Eigen::VectorXd rc = r.angle.col(k), tc = t.angle.col(k);
-          s += dtwCost(CostView::rowFiller(n, n, absDiffSum(rc, tc, a, true))).normalized;
-          s += dtwCost(CostView::rowFiller(n, n, varianceOf(a, k + 1))).normalized;
-        }
+        auto absDiff = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+          return [&a, &b](int k, Index i, double* out) {
+            const double ri = a(i, k);
+            const double* tv = b.col(k).data();
+            for (Index j = 0; j < b.rows(); ++j) out[j] = std::abs(tv[j] - ri);
+          };
+        };
+        double s = group(true, [&](int k, Index i, double* out) {
+          dist[static_cast<std::size_t>(k)].fill(i, 0, n - 1, out);
+        });
+        s += group(false, absDiff(r.speed, t.speed));
+        s += group(false, absDiff(r.accel, t.accel));
+        s += group(true, absDiff(r.angle, t.angle));
         sums[w] += s;
       }
     };

@@ -3,6 +3,7 @@
 // arguments.
 #include "Command.h"
 
+#include "io/Json.h"
 #include "io/ReadError.h"
 #include "io/ReadTake.h"
 
@@ -32,69 +33,33 @@ std::string number(double v) {
   return buf;
 }
 
-// A JSON string literal. Labels come from files and may hold any byte:
-// control characters are escaped and invalid UTF-8 becomes U+FFFD so the
-// output always parses.
-std::string quote(const std::string& s) {
-  std::string out = "\"";
-  const auto* p = reinterpret_cast<const unsigned char*>(s.data());
-  const size_t n = s.size();
-  for (size_t i = 0; i < n;) {
-    const unsigned char c = p[i];
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += static_cast<char>(c);
-      ++i;
-    } else if (c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\u%04x", c);
-      out += buf;
-      ++i;
-    } else if (c < 0x80) {
-      out += static_cast<char>(c);
-      ++i;
-    } else {
-      const size_t len = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
-      bool ok = len > 0 && i + len <= n;
-      for (size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xc0) == 0x80;
-      if (ok) {
-        out.append(s, i, len);
-        i += len;
-      } else {
-        out += "\\ufffd";
-        ++i;
-      }
-    }
-  }
-  return out + "\"";
-}
-
-template <class T, class F>
-std::string array(const std::vector<T>& v, F item) {
-  std::string out = "[";
-  for (size_t i = 0; i < v.size(); ++i) out += (i ? "," : "") + item(v[i]);
-  return out + "]";
-}
-
 std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
-  std::ostringstream o;
-  auto str = [](const std::string& s) { return quote(s); };
-  o << "{\"file\":" << quote(t.source.string()) << ",\"format\":" << quote(t.format)
-    << ",\"rate_hz\":" << number(t.rate_hz) << ",\"first_frame\":" << t.first_frame
-    << ",\"frames\":" << t.frameCount() << ",\"duration_s\":" << number(t.duration_s())
-    << ",\"marker_count\":" << t.markerCount() << ",\"markers\":" << array(t.labels, str)
-    << ",\"names\":" << array(t.names, str)
-    << ",\"gaps\":" << array(gaps, [](int64_t g) { return std::to_string(g); })
-    << ",\"units\":" << quote(t.original_unit)
-    << ",\"vertical\":" << quote(std::string(1, md::axisName(t.vertical))) << ",\"events\":"
-    << array(t.events,
-             [](const md::Event& e) {
-               return "{\"label\":" + quote(e.label) + ",\"context\":" + quote(e.context) +
-                      ",\"time_s\":" + number(e.time_s) + ",\"frame\":" + std::to_string(e.frame) +
-                      "}";
-             })
-    << ",\"warnings\":" << array(t.warnings, str) << "}\n";
-  return o.str();
+  namespace j = md::json;
+  auto strings = [](const std::vector<std::string>& v) {
+    j::Array a;
+    for (const auto& s : v) a.push_back(s);
+    return a;
+  };
+  j::Array gapArray, events;
+  for (int64_t g : gaps) gapArray.push_back(g);
+  for (const auto& e : t.events)
+    events.push_back(j::Object{
+        {"label", e.label}, {"context", e.context}, {"time_s", e.time_s}, {"frame", e.frame}});
+  j::Value v = j::Object{{"file", t.source.string()},
+                         {"format", t.format},
+                         {"rate_hz", t.rate_hz},
+                         {"first_frame", t.first_frame},
+                         {"frames", t.frameCount()},
+                         {"duration_s", t.duration_s()},
+                         {"marker_count", t.markerCount()},
+                         {"markers", strings(t.labels)},
+                         {"names", strings(t.names)},
+                         {"gaps", std::move(gapArray)},
+                         {"units", t.original_unit},
+                         {"vertical", std::string(1, md::axisName(t.vertical))},
+                         {"events", std::move(events)},
+                         {"warnings", strings(t.warnings)}};
+  return j::write(v) + "\n";
 }
 
 std::string text(const md::Take& t, const std::vector<int64_t>& gaps) {

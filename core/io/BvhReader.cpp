@@ -304,6 +304,10 @@ class HierarchyParser {
 
 }  // namespace
 
+bool looksLikeBvh(std::span<const uint8_t> head) {
+  return detail::startsWithWord(head, "HIERARCHY");
+}
+
 Take parseBvh(std::string_view text, const std::filesystem::path& source, const BvhOptions& options,
               BvhSkeleton* skeleton) {
   if (!(options.unit_mm > 0) || !std::isfinite(options.unit_mm))

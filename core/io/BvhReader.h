@@ -8,7 +8,9 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string_view>
 #include <vector>
 
@@ -38,6 +40,10 @@ struct BvhSkeleton {
   std::vector<Eigen::Vector3d> offset_mm;    // OFFSET in mm, in the Take's z-up frame
   bool translation_replaces_offset = false;  // the mode actually used
 };
+
+// True when `head` (the first bytes of a file) starts with "HIERARCHY"
+// (after an optional UTF-8 byte-order mark and blanks).
+bool looksLikeBvh(std::span<const uint8_t> head);
 
 // Reads a BVH file. Throws md::ReadError naming the file, the line and the
 // problem; std::invalid_argument for options that make no sense.

@@ -25,6 +25,7 @@ using detail::parseInt64;
 using detail::trim;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr int64_t kMaxFrameNumber = 1'000'000'000'000'000;
 
 std::string lower(std::string_view s) {
   std::string out(s);
@@ -90,6 +91,10 @@ bool containsAny(const std::string& s, std::initializer_list<const char*> parts)
 
 }  // namespace
 
+bool looksLikeTrc(std::span<const uint8_t> head) {
+  return detail::startsWithWord(head, "PathFileType");
+}
+
 Axis detectTrcVertical(const Take& take, std::string* why) {
   const int m = take.markerCount();
   const int64_t frames = take.frameCount();
@@ -128,8 +133,9 @@ Axis detectTrcVertical(const Take& take, std::string* why) {
     for (int a = 1; a < 3; ++a)
       if (up[a] - down[a] > up[best] - down[best]) best = a;
     if (up[best] - down[best] > 300.0) {
-      say("trunk markers are " + std::to_string(static_cast<int>(up[best] - down[best])) +
-          " mm above the foot markers along this axis");
+      std::string mm;  // not an int cast: a hostile file can put them 1e300 mm apart
+      detail::appendFixed(mm, up[best] - down[best], 0);
+      say("trunk markers are " + mm + " mm above the foot markers along this axis");
       return static_cast<Axis>(best);
     }
   }
@@ -306,6 +312,8 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
       axisTriplets == std::string_view::npos ? names.size() : std::max(names.size(), axisTriplets);
   const size_t markers = std::max(dataMarkers, headerDeclared);
   if (markers == 0) throw errorAt(dataLine, "the data rows hold no marker columns");
+  if (markers > static_cast<size_t>(std::numeric_limits<int>::max() / 3))
+    throw errorAt(4, "more marker columns than a take can hold");
   if (static_cast<double>(rows) * static_cast<double>(markers) * 3.0 >
       4.0 * static_cast<double>(text.size()) + (1 << 20))
     throw ReadError(source, std::to_string(rows) + " rows of " + std::to_string(markers) +
@@ -355,6 +363,9 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
             throw errorAt(lineNo, "bad frame number " + excerpt(trim(cell)));
           frame = static_cast<int64_t>(f);
         }
+        // Far beyond any capture, and keeps first_frame + row from overflowing.
+        if (frame > kMaxFrameNumber || frame < -kMaxFrameNumber)
+          throw errorAt(lineNo, "frame number " + excerpt(trim(cell)) + " is out of range");
         if (r == 0) take.first_frame = frame;
         if (frame != take.first_frame + r && !warnedNumbering) {
           take.warnings.push_back("line " + std::to_string(lineNo) + ": frame number " +

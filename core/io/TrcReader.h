@@ -6,10 +6,17 @@
 
 #include "io/Take.h"
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
+#include <string>
 #include <string_view>
 
 namespace md::io {
+
+// True when `head` (the first bytes of a file) starts with "PathFileType"
+// (after an optional UTF-8 byte-order mark and blanks).
+bool looksLikeTrc(std::span<const uint8_t> head);
 
 // Reads a TRC file into a Take in millimetres. Throws md::ReadError naming the
 // file, the line and the problem.

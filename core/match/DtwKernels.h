@@ -65,10 +65,12 @@ struct Ranges {
 // left (g[j0-2], g[j0-1]) and two on the right: linear memory.
 struct Work {
   Index j0 = 0;
+  bool flip = false;  // g of the last finished row is in b (else a)
   std::vector<double> a, b, cost;
   std::vector<std::uint8_t> dir;
   void reset(Index lo, Index hi) {
     j0 = lo;
+    flip = false;
     const std::size_t w = static_cast<std::size_t>(hi - lo + 1);
     a.assign(w + 4, kInf);
     b.assign(w + 4, kInf);
@@ -87,12 +89,18 @@ struct Work {
 // 1 (i-1, j), 2 (i-1, j-2). After each row hook(i, g, lo, hi, dir) runs;
 // returning false abandons (the function then returns nullptr). Returns the
 // last row (g[j] for j in [lo(i1), hi(i1)]).
+// resume: continue a run whose earlier rows were computed by earlier calls
+// (the path started before i0); iLast: last row of the whole run.
 template <StepPattern P, bool Dirs, class Src, class Hook>
 const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, double startW,
-                          Work& wk, Hook&& hook, const std::atomic<bool>* cancel) {
+                          Work& wk, Hook&& hook, const std::atomic<bool>* cancel,
+                          bool resume = false, Index iLast = -1) {
   using W = Weights<P>;
-  double* prev = wk.ga();
-  double* cur = wk.gb();
+  if (!resume) wk.flip = false;
+  if (iLast < 0) iLast = i1;
+  const Index iStart = resume ? -1 : i0;
+  double* prev = wk.flip ? wk.gb() : wk.ga();
+  double* cur = wk.flip ? wk.ga() : wk.gb();
   std::uint8_t* dir = wk.dirs();
   double* scratch = wk.scratch();
   for (Index i = i0; i <= i1; ++i) {
@@ -101,7 +109,7 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
     const double* d = src.row(i, lo, hi, scratch);
     cur[lo - 1] = kInf;
     cur[lo - 2] = kInf;
-    if (i == i0) {
+    if (i == iStart) {
       cur[lo] = startW * d[lo];
       if constexpr (Dirs) dir[lo] = 0;
       for (Index j = lo + 1; j <= hi; ++j) {
@@ -138,11 +146,12 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
         }
       }
     }
-    if (i < i1)  // cells the next row reads but this row did not write
+    if (i < iLast)  // cells the next row reads but this row did not write
       for (Index j = hi + 1, e = rg.hi(i + 1); j <= e; ++j) cur[j] = kInf;
     if (!hook(i, static_cast<const double*>(cur), lo, hi, static_cast<const std::uint8_t*>(dir)))
       return nullptr;
     std::swap(prev, cur);
+    wk.flip = !wk.flip;
   }
   return prev;
 }
@@ -263,11 +272,13 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
 struct StripWork {
   static constexpr int KMax = 8;
   Index j0 = 0, w = 0;
+  bool flip = false;  // g of the last finished row is in b (else a)
   std::vector<double> a, b, cost;
   std::vector<std::uint8_t> dir;
   void reset(Index lo, Index hi, bool needCost, bool needDirs) {
     j0 = lo;
     w = hi - lo + 1;
+    flip = false;
     const std::size_t uw = static_cast<std::size_t>(w);
     a.assign(uw + 4, kInf);
     b.assign(uw + 4, kInf);
@@ -276,7 +287,8 @@ struct StripWork {
   }
 };
 
-// Forward Symmetric1/2 recursion over rows i0..i1 by strips, the path
+// Forward Symmetric1/2 recursion over rows i0..i1 by strips (resume, iLast:
+// as forwardRows), the path
 // starting at (i0, lo(i0)) with g = startWeight * d there (a virtual g = 0
 // diagonally before it). dirRow(i, lo, hi, dir) receives each row's
 // directions (Dirs; codes as forwardRows). stripEnd(i, g, lo, hi) sees the
@@ -284,12 +296,15 @@ struct StripWork {
 // Returns the last row's g.
 template <StepPattern P, bool Dirs, class Src, class DirRow, class StripEnd>
 const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg, StripWork& wk,
-                           DirRow&& dirRow, StripEnd&& stripEnd, const std::atomic<bool>* cancel) {
+                           DirRow&& dirRow, StripEnd&& stripEnd, const std::atomic<bool>* cancel,
+                           bool resume = false, Index iLast = -1) {
   constexpr int KMax = StripWork::KMax;
-  double* prev = wk.a.data() + 2 - wk.j0;
-  double* out = wk.b.data() + 2 - wk.j0;
+  if (!resume) wk.flip = false;
+  if (iLast < 0) iLast = i1;
+  double* prev = (wk.flip ? wk.b.data() : wk.a.data()) + 2 - wk.j0;
+  double* out = (wk.flip ? wk.a.data() : wk.b.data()) + 2 - wk.j0;
   const Index s0 = rg.lo(i0);
-  prev[s0 - 1] = 0;
+  if (!resume) prev[s0 - 1] = 0;
   const double* rows[KMax];
   std::uint8_t* dirs[KMax];
   Index lo[KMax], hi[KMax];
@@ -318,15 +333,16 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
         stripRows<P, 1, Dirs>(rows, lo, hi, prev, out, dirs);
         break;
     }
-    if (i == i0) prev[s0 - 1] = kInf;
+    if (!resume && i == i0) prev[s0 - 1] = kInf;
     if constexpr (Dirs)
       for (int r = 0; r < K; ++r) dirRow(i + r, lo[r], hi[r], dirs[r]);
     const Index li = i + K - 1, llo = lo[K - 1], lhi = hi[K - 1];
     // Guards: cells the next strip's first row reads but this one did not write.
     out[llo - 1] = kInf;
-    if (li < i1)
+    if (li < iLast)
       for (Index j = lhi + 1, e = rg.hi(li + 1); j <= e; ++j) out[j] = kInf;
     std::swap(prev, out);
+    wk.flip = !wk.flip;
     if (!stripEnd(li, static_cast<const double*>(prev), llo, lhi)) return nullptr;
     i += K;
   }

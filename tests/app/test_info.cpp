@@ -1,5 +1,6 @@
 // `motiondiff-cli info`: runs the real binary (MD_CLI) and checks its output,
 // its JSON (parsed with a strict JSON parser) and its exit codes.
+#include "CliRun.h"
 #include "TestData.h"
 #include "io/Json.h"
 
@@ -14,44 +15,9 @@
 
 namespace {
 
-struct CliRun {
-  int code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
-std::string shellQuote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-CliRun runCli(const std::vector<std::string>& args) {
-  static int n = 0;
-  const auto dir = md::test::tempDir("cli-info-" + std::to_string(n++));
-  std::string cmd = shellQuote(MD_CLI);
-  for (const auto& a : args) cmd += " " + shellQuote(a);
-  cmd += " >" + shellQuote((dir / "out").string()) + " 2>" + shellQuote((dir / "err").string());
-  const int status = std::system(cmd.c_str());
-  CliRun r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = slurp(dir / "out");
-  r.err = slurp(dir / "err");
-  std::filesystem::remove_all(dir);
-  return r;
-}
-
-int lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n';
-  return n;
-}
+using md::test::CliRun;
+using md::test::runCli;
+int lines(const std::string& s) { return md::test::lineCount(s); }
 
 }  // namespace
 

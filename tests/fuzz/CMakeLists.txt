@@ -1,4 +1,5 @@
 # libFuzzer targets, one per reader (tests/fuzz/fuzz_*.cpp); clang only.
+# How to run them for hours: docs/fuzzing.md.
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(STATUS "fuzz targets need clang; skipped")
   return()
@@ -10,4 +11,31 @@ foreach(src IN LISTS _fuzz)
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(${name} PRIVATE motiondiff_core)
+
+  # Smoke test: a fixed, seeded number of runs over the seed corpus (the
+  # repository's samples and fuzz regressions of the format, and the shared
+  # suite when present). New inputs go to a scratch corpus in the build tree,
+  # never into the source tree.
+  string(REPLACE "fuzz_" "" fmt ${name})
+  set(_seeds ${MD_TEST_DATA}/${fmt})
+  if(EXISTS ${MD_TEST_DATA}/fuzz-regressions/${fmt})
+    list(APPEND _seeds ${MD_TEST_DATA}/fuzz-regressions/${fmt})
+  endif()
+  if(fmt STREQUAL "c3d")
+    list(APPEND _seeds ${MOTIONDIFF_SHARED_DATA}/c3d-org ${MOTIONDIFF_SHARED_DATA}/choreonet/c3d)
+  else()
+    list(APPEND _seeds ${MOTIONDIFF_SHARED_DATA}/${fmt})
+  endif()
+  set(_existing)
+  foreach(d IN LISTS _seeds)
+    if(IS_DIRECTORY ${d})
+      list(APPEND _existing ${d})
+    endif()
+  endforeach()
+  set(_scratch ${CMAKE_CURRENT_BINARY_DIR}/corpus-${fmt})
+  file(MAKE_DIRECTORY ${_scratch})
+  add_test(NAME ${name}_smoke
+           COMMAND ${name} -runs=2000 -seed=1 -max_len=65536 -rss_limit_mb=2048 -timeout=25
+                   -print_final_stats=1 ${_scratch} ${_existing})
+  set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
 endforeach()

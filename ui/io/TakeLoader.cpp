@@ -1,18 +1,24 @@
 #include "io/TakeLoader.h"
 
+#include "analysis/PreparedTake.h"
 #include "io/ReadError.h"
 #include "io/ReadTake.h"
 #include "io/Take.h"
+#include "segment/SegmentFile.h"
 
+#include <QFileInfo>
 #include <QFutureWatcher>
 #include <QtConcurrent/QtConcurrent>
+
+#include <optional>
 
 namespace md::ui {
 
 namespace {
 
 struct LoadResult {
-  TakePtr take;
+  PreparedPtr take;
+  QString note;
   QString error;  // empty on success
 };
 
@@ -21,34 +27,86 @@ std::filesystem::path toPath(const QString& s) {
   return std::filesystem::path(s.toStdU16String());
 }
 
+QString text(const std::exception& e) { return QString::fromLocal8Bit(e.what()); }
+
+// A take no marker set fits is still worth seeing: the raw cloud, as read.
+analysis::PreparedTake unprepared(Take take, const std::filesystem::path& file) {
+  analysis::PreparedTake p;
+  p.file = file;
+  p.take = std::move(take);
+  return p;
+}
+
+LoadResult work(const TakeLoader::ReadFunction& read, const QString& path,
+                const QString& segments) {
+  const std::filesystem::path file = toPath(path);
+  std::optional<std::filesystem::path> seg;
+  if (!segments.isEmpty()) seg = toPath(segments);
+  const analysis::MatchSettings settings;  // the program's cleaning defaults
+  LoadResult r;
+  try {
+    analysis::PreparedTake p;
+    if (!read) {
+      try {
+        p = analysis::loadPreparedTake(file, std::nullopt, settings);
+      } catch (const md::ReadError&) {
+        throw;
+      } catch (const std::runtime_error& e) {
+        // The file reads but no marker set fits (or it cannot be z-up): show
+        // the markers without bones, and say why.
+        p = unprepared(md::io::readTake(file), file);
+        r.note = QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
+      }
+    } else {
+      Take take = read(file);
+      try {
+        p = analysis::prepareTake(take, settings);
+        p.file = file;
+      } catch (const std::runtime_error& e) {
+        p = unprepared(std::move(take), file);
+        r.note = QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
+      }
+    }
+    if (p.take.source.empty()) p.take.source = file;
+    if (seg) {
+      // A bad segment file does not cost the user the take.
+      try {
+        p.segments = segment::readSegments(*seg, p.take.frameCount());
+      } catch (const std::exception& e) {
+        r.note = QStringLiteral("segments not loaded: %1").arg(text(e));
+      }
+    }
+    r.take = std::make_shared<const analysis::PreparedTake>(std::move(p));
+  } catch (const md::ReadError& e) {
+    r.error = QString::fromStdString(e.what());
+  } catch (const std::exception& e) {
+    // Not a format problem (e.g. out of memory): still name the file.
+    r.error = path + QStringLiteral(": ") + text(e);
+  }
+  return r;
+}
+
 }  // namespace
 
-TakeLoader::TakeLoader(QObject* parent)
-    : TakeLoader([](const std::filesystem::path& p) { return md::io::readTake(p); }, parent) {}
+TakeLoader::TakeLoader(QObject* parent) : TakeLoader(ReadFunction{}, parent) {}
 
 TakeLoader::TakeLoader(ReadFunction read, QObject* parent)
     : QObject(parent), read_(std::move(read)) {}
 
 TakeLoader::~TakeLoader() = default;
 
-void TakeLoader::load(Role role, const QString& path) {
+void TakeLoader::load(Role role, const QString& path, const QString& segments) {
   const quint64 gen = ++generation_[index(role)];
   ++pending_;
   emit started(role, path);
 
-  // The worker gets copies only (the reader and the path), never `this`.
-  auto work = [read = read_, path]() -> LoadResult {
-    try {
-      auto take = std::make_shared<md::Take>(read(toPath(path)));
-      if (take->source.empty()) take->source = toPath(path);
-      return {std::move(take), {}};
-    } catch (const md::ReadError& e) {
-      return {nullptr, QString::fromStdString(e.what())};
-    } catch (const std::exception& e) {
-      // Not a format problem (e.g. out of memory): still name the file.
-      return {nullptr, path + QStringLiteral(": ") + QString::fromLocal8Bit(e.what())};
-    }
-  };
+  QString seg = segments;
+  if (seg.isEmpty()) {
+    const QFileInfo fi(path);
+    const QString sibling = fi.dir().filePath(fi.completeBaseName() + QStringLiteral(".csv"));
+    if (QFileInfo(sibling).isFile()) seg = sibling;
+  }
+  // The worker gets copies only (the reader and the paths), never `this`.
   auto* watcher = new QFutureWatcher<LoadResult>(this);
   connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, role, gen, path] {
     const LoadResult r = watcher->result();
@@ -56,13 +114,14 @@ void TakeLoader::load(Role role, const QString& path) {
     --pending_;
     if (gen == generation_[index(role)]) {
       if (r.take)
-        emit loaded(role, r.take);
+        emit loaded(role, r.take, r.note);
       else
         emit failed(role, path, r.error);
     }
     if (pending_ == 0) emit idle();
   });
-  watcher->setFuture(QtConcurrent::run(std::move(work)));
+  watcher->setFuture(
+      QtConcurrent::run([read = read_, path, seg] { return work(read, path, seg); }));
 }
 
 }  // namespace md::ui

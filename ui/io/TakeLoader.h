@@ -1,6 +1,7 @@
-// Reads takes on a worker thread. The worker only calls the reader; the
-// result comes back to the loader's (the GUI) thread as a signal, so no
-// widget is ever touched off the main thread.
+// Reads takes on a worker thread and prepares them for matching (cleaned,
+// marker set recognised, segments read: analysis::loadPreparedTake). The
+// worker only calls core; the result comes back to the loader's (the GUI)
+// thread as a signal, so no widget is ever touched off the main thread.
 #pragma once
 
 #include "model/Role.h"
@@ -19,29 +20,33 @@ class TakeLoader : public QObject {
  public:
   using ReadFunction = std::function<md::Take(const std::filesystem::path&)>;
 
-  // Reads with md::io::readTake.
+  // Reads with analysis::loadPreparedTake (md::io::readTake underneath).
   explicit TakeLoader(QObject* parent = nullptr);
-  // Reads with `read` (tests, and later other sources); it must be callable
-  // from a worker thread.
+  // Reads with `read` (tests, and later other sources), then prepares as
+  // loadPreparedTake does; `read` must be callable from a worker thread.
   explicit TakeLoader(ReadFunction read, QObject* parent = nullptr);
   ~TakeLoader() override;
 
-  // Starts reading `path` for `role`. A newer request for the same role
+  // Starts reading `path` for `role`, with the segment file `segments` (empty:
+  // the sibling PATH.csv when it exists). A newer request for the same role
   // supersedes an older one still running: only the newest result is emitted.
-  void load(Role role, const QString& path);
+  void load(Role role, const QString& path, const QString& segments = {});
 
   int pending() const { return pending_; }
 
  signals:
   void started(md::ui::Role role, const QString& path);
-  void loaded(md::ui::Role role, md::ui::TakePtr take);
+  // `note` is non-empty when the take loaded with a limitation the user should
+  // know (no marker set fits: markers only, no bones, no matching; or the
+  // segment file was refused).
+  void loaded(md::ui::Role role, md::ui::PreparedPtr take, const QString& note);
   // `reason` is the reader's sentence (md::ReadError::what(): file, where, what).
   void failed(md::ui::Role role, const QString& path, const QString& reason);
   // No load is running any more (after the last loaded/failed).
   void idle();
 
  private:
-  ReadFunction read_;
+  ReadFunction read_;  // empty: loadPreparedTake
   std::array<quint64, 2> generation_{};  // per role: the newest request
   int pending_ = 0;
 };

@@ -10,7 +10,10 @@
 
 namespace md {
 struct Take;
+namespace analysis {
+struct PreparedTake;
 }
+}  // namespace md
 
 namespace md::ui {
 Q_NAMESPACE
@@ -33,7 +36,11 @@ QString roleSubject(Role r);
 // Takes are immutable once loaded and shared by the document, the view and
 // whatever analysis runs later on a worker thread, hence shared_ptr<const>.
 using TakePtr = std::shared_ptr<const md::Take>;
+// A take as loaded for the GUI: cleaned, marker set recognised (model empty
+// when none fits), with its segments.
+using PreparedPtr = std::shared_ptr<const md::analysis::PreparedTake>;
 
 }  // namespace md::ui
 
 Q_DECLARE_METATYPE(md::ui::TakePtr)
+Q_DECLARE_METATYPE(md::ui::PreparedPtr)

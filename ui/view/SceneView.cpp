@@ -24,10 +24,12 @@
 #include <vtkPlaneSource.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
+#include <vtkPointData.h>
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -42,6 +44,7 @@ namespace {
 
 // Scene units are the take's millimetres.
 constexpr double kMarkerRadius_mm = 22.0;  // larger than a real marker: readable at full-body zoom
+constexpr double kBoneRadius_mm = 9.0;     // thinner than the markers, so the joints read
 constexpr double kGridStep_mm = 500.0;
 constexpr double kGridMargin_mm = 1000.0;
 
@@ -121,6 +124,17 @@ struct SceneView::Impl {
     vtkNew<vtkPolyData> cloud;
     vtkNew<vtkGlyph3DMapper> mapper;
     vtkNew<vtkActor> actor;
+    vtkNew<vtkUnsignedCharArray> colors;  // per visible marker, when markerColors is set
+    std::vector<QRgb> markerColors;
+    // Bones: one polydata of line cells, one tube filter, one actor.
+    std::vector<std::pair<int, int>> links;
+    vtkNew<vtkPoints> bonePoints;
+    vtkNew<vtkCellArray> boneLines;
+    vtkNew<vtkPolyData> bones;
+    vtkNew<vtkTubeFilter> tubes;
+    vtkNew<vtkPolyDataMapper> boneMapper;
+    vtkNew<vtkActor> boneActor;
+    int boneCount = 0;
     qint64 frame = -1;
     int visible = 0;
     QColor color;
@@ -181,6 +195,8 @@ struct SceneView::Impl {
       d.mapper->ScalingOff();
       d.mapper->OrientOff();
       d.mapper->ScalarVisibilityOff();
+      d.mapper->SetColorModeToDirectScalars();
+      d.mapper->SetScalarModeToUsePointData();
       d.actor->SetMapper(d.mapper);
       d.actor->GetProperty()->SetAmbient(0.18);
       d.actor->GetProperty()->SetDiffuse(0.85);
@@ -188,6 +204,25 @@ struct SceneView::Impl {
       d.actor->GetProperty()->SetSpecularPower(30);
       d.actor->VisibilityOff();
       renderer->AddActor(d.actor);
+      d.colors->SetNumberOfComponents(3);
+      d.colors->SetName("colors");
+
+      d.bonePoints->SetDataTypeToDouble();
+      d.bones->SetPoints(d.bonePoints);
+      d.bones->SetLines(d.boneLines);
+      d.tubes->SetInputData(d.bones);
+      d.tubes->SetRadius(kBoneRadius_mm);
+      d.tubes->SetNumberOfSides(10);
+      d.tubes->CappingOff();
+      d.boneMapper->SetInputConnection(d.tubes->GetOutputPort());
+      d.boneMapper->ScalarVisibilityOff();
+      d.boneActor->SetMapper(d.boneMapper);
+      d.boneActor->GetProperty()->SetAmbient(0.2);
+      d.boneActor->GetProperty()->SetDiffuse(0.8);
+      d.boneActor->GetProperty()->SetSpecular(0.2);
+      d.boneActor->VisibilityOff();
+      d.boneActor->PickableOff();
+      renderer->AddActor(d.boneActor);
     }
 
     floorMapper->SetInputConnection(floor->GetOutputPort());
@@ -224,7 +259,11 @@ struct SceneView::Impl {
 
   void showFrame(Dancer& d, qint64 frame) {
     d.points->Reset();
+    d.colors->Reset();
+    d.bonePoints->Reset();
+    d.boneLines->Reset();
     d.frame = -1;
+    const bool colored = !d.markerColors.empty();
     if (d.take && frame >= 0 && frame < d.take->frameCount()) {
       d.frame = frame;
       const int markers = markersIn(*d.take);
@@ -232,12 +271,35 @@ struct SceneView::Impl {
         if (shown(*d.take, frame, m)) {
           const auto p = toZUp(*d.take, frame, m);
           d.points->InsertNextPoint(p.data());
+          if (colored) {
+            QRgb c = m < static_cast<int>(d.markerColors.size()) ? d.markerColors[m] : 0;
+            if (qAlpha(c) == 0) c = d.color.rgb();
+            const unsigned char rgb[3] = {static_cast<unsigned char>(qRed(c)),
+                                          static_cast<unsigned char>(qGreen(c)),
+                                          static_cast<unsigned char>(qBlue(c))};
+            d.colors->InsertNextTypedTuple(rgb);
+          }
         }
+      for (const auto& [a, b] : d.links) {
+        if (a < 0 || b < 0 || a >= markers || b >= markers) continue;
+        if (!shown(*d.take, frame, a) || !shown(*d.take, frame, b)) continue;
+        const vtkIdType ids[2] = {d.bonePoints->InsertNextPoint(toZUp(*d.take, frame, a).data()),
+                                  d.bonePoints->InsertNextPoint(toZUp(*d.take, frame, b).data())};
+        d.boneLines->InsertNextCell(2, ids);
+      }
     }
     d.visible = static_cast<int>(d.points->GetNumberOfPoints());
+    d.boneCount = static_cast<int>(d.boneLines->GetNumberOfCells());
+    d.cloud->GetPointData()->SetScalars(colored ? d.colors.Get() : nullptr);
+    d.mapper->SetScalarVisibility(colored);
     d.points->Modified();
+    d.colors->Modified();
     d.cloud->Modified();
+    d.bonePoints->Modified();
+    d.boneLines->Modified();
+    d.bones->Modified();
     d.actor->SetVisibility(d.visible > 0);
+    d.boneActor->SetVisibility(d.boneCount > 0);
   }
 
   // Floor at the lab's z = 0 (or below the lowest marker, if a take dips under
@@ -419,6 +481,24 @@ void SceneView::setColor(Role role, const QColor& color) {
   Impl::Dancer& dn = d->dancers[index(role)];
   dn.color = color;
   md::ui::setColor(dn.actor->GetProperty(), color);
+  md::ui::setColor(dn.boneActor->GetProperty(), color);
+  d->showFrame(dn, dn.frame);  // markers without their own colour take the new one
+  update();
+}
+
+void SceneView::setBones(Role role, std::vector<std::pair<int, int>> links) {
+  Impl::Dancer& dn = d->dancers[index(role)];
+  dn.links = std::move(links);
+  d->showFrame(dn, dn.frame);
+  update();
+}
+
+int SceneView::boneCount(Role role) const { return d->dancers[index(role)].boneCount; }
+
+void SceneView::setMarkerColors(Role role, std::vector<QRgb> colors) {
+  Impl::Dancer& dn = d->dancers[index(role)];
+  dn.markerColors = std::move(colors);
+  d->showFrame(dn, dn.frame);
   update();
 }
 

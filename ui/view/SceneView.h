@@ -9,7 +9,11 @@
 #include <QColor>
 #include <QOpenGLWidget>
 
+#include <QRgb>
+
 #include <memory>
+#include <utility>
+#include <vector>
 
 namespace md::ui {
 
@@ -27,6 +31,15 @@ class SceneView : public QOpenGLWidget {
   // Shows `take` in `role` (nullptr removes it) and refits the camera.
   void setTake(Role role, TakePtr take);
   void setColor(Role role, const QColor& color);
+  // Bones as pairs of take marker indices (BodyModel::links), drawn as tubes
+  // in one batched actor per dancer; empty: markers only.
+  void setBones(Role role, std::vector<std::pair<int, int>> links);
+  // Bones drawn for `role` at its displayed frame (both ends visible).
+  int boneCount(Role role) const;
+  // One colour per take marker for `role`'s markers at the displayed frame
+  // (e.g. the difference scale); empty: the dancer's colour. A colour with
+  // alpha 0 also falls back to the dancer's colour.
+  void setMarkerColors(Role role, std::vector<QRgb> colors);
   QColor color(Role role) const;
 
   // Shows frame `reference` of the reference take and `target` of the target

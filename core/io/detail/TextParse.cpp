@@ -29,6 +29,13 @@ std::string readTextFile(const std::filesystem::path& path) {
   return text;
 }
 
+bool startsWithWord(std::span<const uint8_t> head, std::string_view word) {
+  std::string_view s(reinterpret_cast<const char*>(head.data()), head.size());
+  if (s.starts_with("\xEF\xBB\xBF")) s.remove_prefix(3);
+  while (!s.empty() && isBlank(s.front())) s.remove_prefix(1);
+  return s.starts_with(word);
+}
+
 bool isBlank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
 
 std::string_view trim(std::string_view s) {

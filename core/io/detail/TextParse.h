@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 
@@ -14,6 +15,10 @@ namespace md::io::detail {
 // The whole file as bytes (a UTF-8 byte-order mark removed). Throws
 // md::ReadError naming the file when it is missing, a directory or unreadable.
 std::string readTextFile(const std::filesystem::path& path);
+
+// True when `head`, after an optional UTF-8 byte-order mark and blanks,
+// starts with `word` (the format sniffers of the text readers).
+bool startsWithWord(std::span<const uint8_t> head, std::string_view word);
 
 // Blanks are spaces, tabs, CR and LF.
 bool isBlank(char c);

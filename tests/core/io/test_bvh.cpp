@@ -104,6 +104,16 @@ std::string withOrder(const std::string& order) {
   return s;
 }
 
+TEST(BvhReader, RecognisesItsFirstBytes) {
+  auto bytes = [](std::string_view s) {
+    return std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(s.data()), s.size());
+  };
+  EXPECT_TRUE(md::io::looksLikeBvh(bytes("HIERARCHY\r\nROOT Hips")));
+  EXPECT_TRUE(md::io::looksLikeBvh(bytes("\n  HIERARCHY")));
+  EXPECT_FALSE(md::io::looksLikeBvh(bytes("PathFileType")));
+  EXPECT_FALSE(md::io::looksLikeBvh(bytes("HIER")));
+}
+
 TEST(BvhReader, RotationOrderFollowsTheChannelOrder) {
   // The same values (first two channels 90 degrees) in XYZ and YXZ order: R = Rx Ry vs Ry Rx.
   const Take xyz = parseBvh(withOrder("Xrotation Yrotation Zrotation"), "xyz.bvh", millimetres());

@@ -87,6 +87,16 @@ TEST(TrcReader, TrustsTheColumnsPresentOverALyingHeader) {
   EXPECT_TRUE(anyWarningHas(t, "blank labels"));
 }
 
+TEST(TrcReader, RecognisesItsFirstBytes) {
+  auto bytes = [](std::string_view s) {
+    return std::span<const uint8_t>(reinterpret_cast<const uint8_t*>(s.data()), s.size());
+  };
+  EXPECT_TRUE(md::io::looksLikeTrc(bytes("PathFileType\t4\t(X/Y/Z)")));
+  EXPECT_TRUE(md::io::looksLikeTrc(bytes("\xEF\xBB\xBF  PathFileType 4")));
+  EXPECT_FALSE(md::io::looksLikeTrc(bytes("HIERARCHY\n")));
+  EXPECT_FALSE(md::io::looksLikeTrc(bytes("")));
+}
+
 TEST(TrcReader, ReadsBlankSeparatedRowsAndFrameNumbering) {
   const std::string text =
       "PathFileType 4 (X/Y/Z) s.trc\n"
@@ -140,6 +150,7 @@ TEST(TrcReader, MalformedFilesThrowReadErrorsNamingFileAndLine) {
       {"bad number", h + "1\t0\t1\t2\t3\n2\t0\t1\t2,5\t3\n", 8,
        "bad number '2,5' for marker 'M1' Y"},
       {"bad frame", h + "one\t0\t1\t2\t3\n", 7, "bad frame number 'one'"},
+      {"huge frame", h + "9223372036854775807\t0\t1\t2\t3\n", 7, "out of range"},
       {"only frame column", "PathFileType\t4\nDataRate\n60\nFrame#\tTime\n\t\n\n1\t0\n", 6,
        "no marker columns"},
   };

@@ -1,0 +1,103 @@
+#include "work/MatchJob.h"
+
+#include "match/Cancelled.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+namespace md::ui {
+
+namespace {
+
+using Mirror = analysis::MatchSettings::Mirror;
+
+struct Version {
+  const analysis::PreparedTake* take;
+  bool mirrored;
+};
+
+}  // namespace
+
+MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
+                      const std::function<void(int, int)>& progress) {
+  const auto t0 = std::chrono::steady_clock::now();
+  MatchOutcome out;
+  if (!rq.reference || !rq.target) {
+    out.error = "two takes are needed";
+    return out;
+  }
+  const analysis::PreparedTake& ref = *rq.reference;
+  const analysis::PreparedTake& tgt = *rq.target;
+  if (ref.model.markers.empty() || tgt.model.markers.empty()) {
+    out.error = "both takes need a recognised marker set to be matched";
+    return out;
+  }
+  analysis::MatchSettings settings = rq.settings;
+  settings.dtw.cancel = &cancel;  // core polls it inside every DTW
+  const bool whole = !rq.referenceSegment.has_value();
+  if (whole) settings.dtw.band_percent = rq.wholeTakeBand_percent;
+
+  try {
+    // The reflected twin only when the mode asks for it (a copy of the take).
+    std::optional<analysis::PreparedTake> mirroredTake;
+    std::vector<Version> versions;
+    if (settings.mirror != Mirror::Off) mirroredTake = analysis::mirroredCopy(tgt);
+    if (settings.mirror != Mirror::On) versions.push_back({&tgt, false});
+    if (mirroredTake) versions.push_back({&*mirroredTake, true});
+
+    const Segment refSeg = whole ? analysis::wholeTake(ref) : *rq.referenceSegment;
+    std::vector<Segment> candidates;
+    if (whole || tgt.segments.empty())
+      candidates.push_back(analysis::wholeTake(tgt));
+    else
+      candidates = tgt.segments;
+
+    auto result = std::make_shared<MatchResult>();
+    result->wholeTake = whole;
+    const int total = static_cast<int>(candidates.size() * versions.size()) + 1;
+    int done = 0;
+    if (progress) progress(done, total);
+    double best = std::numeric_limits<double>::infinity();
+    const analysis::PreparedTake* bestTake = nullptr;
+    for (const Segment& cand : candidates) {
+      RankedTarget row{cand, std::numeric_limits<double>::infinity(), false};
+      for (const Version& v : versions) {
+        if (cancel.load()) throw match::Cancelled();
+        analysis::Alignment a = analysis::align(ref, refSeg, *v.take, cand, settings);
+        if (a.normalized < row.cost) {
+          row.cost = a.normalized;
+          row.mirrored = v.mirrored;
+        }
+        if (a.normalized < best) {
+          best = a.normalized;
+          bestTake = v.take;
+          result->mirrored = v.mirrored;
+          result->alignment = std::move(a);
+        }
+        if (progress) progress(++done, total);
+      }
+      result->ranking.push_back(std::move(row));
+    }
+    std::stable_sort(result->ranking.begin(), result->ranking.end(),
+                     [](const RankedTarget& a, const RankedTarget& b) { return a.cost < b.cost; });
+    if (!bestTake || !std::isfinite(best)) {
+      out.error = "no target motion could be aligned with the reference";
+      return out;
+    }
+    if (cancel.load()) throw match::Cancelled();
+    result->differences =
+        computeDifferences(ref, tgt, *bestTake, result->mirrored, result->alignment);
+    if (progress) progress(total, total);
+    result->elapsed_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    out.result = std::move(result);
+  } catch (const match::Cancelled&) {
+    out.cancelled = true;
+  } catch (const std::exception& e) {
+    out.error = e.what();
+  }
+  return out;
+}
+
+}  // namespace md::ui
