@@ -8,3 +8,12 @@ cmake --preset release
 cmake --build --preset release
 # GUI tests draw the 3D view: run the suite under a virtual X server.
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset release -j "$(nproc)"
+
+# The core and CLI suite again under AddressSanitizer + UBSan (the asan
+# preset: GUI and benchmarks off). Any sanitizer report fails the run
+# (-fno-sanitize-recover=undefined; ASan aborts on its first error).
+export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+cmake --preset asan
+cmake --build --preset asan
+ctest --preset asan -j "$(nproc)"

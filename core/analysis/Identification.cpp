@@ -9,6 +9,7 @@
 #include "match/Dtw.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -297,7 +298,18 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
     progress.step();
   });
   out.cancelled = cancelled;
+  // A criterion has as many attention candidates as the marker set has markers
+  // (or joints): rows asking for more are left out rather than scored on gaps.
+  auto available = [&](Criterion c) {
+    if (c == Criterion::Combined) return max_markers;
+    size_t fewest = SIZE_MAX;
+    for (size_t r : pool.refs)
+      fewest = std::min(fewest, static_cast<size_t>(features::usesJoints(c) ? pool.items[r].f.joints
+                                                                            : pool.items[r].f.markers));
+    return static_cast<int>(std::min<size_t>(fewest, static_cast<size_t>(max_markers)));
+  };
   for (size_t i = 0; i < rows.size(); ++i) {
+    if (rows[i].markers > available(rows[i].criterion)) continue;
     rows[i].score = score(toQueries(pool, costs[i]));
     out.rows.push_back(rows[i]);
   }

@@ -91,8 +91,8 @@ double unitFactor(const std::string& raw, std::string& unit, std::vector<std::st
 
 // Tight decode loop, one instantiation per encoding: no per-sample branching
 // on the format and no allocation. A gap (negative residual word, residual
-// float outside the 16-bit range, or the exact triple (0,0,0)) becomes NaN
-// with valid = false.
+// float outside the 16-bit range, a NaN or infinite float coordinate, or the
+// exact triple (0,0,0)) becomes NaN with valid = false.
 template <Processor P, bool Float>
 void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameBytes, double factor,
                   double* pos, bool* valid) {
@@ -109,7 +109,10 @@ void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameB
         z = detail::loadFloat(p + 8, P);
         const float r = detail::loadFloat(p + 12, P);
         const auto word = detail::residualWordFromFloat(r);
-        gap = !word || *word < 0 || r < 0.0f;
+        // A NaN or infinite coordinate is no measurement: a gap, so that
+        // valid samples are always finite (found by tests/fuzz/fuzz_c3d).
+        gap = !word || *word < 0 || r < 0.0f || !std::isfinite(x) || !std::isfinite(y) ||
+              !std::isfinite(z);
         p += 16;
       } else {
         x = detail::loadI16(p, P);

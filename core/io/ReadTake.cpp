@@ -2,7 +2,9 @@
 // or, failing that, by its extension. Adding a format is one line in kFormats.
 #include "io/ReadTake.h"
 
+#include "io/BvhReader.h"
 #include "io/C3dReader.h"
+#include "io/TrcReader.h"
 #include "io/ReadError.h"
 #include "io/detail/FileBytes.h"
 
@@ -24,8 +26,9 @@ struct Format {
 
 const Format kFormats[] = {
     {"c3d", ".c3d", &looksLikeC3d, &readC3d},
-    // {"trc", ".trc", &looksLikeTrc, &readTrc},
-    // {"bvh", ".bvh", &looksLikeBvh, &readBvh},
+    {"trc", ".trc", &looksLikeTrc, &readTrc},
+    // BVH with its default options (centimetres).
+    {"bvh", ".bvh", &looksLikeBvh, [](const std::filesystem::path& p) { return readBvh(p); }},
 };
 
 bool hasExtension(const Format& f, const std::string& ext) {
@@ -50,7 +53,7 @@ Take readTake(const std::filesystem::path& path) {
     if (f.sniff && f.sniff(head)) return f.read(path);
   throw ReadError(path, "unsupported format" +
                             (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") +
-                            "; MotionDiff reads C3D");
+                            "; MotionDiff reads C3D, TRC and BVH");
 }
 
 }  // namespace md::io

@@ -32,10 +32,16 @@ foreach(src IN LISTS _fuzz)
       list(APPEND _existing ${d})
     endif()
   endforeach()
+  # The scratch corpus starts empty each time so a run is the same every time.
   set(_scratch ${CMAKE_CURRENT_BINARY_DIR}/corpus-${fmt})
-  file(MAKE_DIRECTORY ${_scratch})
+  add_test(NAME ${name}_scratch
+           COMMAND ${CMAKE_COMMAND} -DDIR=${_scratch} -P ${CMAKE_CURRENT_BINARY_DIR}/reset-dir.cmake)
+  set_tests_properties(${name}_scratch PROPERTIES LABELS fuzz FIXTURES_SETUP ${name}_scratch)
   add_test(NAME ${name}_smoke
            COMMAND ${name} -runs=2000 -seed=1 -max_len=65536 -rss_limit_mb=2048 -timeout=25
                    -print_final_stats=1 ${_scratch} ${_existing})
-  set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300)
+  set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300
+                       FIXTURES_REQUIRED ${name}_scratch)
 endforeach()
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/reset-dir.cmake
+     "file(REMOVE_RECURSE \${DIR})\nfile(MAKE_DIRECTORY \${DIR})\n")

@@ -33,7 +33,7 @@ void checkTake(const md::Take& t) {
   for (const auto& n : t.names) check(!n.empty());  // blank labels get "#N"
   for (Eigen::Index f = 0; f < t.positions.rows(); ++f)
     for (Eigen::Index c = 0; c < t.positions.cols(); ++c)
-      check(t.valid(f, c / 3) ? !std::isnan(t.positions(f, c)) : std::isnan(t.positions(f, c)));
+      check(t.valid(f, c / 3) ? std::isfinite(t.positions(f, c)) : std::isnan(t.positions(f, c)));
 }
 }  // namespace
 

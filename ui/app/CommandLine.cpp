@@ -19,9 +19,29 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption version(QStringLiteral("version"), QStringLiteral("Show the version."));
   const QCommandLineOption demo(QStringLiteral("demo"),
                                 QStringLiteral("Load the bundled demo takes (Cha-cha)."));
-  const QCommandLineOption shot(QStringLiteral("screenshot"),
-                                QStringLiteral("Write a PNG of the window once loaded."),
-                                QStringLiteral("PATH"));
+  const QCommandLineOption refSeg(QStringLiteral("reference-segments"),
+                                  QStringLiteral("The reference's segment file (default: "
+                                                 "REFERENCE.csv beside it)."),
+                                  QStringLiteral("CSV"));
+  const QCommandLineOption tgtSeg(QStringLiteral("target-segments"),
+                                  QStringLiteral("The target's segment file (default: "
+                                                 "TARGET.csv beside it)."),
+                                  QStringLiteral("CSV"));
+  const QCommandLineOption segment(
+      QStringLiteral("segment"),
+      QStringLiteral("Reference motion to match: the first segment with this label "
+                     "(--demo: C-10)."),
+      QStringLiteral("LABEL"));
+  const QCommandLineOption mirror(
+      QStringLiteral("mirror"),
+      QStringLiteral("Compare the target as recorded (off), reflected (on) or either "
+                     "(default)."),
+      QStringLiteral("MODE"));
+  const QCommandLineOption noMatch(QStringLiteral("no-match"),
+                                   QStringLiteral("Do not match automatically after loading."));
+  const QCommandLineOption shot(
+      QStringLiteral("screenshot"),
+      QStringLiteral("Write a PNG of the window once loaded and matched."), QStringLiteral("PATH"));
   const QCommandLineOption quit(QStringLiteral("quit"),
                                 QStringLiteral("Exit once loading and the screenshot are done."));
   const QCommandLineOption frame(QStringLiteral("frame"),
@@ -29,7 +49,8 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
                                  QStringLiteral("N"));
   const QCommandLineOption size(
       QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."), QStringLiteral("WxH"));
-  p.addOptions({help, version, demo, shot, quit, frame, size});
+  p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, noMatch, shot, quit, frame,
+                size});
   p.addPositionalArgument(QStringLiteral("REFERENCE"), QStringLiteral("The expert's take."),
                           QStringLiteral("[REFERENCE"));
   p.addPositionalArgument(QStringLiteral("TARGET"), QStringLiteral("The novice's take."),
@@ -63,6 +84,16 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     if (files.size() > 0) o.reference = files[0];
     if (files.size() > 1) o.target = files[1];
   }
+  o.referenceSegments = p.value(refSeg);
+  o.targetSegments = p.value(tgtSeg);
+  o.segment = p.value(segment);
+  if (o.demo && o.segment.isEmpty()) o.segment = QStringLiteral("C-10");
+  if (p.isSet(mirror)) {
+    o.mirror = p.value(mirror).toLower();
+    if (o.mirror != "off" && o.mirror != "on" && o.mirror != "either")
+      return fail(QStringLiteral("--mirror wants off, on or either"));
+  }
+  o.match = !p.isSet(noMatch);
   o.screenshot = p.value(shot);
   o.quit = p.isSet(quit);
   if (p.isSet(frame)) {

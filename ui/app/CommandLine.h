@@ -1,6 +1,7 @@
 // The GUI's command line, parsed apart from running it so it can be tested:
-//   motiondiff [REFERENCE [TARGET]] [--demo] [--frame N] [--size WxH]
-//              [--screenshot PATH] [--quit]
+//   motiondiff [REFERENCE [TARGET]] [--demo] [--reference-segments CSV]
+//              [--target-segments CSV] [--segment LABEL] [--mirror MODE]
+//              [--no-match] [--frame N] [--size WxH] [--screenshot PATH] [--quit]
 #pragma once
 
 #include <QSize>
@@ -13,7 +14,12 @@ struct GuiOptions {
   QString reference;   // expert's take
   QString target;      // novice's take
   bool demo = false;   // load the bundled demo takes (MOTIONDIFF_DEMO_DIR)
-  QString screenshot;  // PNG of the whole window, written once loading is done
+  QString referenceSegments;  // segment files (empty: TAKE.csv beside the take)
+  QString targetSegments;
+  QString segment;            // reference motion to match (first with this label)
+  QString mirror = QStringLiteral("either");  // off, on, either
+  bool match = true;          // match once both takes are loaded
+  QString screenshot;  // PNG of the whole window, written once loading and matching are done
   bool quit = false;   // exit once loading (and the screenshot) is done
   qint64 frame = -1;   // 1-based cursor step to show after loading; -1: first
   QSize size{1280, 800};

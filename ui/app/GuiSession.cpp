@@ -2,6 +2,7 @@
 
 #include "model/AlignedCursor.h"
 #include "view/SceneView.h"
+#include "window/ComparePanel.h"
 #include "window/MainWindow.h"
 
 #include <QApplication>
@@ -27,16 +28,23 @@ int runGui(const GuiOptions& o) {
   window.resize(o.size);
   window.show();
 
-  // The screenshot waits for two things: loading finished, and the GL view
-  // initialised and drawn once (before that there is no framebuffer to grab).
+  using Mirror = analysis::MatchSettings::Mirror;
+  window.comparePanel()->setMirror(o.mirror == "off"  ? Mirror::Off
+                                   : o.mirror == "on" ? Mirror::On
+                                                      : Mirror::Either);
+
+  // The screenshot waits for three things: loading finished, the match (if
+  // one runs) finished, and the GL view initialised and drawn once (before
+  // that there is no framebuffer to grab).
   struct State {
     bool loaded = false;
+    bool matched = false;
     bool drawn = false;
     bool done = false;
   };
   auto st = std::make_shared<State>();
   auto finish = [&window, &o, &exitCode, st] {
-    if (st->done || !st->loaded || !st->drawn) return;
+    if (st->done || !st->loaded || !st->matched || !st->drawn) return;
     st->done = true;
     if (o.frame > 0) {
       window.cursor()->setStep(o.frame - 1);
@@ -46,6 +54,16 @@ int runGui(const GuiOptions& o) {
       QString error;
       if (window.saveScreenshot(o.screenshot, &error)) {
         const auto t = window.sceneView()->lastTiming();
+        if (const auto m = window.lastMatch())
+          std::printf("motiondiff: matched %s %lld..%lld with %s %lld..%lld%s, cost %.2f, %.2f s\n",
+                      m->alignment.reference.label.c_str(),
+                      static_cast<long long>(m->alignment.reference.start),
+                      static_cast<long long>(m->alignment.reference.end),
+                      m->alignment.target.label.c_str(),
+                      static_cast<long long>(m->alignment.target.start),
+                      static_cast<long long>(m->alignment.target.end),
+                      m->mirrored ? " (mirrored)" : "", m->alignment.normalized,
+                      m->elapsed_ms / 1000.0);
         std::printf("motiondiff: wrote %s (render %.1f ms, paint %.1f ms)\n",
                     qUtf8Printable(QFileInfo(o.screenshot).absoluteFilePath()), t.render_ms,
                     t.paint_ms);
@@ -62,14 +80,28 @@ int runGui(const GuiOptions& o) {
     // Queued: never grab from inside paintGL.
     QTimer::singleShot(0, finish);
   });
-  QObject::connect(window.loader(), &TakeLoader::idle, &window, [st, finish] {
+  QObject::connect(&window, &MainWindow::matchDone, &window, [st, finish](bool) {
+    st->matched = true;
+    QTimer::singleShot(0, finish);
+  });
+  QObject::connect(window.loader(), &TakeLoader::idle, &window, [&window, &o, st, finish] {
     st->loaded = true;
+    // Matching starts once both takes are in, so a new user sees the
+    // comparison at once.
+    if (o.match && window.matchAction()->isEnabled()) {
+      if (!o.segment.isEmpty() && !window.selectReferenceSegment(o.segment))
+        std::fprintf(stderr, "motiondiff: no reference segment labelled %s; matching %s\n",
+                     qUtf8Printable(o.segment), "the selected one");
+      window.startMatch();
+    } else {
+      st->matched = true;
+    }
     QTimer::singleShot(0, finish);
   });
 
-  if (!o.reference.isEmpty()) window.openTake(Role::Reference, o.reference);
-  if (!o.target.isEmpty()) window.openTake(Role::Target, o.target);
-  if (o.reference.isEmpty() && o.target.isEmpty()) st->loaded = true;
+  if (!o.reference.isEmpty()) window.openTake(Role::Reference, o.reference, o.referenceSegments);
+  if (!o.target.isEmpty()) window.openTake(Role::Target, o.target, o.targetSegments);
+  if (o.reference.isEmpty() && o.target.isEmpty()) st->loaded = st->matched = true;
 
   const int rc = QApplication::exec();
   return rc != 0 ? rc : exitCode;

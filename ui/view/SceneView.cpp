@@ -471,6 +471,8 @@ void SceneView::setDefaultSurfaceFormat() {
 void SceneView::setTake(Role role, TakePtr take) {
   Impl::Dancer& dn = d->dancers[index(role)];
   dn.take = std::move(take);
+  dn.links.clear();  // bones and colours belonged to the old take
+  dn.markerColors.clear();
   d->showFrame(dn, dn.frame);
   d->rebuildFloor();
   d->cameraPending = true;  // fitted at the next paint, once the frames are current

@@ -1,15 +1,19 @@
 #include "window/MainWindow.h"
 
 #include "Theme.h"
+#include "analysis/PreparedTake.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
+#include "window/ComparePanel.h"
 #include "window/TakeLegend.h"
 
 #include <QAction>
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
@@ -23,7 +27,9 @@
 #include <QSlider>
 #include <QStatusBar>
 #include <QStyle>
+#include <QTableWidget>
 #include <QTimer>
+#include <QToolBar>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -53,6 +59,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   document_ = new TakeDocument(this);
   cursor_ = new AlignedCursor(this);
   loader_ = read ? new TakeLoader(std::move(read), this) : new TakeLoader(this);
+  matcher_ = new MatchRunner(this);
   reporter_ = [this](const QString& title, const QString& text) {
     QMessageBox::warning(this, title, text);
   };
@@ -67,15 +74,26 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
     statusBar()->showMessage(
         tr("Loading %1 take %2\u2026").arg(roleTitle(role).toLower(), QFileInfo(path).fileName()));
   });
-  connect(loader_, &TakeLoader::loaded, this, [this](Role role, const TakePtr& take) {
-    document_->setTake(role, take);
-    statusBar()->showMessage(tr("Loaded %1 as %2: %3 frames, %4 markers, %5 Hz")
-                                 .arg(QString::fromStdString(take->name), roleTitle(role).toLower())
-                                 .arg(take->frameCount())
-                                 .arg(take->markerCount())
-                                 .arg(take->rate_hz),
-                             6000);
-  });
+  connect(loader_, &TakeLoader::loaded, this,
+          [this](Role role, const PreparedPtr& p, const QString& note) {
+            notes_[index(role)] = note;
+            document_->setTake(role, p);
+            const Take& take = p->take;
+            QString msg = tr("Loaded %1 as %2: %3 frames, %4 markers, %5 Hz")
+                              .arg(QString::fromStdString(take.name), roleTitle(role).toLower())
+                              .arg(take.frameCount())
+                              .arg(take.markerCount())
+                              .arg(take.rate_hz);
+            if (!p->set_name.empty())
+              msg += tr(", marker set %1, %2 segments")
+                         .arg(QString::fromStdString(p->set_name))
+                         .arg(p->segments.size());
+            // A limitation stays in the status bar until the next message.
+            if (!note.isEmpty())
+              statusBar()->showMessage(msg + QStringLiteral(" — ") + note);
+            else
+              statusBar()->showMessage(msg, 6000);
+          });
   connect(loader_, &TakeLoader::failed, this, &MainWindow::onLoadFailed);
   connect(loader_, &TakeLoader::idle, busy_, &QWidget::hide);
 
@@ -88,9 +106,33 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   });
   connect(slider_, &QSlider::valueChanged, cursor_, [this](int v) { cursor_->setStep(v); });
 
+  connect(matcher_, &MatchRunner::started, this, [this] {
+    panel_->setRunning(true);
+    panel_->setStatus(tr("Matching…"));
+    updateActions();
+  });
+  connect(matcher_, &MatchRunner::progress, panel_, &ComparePanel::setProgress);
+  connect(matcher_, &MatchRunner::finished, this, &MainWindow::onMatchFinished);
+  connect(matcher_, &MatchRunner::cancelled, this, [this] {
+    panel_->setRunning(false);
+    panel_->setStatus(tr("Match cancelled."));
+    statusBar()->showMessage(tr("Match cancelled"), 4000);
+    updateActions();
+    emit matchDone(false);
+  });
+  connect(matcher_, &MatchRunner::failed, this, [this](const QString& reason) {
+    panel_->setRunning(false);
+    panel_->setStatus(tr("Could not match: %1").arg(reason));
+    statusBar()->showMessage(tr("Could not match: %1").arg(reason), 8000);
+    updateActions();
+    emit matchDone(false);
+  });
+  connect(panel_, &ComparePanel::settingsChanged, this, &MainWindow::updateActions);
+
   onTimelineChanged(0);
   onFramesChanged(-1, -1);
   updateTitle();
+  updateActions();
   resize(1280, 800);
 }
 
@@ -123,11 +165,51 @@ void MainWindow::buildUi() {
   timeLabel_ = new QLabel(transport);
   timeLabel_->setMinimumWidth(130);
   timeLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+  speed_ = new QComboBox(transport);
+  speed_->setObjectName(QStringLiteral("speedCombo"));
+  speed_->setToolTip(tr("Playback speed"));
+  for (double v : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0})
+    speed_->addItem(QStringLiteral("%1×").arg(v), v);
+  speed_->setCurrentIndex(3);
+  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
+    // Keep playing from where the cursor is, at the new speed.
+    if (playTimer_->isActive()) {
+      playStartTime_ = cursor_->playTime(cursor_->step());
+      playClock_.restart();
+    }
+  });
   row->addWidget(playButton_);
   row->addWidget(slider_, 1);
   row->addWidget(timeLabel_);
+  row->addWidget(speed_);
   col->addWidget(transport);
   setCentralWidget(central);
+
+  // Match / Cancel: toolbar and menu share the actions.
+  matchAction_ = new QAction(style()->standardIcon(QStyle::SP_BrowserReload), tr("&Match"), this);
+  matchAction_->setObjectName(QStringLiteral("matchAction"));
+  matchAction_->setShortcut(QKeySequence(Qt::CTRL | Qt::Key_M));
+  matchAction_->setStatusTip(tr("Align the reference motion with the most similar target motion"));
+  connect(matchAction_, &QAction::triggered, this, &MainWindow::startMatch);
+  cancelAction_ =
+      new QAction(style()->standardIcon(QStyle::SP_BrowserStop), tr("&Cancel match"), this);
+  cancelAction_->setObjectName(QStringLiteral("cancelAction"));
+  cancelAction_->setShortcut(QKeySequence(Qt::Key_Escape));
+  connect(cancelAction_, &QAction::triggered, this, &MainWindow::cancelMatch);
+  QToolBar* bar = addToolBar(tr("Analysis"));
+  bar->setObjectName(QStringLiteral("analysisToolBar"));
+  bar->setMovable(false);
+  bar->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  bar->addAction(matchAction_);
+  bar->addAction(cancelAction_);
+
+  panel_ = new ComparePanel(matchAction_, cancelAction_, this);
+  auto* dock = new QDockWidget(tr("Comparison"), this);
+  dock->setObjectName(QStringLiteral("compareDock"));
+  dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
+  dock->setWidget(panel_);
+  dock->setMinimumWidth(300);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
 
   frameStatus_ = new QLabel(this);
   busy_ = new QProgressBar(this);
@@ -161,6 +243,10 @@ void MainWindow::buildMenus() {
   QAction* reset = view->addAction(tr("&Reset camera"), view_, &SceneView::resetCamera);
   reset->setShortcut(QKeySequence(Qt::Key_R));
 
+  QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
+  analysis->addAction(matchAction_);
+  analysis->addAction(cancelAction_);
+
   QMenu* play = menuBar()->addMenu(tr("&Playback"));
   playAction_ = play->addAction(tr("&Play / pause"), this, &MainWindow::togglePlay);
   playAction_->setShortcut(QKeySequence(Qt::Key_Space));
@@ -178,7 +264,9 @@ void MainWindow::buildMenus() {
       ->setShortcut(QKeySequence(Qt::Key_End));
 }
 
-void MainWindow::openTake(Role role, const QString& path) { loader_->load(role, path); }
+void MainWindow::openTake(Role role, const QString& path, const QString& segments) {
+  loader_->load(role, path, segments);
+}
 
 void MainWindow::setErrorReporter(ErrorReporter reporter) { reporter_ = std::move(reporter); }
 
@@ -193,9 +281,19 @@ void MainWindow::chooseAndOpen(Role role) {
 
 void MainWindow::onTakeChanged(Role role) {
   const TakePtr take = document_->take(role);
+  const PreparedPtr prepared = document_->prepared(role);
   stopPlaying();
+  // A match of the old take no longer applies.
+  if (matcher_->isRunning()) matcher_->cancel();
+  match_.reset();
+  panel_->showResult(nullptr);
+  view_->setMarkerColors(Role::Target, {});
   view_->setTake(role, take);
+  if (prepared) view_->setBones(role, prepared->model.links);
   legend_->setTake(role, take);
+  if (role == Role::Reference)
+    panel_->setReferenceSegments(prepared ? prepared->segments : std::vector<Segment>{});
+  updateActions();
   // The cursor then announces the frames, which the view and legend show.
   cursor_->setTake(role, take ? take->frameCount() : 0, take ? take->rate_hz : 0.0);
   updateTitle();
@@ -211,6 +309,7 @@ void MainWindow::onTimelineChanged(qint64 steps) {
 }
 
 void MainWindow::onFramesChanged(qint64 reference, qint64 target) {
+  showDifferencesAtCursor();
   view_->showFrames(reference, target);
   for (Role r : kRoles) legend_->setFrame(r, cursor_->frame(r), view_->visibleMarkerCount(r));
   const double total = cursor_->timeAt(std::max<qint64>(0, cursor_->stepCount() - 1));
@@ -225,6 +324,21 @@ QString MainWindow::frameStatus() const {
                   .arg(cursor_->step() + 1)
                   .arg(cursor_->stepCount())
                   .arg(cursor_->time_s(), 0, 'f', 3);
+  switch (cursor_->phase()) {
+    case AlignedCursor::Phase::Unaligned:
+      break;
+    case AlignedCursor::Phase::Before:
+      s += tr("  \u00B7  before the aligned pair");
+      break;
+    case AlignedCursor::Phase::Aligned:
+      s += tr("  \u00B7  aligned, path point %1 of %2")
+               .arg(cursor_->pathIndex() + 1)
+               .arg(cursor_->path().size());
+      break;
+    case AlignedCursor::Phase::After:
+      s += tr("  \u00B7  after the aligned pair");
+      break;
+  }
   for (Role r : kRoles)
     if (cursor_->frame(r) >= 0)
       s += tr("  \u00B7  %1 frame %2").arg(roleTitle(r).toLower()).arg(cursor_->frame(r) + 1);
@@ -249,6 +363,7 @@ void MainWindow::togglePlay() {
   if (cursor_->stepCount() < 2) return;
   if (cursor_->step() >= cursor_->stepCount() - 1) cursor_->setStep(0);
   playStartStep_ = cursor_->step();
+  playStartTime_ = cursor_->playTime(playStartStep_);
   playClock_.start();
   playTimer_->start();
   playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
@@ -263,8 +378,9 @@ void MainWindow::stopPlaying() {
 void MainWindow::onPlayTick() {
   // Real time from the clock, not one step per tick: a slow frame drops
   // steps instead of slowing the dance down.
-  const double elapsed = playClock_.nsecsElapsed() * 1e-9;
-  const qint64 step = playStartStep_ + std::llround(elapsed * cursor_->stepRate());
+  // Play time (AlignedCursor): the reference's real time along the path.
+  const double elapsed = playClock_.nsecsElapsed() * 1e-9 * playSpeed();
+  const qint64 step = std::max(playStartStep_, cursor_->stepAtPlayTime(playStartTime_ + elapsed));
   cursor_->setStep(step);
   if (step >= cursor_->stepCount() - 1) stopPlaying();
 }
@@ -279,6 +395,105 @@ void MainWindow::updateTitle() {
   else
     setWindowTitle(QStringLiteral("MotionDiff \u2014 %1 vs %2")
                        .arg(name(Role::Reference), name(Role::Target)));
+}
+
+double MainWindow::playSpeed() const {
+  const double v = speed_->currentData().toDouble();
+  return v > 0 ? v : 1.0;
+}
+
+bool MainWindow::selectReferenceSegment(const QString& label) {
+  return panel_->selectSegment(label);
+}
+
+void MainWindow::updateActions() {
+  const bool canMatch = document_->hasModel(Role::Reference) && document_->hasModel(Role::Target);
+  matchAction_->setEnabled(canMatch && !matcher_->isRunning());
+  cancelAction_->setEnabled(matcher_->isRunning());
+  if (!matcher_->isRunning()) {
+    if (!document_->hasBoth())
+      panel_->setStatus(tr("Load both takes, then Match."));
+    else if (!canMatch)
+      panel_->setStatus(tr("Matching needs a recognised marker set in both takes."));
+  }
+}
+
+void MainWindow::startMatch() {
+  if (!document_->hasModel(Role::Reference) || !document_->hasModel(Role::Target)) {
+    emit matchDone(false);
+    return;
+  }
+  stopPlaying();
+  MatchRequest rq;
+  rq.reference = document_->prepared(Role::Reference);
+  rq.target = document_->prepared(Role::Target);
+  rq.referenceSegment = panel_->referenceSegment();
+  rq.settings.mirror = panel_->mirror();
+  rq.wholeTakeBand_percent = wholeTakeBand_;
+  statusBar()->showMessage(rq.referenceSegment
+                               ? tr("Matching %1 against the target's motions\u2026")
+                                     .arg(QString::fromStdString(rq.referenceSegment->label))
+                               : tr("Aligning the whole takes\u2026"));
+  matcher_->start(std::move(rq));
+}
+
+void MainWindow::cancelMatch() { matcher_->cancel(); }
+
+void MainWindow::onMatchFinished(const MatchResultPtr& r) {
+  match_ = r;
+  panel_->setRunning(false);
+  panel_->showResult(r.get());
+  const auto& a = r->alignment;
+  AlignedCursor::Path path;
+  path.reserve(a.path.size());
+  for (auto [i, j] : a.path) path.emplace_back(i, j);
+  const QString what =
+      r->wholeTake ? tr("Whole takes aligned")
+                   : tr("%1 (%2\u2013%3) best matches target %4 (%5\u2013%6)")
+                         .arg(QString::fromStdString(a.reference.label))
+                         .arg(a.reference.start)
+                         .arg(a.reference.end)
+                         .arg(QString::fromStdString(a.target.label))
+                         .arg(a.target.start)
+                         .arg(a.target.end);
+  panel_->setStatus(
+      tr("%1%2. Cost %3, path of %4 points, %5 s.")
+          .arg(what, r->mirrored ? tr(", mirrored") : QString())
+          .arg(a.normalized, 0, 'f', 1)
+          .arg(a.path.size())
+          .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));
+  statusBar()->showMessage(what, 8000);
+  cursor_->setAlignment(a.reference.start, a.target.start, std::move(path));
+  view_->resetCamera();  // frame both dancers at the start of the aligned pair
+  updateActions();
+  emit matchDone(true);
+}
+
+void MainWindow::showDifferencesAtCursor() {
+  const qint64 p = cursor_->pathIndex();
+  if (!match_ || p < 0 || static_cast<size_t>(p) >= match_->differences.points()) {
+    view_->setMarkerColors(Role::Target, {});
+    panel_->showDifferences(match_ ? tr("Outside the aligned pair: each take plays its own time.")
+                                   : tr("No match yet."),
+                            {});
+    return;
+  }
+  const Differences& d = match_->differences;
+  std::vector<QRgb> colors(static_cast<size_t>(d.markers), 0);  // alpha 0: dancer colour
+  for (int m = 0; m < d.markers; ++m)
+    if (const float v = d.at(static_cast<size_t>(p), m); std::isfinite(v))
+      colors[static_cast<size_t>(m)] = differenceColor(v, d.scale_mm).rgb();
+  view_->setMarkerColors(Role::Target, std::move(colors));
+  std::vector<ComparePanel::Row> rows;
+  for (const auto& e : d.top(static_cast<size_t>(p), 5))
+    rows.push_back({QString::fromStdString(d.names[static_cast<size_t>(e.marker)]), e.mm,
+                    differenceColor(e.mm, d.scale_mm)});
+  panel_->showDifferences(tr("Path point %1 of %2: mean %3 mm%4. Most different:")
+                              .arg(p + 1)
+                              .arg(cursor_->path().size())
+                              .arg(std::lround(d.mean(static_cast<size_t>(p))))
+                              .arg(match_->mirrored ? tr(" (novice mirrored)") : QString()),
+                          rows);
 }
 
 QImage MainWindow::renderWindow() {

@@ -5,6 +5,7 @@
 
 #include "io/TakeLoader.h"
 #include "model/Role.h"
+#include "work/MatchRunner.h"
 
 #include <QElapsedTimer>
 #include <QImage>
@@ -12,6 +13,7 @@
 
 #include <functional>
 
+class QComboBox;
 class QLabel;
 class QProgressBar;
 class QSlider;
@@ -21,6 +23,7 @@ class QToolButton;
 namespace md::ui {
 
 class AlignedCursor;
+class ComparePanel;
 class SceneView;
 class TakeDocument;
 class TakeLegend;
@@ -39,7 +42,8 @@ class MainWindow : public QMainWindow {
 
   // Loads `path` into `role` on a worker thread; the result arrives later
   // (TakeLoader::loaded / failed, then TakeLoader::idle).
-  void openTake(Role role, const QString& path);
+  // `segments`: the take's segment file (empty: PATH.csv beside it, if any).
+  void openTake(Role role, const QString& path, const QString& segments = {});
   void setErrorReporter(ErrorReporter reporter);
 
   // The whole window as the user sees it, the GL view included (QWidget::grab
@@ -53,14 +57,32 @@ class MainWindow : public QMainWindow {
   SceneView* sceneView() const { return view_; }
   TakeLegend* legend() const { return legend_; }
   QSlider* slider() const { return slider_; }
+  MatchRunner* matcher() const { return matcher_; }
+  ComparePanel* comparePanel() const { return panel_; }
+  QAction* matchAction() const { return matchAction_; }
+  QAction* cancelAction() const { return cancelAction_; }
+  QComboBox* speedCombo() const { return speed_; }
+  // The last finished match (null before one, and after a take changed).
+  MatchResultPtr lastMatch() const { return match_; }
+  // Selects the reference motion by label (first occurrence); false if none.
+  bool selectReferenceSegment(const QString& label);
+  // Whole-take matches: DTW band half-width in percent (0: full matrix).
+  void setWholeTakeBand(double percent) { wholeTakeBand_ = percent; }
+  double playSpeed() const;
   QString frameStatus() const;  // the status bar's permanent frame/time text
 
  signals:
   // A take could not be read: `text` names the file and the reason.
   void loadFailed(md::ui::Role role, const QString& path, const QString& text);
+  // A match ended, with a result or not (cancelled, failed, not possible).
+  void matchDone(bool ok);
 
  public slots:
   void togglePlay();
+  // Aligns the reference motion (or the whole takes) with the target on a
+  // worker thread; the result arrives as MatchRunner::finished.
+  void startMatch();
+  void cancelMatch();
 
  private:
   void buildUi();
@@ -73,6 +95,9 @@ class MainWindow : public QMainWindow {
   void onPlayTick();
   void stopPlaying();
   void updateTitle();
+  void onMatchFinished(const MatchResultPtr& result);
+  void showDifferencesAtCursor();
+  void updateActions();
 
   TakeDocument* document_ = nullptr;
   AlignedCursor* cursor_ = nullptr;
@@ -88,7 +113,16 @@ class MainWindow : public QMainWindow {
   QElapsedTimer playClock_;
   qint64 playStartStep_ = 0;
   QAction* playAction_ = nullptr;
+  double playStartTime_ = 0.0;
   ErrorReporter reporter_;
+  MatchRunner* matcher_ = nullptr;
+  ComparePanel* panel_ = nullptr;
+  QAction* matchAction_ = nullptr;
+  QAction* cancelAction_ = nullptr;
+  QComboBox* speed_ = nullptr;
+  MatchResultPtr match_;
+  double wholeTakeBand_ = 10.0;
+  std::array<QString, 2> notes_;  // load notes per role (no marker set, ...)
   QString lastDir_;
 };
 

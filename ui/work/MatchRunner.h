@@ -24,10 +24,15 @@ class MatchRunner : public QObject {
 
   // Starts `request`, cancelling a match still running (its result is dropped).
   void start(MatchRequest request);
+  // A match the user is waiting for (false at once after cancel()).
   bool isRunning() const { return running_; }
+  // Worker threads still computing, cancelled ones included (they stop at
+  // core's next poll of the flag: within one DTW row or one marker's costs).
+  int activeWorkers() const { return workers_; }
 
  public slots:
-  // Raises the cancel flag; cancelled() follows once the worker has stopped.
+  // Raises the cancel flag and emits cancelled() at once: the window is free
+  // again immediately, and the worker's late result is dropped.
   void cancel();
 
  signals:
@@ -36,12 +41,14 @@ class MatchRunner : public QObject {
   void finished(md::ui::MatchResultPtr result);
   void cancelled();
   void failed(const QString& reason);
+  // A worker thread returned (after finished/failed, or after a cancel).
+  void workerStopped();
 
  private:
   std::shared_ptr<std::atomic<bool>> cancel_;
-  QFutureWatcher<MatchOutcome>* watcher_ = nullptr;
   quint64 generation_ = 0;
   bool running_ = false;
+  int workers_ = 0;
 };
 
 }  // namespace md::ui

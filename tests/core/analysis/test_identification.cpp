@@ -71,6 +71,17 @@ TEST(Identification, SweepAccumulationEqualsDirectIdentification) {
   }
 }
 
+TEST(Identification, SweepLeavesOutMarkerCountsBeyondTheSet) {
+  const auto& takes = demoTakes();
+  std::vector<PreparedTake> b = {takes[0]};
+  auto sw = sweep(b, b, MatchSettings{}, {Criterion::Angle}, 20);
+  const int joints = static_cast<int>(b[0].model.joints.size());
+  ASSERT_GT(joints, 0);
+  ASSERT_LT(joints, 20);
+  EXPECT_EQ(static_cast<int>(sw.rows.size()), joints);
+  for (const auto& row : sw.rows) EXPECT_LE(row.markers, joints);
+}
+
 TEST(Identification, MirroringTheFollowerFindsTheSharedFigures) {
   // B and C dance C-1, C-10 and C-11 as partners: mirror images of each other.
   const auto& takes = demoTakes();

@@ -51,3 +51,19 @@ TEST(io_ReadTake, DemoFilesLoad) {
     EXPECT_GT(t.frameCount(), 4000);
   }
 }
+
+TEST(io_ReadTake, DispatchesTrcAndBvhByExtensionAndByContent) {
+  const auto trc = md::test::testData("trc/small_cm.trc");
+  const auto bvh = md::test::testData("bvh/three_joints.bvh");
+  EXPECT_EQ(md::io::readTake(trc).format, "trc");
+  EXPECT_EQ(md::io::readTake(bvh).format, "bvh");
+  // Without a telling extension, the first bytes decide.
+  const auto dir = md::test::tempDir("read-take-text");
+  std::filesystem::copy_file(trc, dir / "take.dat");
+  std::filesystem::copy_file(bvh, dir / "skeleton.txt");
+  EXPECT_EQ(md::io::readTake(dir / "take.dat").format, "trc");
+  EXPECT_EQ(md::io::readTake(dir / "skeleton.txt").format, "bvh");
+  // A broken .trc gets the TRC reader's own message, with its line.
+  EXPECT_NE(refusal(md::test::testData("trc/bad_number.trc")).find("line"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}

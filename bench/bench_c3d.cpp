@@ -1,0 +1,181 @@
+// C3D decode throughput and memory (figures in docs/performance.md, "I/O").
+//
+// Files: a large take written by MotionDiff's own writer (100,000 frames x 60
+// markers, Intel float storage: the writer writes no other storage, so there
+// is no integer-storage variant) in a temporary directory, and the shared
+// dance take choreonet/c3d/15.c3d when the shared suite is present.
+//
+// BM_WarmRead:   the file's bytes into memory from the page cache (the floor).
+// BM_Decode:     decodeC3d on bytes already in memory (the reader proper).
+// BM_ReadC3d:    readC3d end to end (load + decode).
+// BM_PeakMemory: one readC3d / decodeC3d with the peak resident set (VmHWM)
+//                reset before it; reports the growth vs the positions' size.
+#include "io/C3dReader.h"
+#include "io/C3dWriter.h"
+#include "io/detail/FileBytes.h"
+
+#include <benchmark/benchmark.h>
+
+#include <unistd.h>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int64_t kFrames = 100000;
+constexpr int kMarkers = 60;
+
+// A smooth, dancer-sized synthetic take with 1% gaps.
+md::Take syntheticTake(int64_t frames, int markers) {
+  md::Take t;
+  t.name = "bench";
+  t.rate_hz = 100.0;
+  t.resize(frames, markers);
+  t.labels.resize(markers);
+  t.names.resize(markers);
+  for (int m = 0; m < markers; ++m) {
+    t.labels[m] = t.names[m] = "M" + std::to_string(m);
+  }
+  for (int64_t f = 0; f < frames; ++f)
+    for (int m = 0; m < markers; ++m) {
+      if ((f * 7 + m * 13) % 100 == 0) continue;  // gap: NaN, valid = false
+      const double ph = 0.01 * static_cast<double>(f) + m;
+      t.positions(f, 3 * m) = 1000.0 * std::sin(ph) + 10.0 * m;
+      t.positions(f, 3 * m + 1) = 800.0 * std::cos(0.7 * ph);
+      t.positions(f, 3 * m + 2) = 900.0 + 300.0 * std::sin(1.3 * ph) + 20.0 * m;
+      t.valid(f, m) = true;
+    }
+  return t;
+}
+
+// The benchmark's files, made once; the temporary directory goes at exit.
+struct Files {
+  fs::path dir;
+  fs::path large;
+  fs::path dance;  // empty when the shared suite is absent
+  Files() {
+    dir = fs::temp_directory_path() / ("motiondiff-bench-c3d-" + std::to_string(::getpid()));
+    fs::create_directories(dir);
+    large = dir / "large_float.c3d";
+    md::io::writeC3d(syntheticTake(kFrames, kMarkers), large);
+    const fs::path d = fs::path(MD_SHARED_DATA) / "choreonet/c3d/15.c3d";
+    if (fs::exists(d)) dance = d;
+  }
+  ~Files() {
+    std::error_code ec;
+    fs::remove_all(dir, ec);
+  }
+  const fs::path& get(int which) const { return which == 0 ? large : dance; }
+};
+
+const Files& files() {
+  static const Files f;
+  return f;
+}
+
+bool pick(benchmark::State& state, fs::path& path) {
+  path = files().get(static_cast<int>(state.range(0)));
+  if (path.empty()) {
+    state.SkipWithError("shared data suite absent (choreonet/c3d/15.c3d): skipped");
+    return false;
+  }
+  state.SetLabel(path.filename().string());
+  return true;
+}
+
+void BM_WarmRead(benchmark::State& state) {
+  fs::path path;
+  if (!pick(state, path)) return;
+  size_t bytes = 0;
+  for (auto _ : state) {
+    auto b = md::io::detail::readFileBytes(path);
+    bytes = b.size();
+    benchmark::DoNotOptimize(b.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes));
+}
+
+void BM_Decode(benchmark::State& state) {
+  fs::path path;
+  if (!pick(state, path)) return;
+  const auto bytes = md::io::detail::readFileBytes(path);
+  for (auto _ : state) {
+    md::Take t = md::io::decodeC3d(bytes, path);
+    benchmark::DoNotOptimize(t.positions.data());
+  }
+  state.SetBytesProcessed(static_cast<int64_t>(state.iterations() * bytes.size()));
+}
+
+void BM_ReadC3d(benchmark::State& state) {
+  fs::path path;
+  if (!pick(state, path)) return;
+  const auto size = static_cast<int64_t>(fs::file_size(path));
+  for (auto _ : state) {
+    md::Take t = md::io::readC3d(path);
+    benchmark::DoNotOptimize(t.positions.data());
+  }
+  state.SetBytesProcessed(state.iterations() * size);
+}
+
+// kB from a "Name:   123 kB" line of /proc/self/status.
+double statusMB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string k = std::string(key) + ":";
+  while (std::getline(in, line))
+    if (line.rfind(k, 0) == 0) return std::stod(line.substr(k.size())) / 1024.0;
+  return -1;
+}
+
+// Resets VmHWM to the current resident set (Linux >= 4.0).
+bool resetPeak() {
+  std::ofstream out("/proc/self/clear_refs");
+  out << "5";
+  out.flush();
+  return static_cast<bool>(out);
+}
+
+// range(0): file; range(1): 0 = readC3d (file -> Take), 1 = decodeC3d (bytes -> Take).
+void BM_PeakMemory(benchmark::State& state) {
+  fs::path path;
+  if (!pick(state, path)) return;
+  const bool decodeOnly = state.range(1) == 1;
+  std::vector<uint8_t> bytes;
+  if (decodeOnly) bytes = md::io::detail::readFileBytes(path);
+  double grown = 0, decoded = 0;
+  for (auto _ : state) {
+    if (!resetPeak()) {
+      state.SkipWithError("cannot reset VmHWM (/proc/self/clear_refs)");
+      return;
+    }
+    const double before = statusMB("VmRSS");
+    md::Take t = decodeOnly ? md::io::decodeC3d(bytes, path) : md::io::readC3d(path);
+    grown = statusMB("VmHWM") - before;
+    decoded = static_cast<double>(t.positions.size() * sizeof(double)) / (1024.0 * 1024.0);
+    benchmark::DoNotOptimize(t.positions.data());
+  }
+  state.SetLabel(path.filename().string() + (decodeOnly ? " decodeC3d" : " readC3d"));
+  state.counters["peak_growth_MB"] = grown;
+  state.counters["positions_MB"] = decoded;
+  state.counters["ratio"] = grown / decoded;
+}
+
+}  // namespace
+
+BENCHMARK(BM_WarmRead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Decode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ReadC3d)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PeakMemory)
+    ->Args({0, 0})
+    ->Args({0, 1})
+    ->Args({1, 0})
+    ->Args({1, 1})
+    ->Iterations(1)
+    ->Unit(benchmark::kMillisecond);

@@ -1,0 +1,294 @@
+// Matching in the main window with the demo takes: bones drawn, the match
+// runs on a worker (the UI thread keeps ticking), the cursor follows the
+// warping path, differences are listed, and Cancel stops a long match fast.
+#include "window/MainWindow.h"
+
+#include "Theme.h"
+#include "UiTestSupport.h"
+#include "analysis/PreparedTake.h"
+#include "model/AlignedCursor.h"
+#include "model/TakeDocument.h"
+#include "window/ComparePanel.h"
+
+#include <QComboBox>
+#include <QElapsedTimer>
+#include <QPushButton>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QTableWidget>
+#include <QTimer>
+
+#include <algorithm>
+
+using md::ui::AlignedCursor;
+using md::ui::MainWindow;
+using md::ui::MatchRunner;
+using md::ui::Role;
+using md::ui::TakeLoader;
+using Mirror = md::analysis::MatchSettings::Mirror;
+
+namespace {
+
+// The longest gap between the ticks of a 10 ms timer while `until` is false.
+struct LatencyProbe {
+  QTimer timer;
+  QElapsedTimer clock;
+  qint64 last = 0, maxGap = 0;
+  int ticks = 0;
+  LatencyProbe() {
+    timer.setInterval(10);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.elapsed();
+      maxGap = std::max(maxGap, now - last);
+      last = now;
+      ++ticks;
+    });
+    clock.start();
+    timer.start();
+  }
+};
+
+}  // namespace
+
+class TestMatch : public QObject {
+  Q_OBJECT
+
+  std::unique_ptr<MainWindow> w_;
+  QStringList reported_;
+
+  bool match() {
+    QSignalSpy done(w_.get(), &MainWindow::matchDone);
+    w_->startMatch();
+    return done.wait(120000) && done.first().at(0).toBool();
+  }
+
+ private slots:
+  void initTestCase() {
+    w_ = std::make_unique<MainWindow>();
+    w_->setErrorReporter([this](const QString&, const QString& text) { reported_ << text; });
+    w_->resize(1280, 800);
+    w_->show();
+    QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
+    QSignalSpy idle(w_->loader(), &TakeLoader::idle);
+    w_->openTake(Role::Reference, md::test::demoPath("15.c3d"));
+    w_->openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"));
+    QVERIFY(idle.wait(120000));
+    QVERIFY2(reported_.isEmpty(), qPrintable(reported_.join('\n')));
+  }
+
+  void loadsPreparedTakesWithSegmentsAndBones() {
+    const auto ref = w_->document()->prepared(Role::Reference);
+    const auto tgt = w_->document()->prepared(Role::Target);
+    QVERIFY(ref && tgt);
+    QVERIFY(!ref->model.links.empty());
+    QCOMPARE(ref->segments.size(), size_t{21});  // 15.csv, found beside the take
+    QCOMPARE(tgt->segments.size(), size_t{14});
+    QVERIFY(w_->matchAction()->isEnabled());
+    // The combo lists "Whole takes" then every reference segment.
+    QCOMPARE(w_->comparePanel()->segmentCombo()->count(), 22);
+
+    auto* v = w_->sceneView();
+    w_->cursor()->setStep(1200);
+    QVERIFY(v->boneCount(Role::Reference) > 20);
+    QVERIFY(v->boneCount(Role::Target) > 20);
+    QVERIFY(v->boneCount(Role::Reference) <= static_cast<int>(ref->model.links.size()));
+    // Bones only (markers hidden by a tiny scale would be another test): the
+    // pixels of both colours cover much more than the markers alone.
+    v->resetCamera();
+    const QImage img = v->grabFramebuffer();
+    const int blue = md::test::countHue(img, md::ui::dancerColor(Role::Reference));
+    const int orange = md::test::countHue(img, md::ui::dancerColor(Role::Target));
+    qInfo("bones %d + %d, pixels blue %d orange %d", v->boneCount(Role::Reference),
+          v->boneCount(Role::Target), blue, orange);
+    QVERIFY(blue > 1000 && orange > 1000);
+    v->setBones(Role::Reference, {});
+    QCOMPARE(v->boneCount(Role::Reference), 0);
+    const int blueNoBones =
+        md::test::countHue(v->grabFramebuffer(), md::ui::dancerColor(Role::Reference));
+    QVERIFY2(blueNoBones < blue * 0.8, "the bones add no pixels");
+    v->setBones(Role::Reference, ref->model.links);
+  }
+
+  void matchesTheReferenceSegmentOnAWorker() {
+    QVERIFY(w_->selectReferenceSegment("C-10"));
+    w_->comparePanel()->setMirror(Mirror::Either);
+    LatencyProbe probe;
+    QVERIFY(match());
+    const auto m = w_->lastMatch();
+    QVERIFY(m);
+    qInfo("C-10 matched %s %lld..%lld cost %.1f%s in %.0f ms, UI max gap %lld ms (%d ticks)",
+          m->alignment.target.label.c_str(), static_cast<long long>(m->alignment.target.start),
+          static_cast<long long>(m->alignment.target.end), m->alignment.normalized,
+          m->mirrored ? " mirrored" : "", m->elapsed_ms, static_cast<long long>(probe.maxGap),
+          probe.ticks);
+    QCOMPARE(m->alignment.reference.start, 3032);  // the first C-10
+    QCOMPARE(m->alignment.reference.end, 3178);
+    QCOMPARE(m->ranking.size(), size_t{14});  // every target segment ranked
+    QVERIFY(std::is_sorted(m->ranking.begin(), m->ranking.end(),
+                           [](const auto& a, const auto& b) { return a.cost < b.cost; }));
+    QCOMPARE(m->ranking.front().segment, m->alignment.target);
+    QCOMPARE(m->ranking.front().cost, m->alignment.normalized);
+    QCOMPARE(w_->comparePanel()->rankingTable()->rowCount(), 14);
+    QVERIFY(w_->cursor()->isAligned());
+    QCOMPARE(w_->cursor()->pathIndex(), 0);
+  }
+
+  void cursorFollowsThePath() {
+    const auto m = w_->lastMatch();
+    QVERIFY(m);
+    const auto& a = m->alignment;
+    const auto& path = a.path;
+    QVERIFY(path.size() > 100);
+    for (size_t p : {size_t{0}, path.size() / 3, path.size() / 2, path.size() - 1}) {
+      w_->slider()->setValue(static_cast<int>(w_->cursor()->stepOfPathIndex(p)));
+      QCOMPARE(w_->cursor()->pathIndex(), static_cast<qint64>(p));
+      QCOMPARE(w_->sceneView()->displayedFrame(Role::Reference), a.reference.start + path[p].first);
+      QCOMPARE(w_->sceneView()->displayedFrame(Role::Target), a.target.start + path[p].second);
+    }
+    // Before the pair each take shows its own time, ending at the pair's start.
+    const qint64 first = w_->cursor()->stepOfPathIndex(0);
+    w_->slider()->setValue(static_cast<int>(first - 80));  // one second before
+    QCOMPARE(w_->cursor()->phase(), AlignedCursor::Phase::Before);
+    QCOMPARE(w_->sceneView()->displayedFrame(Role::Reference), a.reference.start - 80);
+    QCOMPARE(w_->sceneView()->displayedFrame(Role::Target), a.target.start - 80);
+    const qint64 last = w_->cursor()->stepOfPathIndex(static_cast<qint64>(path.size()) - 1);
+    w_->slider()->setValue(static_cast<int>(last + 40));
+    QCOMPARE(w_->cursor()->phase(), AlignedCursor::Phase::After);
+    QCOMPARE(w_->sceneView()->displayedFrame(Role::Reference), a.reference.end + 40);
+    QCOMPARE(w_->sceneView()->displayedFrame(Role::Target), a.target.end + 40);
+    QVERIFY(w_->frameStatus().contains("after the aligned pair"));
+  }
+
+  void playFollowsTheReferencesRealTime() {
+    const auto m = w_->lastMatch();
+    const auto& a = m->alignment;
+    w_->cursor()->setStep(w_->cursor()->stepOfPathIndex(0));
+    w_->speedCombo()->setCurrentIndex(w_->speedCombo()->findData(2.0));
+    QCOMPARE(w_->playSpeed(), 2.0);
+    w_->togglePlay();
+    QTest::qWait(500);  // 0.5 s at 2x = 1 s of the reference: 80 frames at 80 Hz
+    w_->togglePlay();
+    const qint64 moved = w_->sceneView()->displayedFrame(Role::Reference) - a.reference.start;
+    qInfo("reference advanced %lld frames in 0.5 s at 2x", static_cast<long long>(moved));
+    QVERIFY(moved >= 50 && moved <= 110);
+    // Still on the path: both frames are a path point's.
+    const qint64 p = w_->cursor()->pathIndex();
+    QVERIFY(p >= 0);
+    QCOMPARE(w_->sceneView()->displayedFrame(Role::Target),
+             a.target.start + a.path[static_cast<size_t>(p)].second);
+    w_->speedCombo()->setCurrentIndex(w_->speedCombo()->findData(1.0));
+  }
+
+  void listsTheMostDifferentMarkers() {
+    const auto m = w_->lastMatch();
+    const size_t p = m->alignment.path.size() / 2;
+    w_->cursor()->setStep(w_->cursor()->stepOfPathIndex(static_cast<qint64>(p)));
+    const auto* t = w_->comparePanel()->differenceTable();
+    QCOMPARE(t->rowCount(), 5);
+    const auto top = m->differences.top(p, 5);
+    QCOMPARE(top.size(), size_t{5});
+    for (int r = 0; r < 5; ++r) {
+      QCOMPARE(t->item(r, 1)->text(),
+               QString::fromStdString(m->differences.names[static_cast<size_t>(top[r].marker)]));
+      if (r > 0) QVERIFY(top[r].mm <= top[r - 1].mm);
+    }
+    qInfo("most different at path point %zu: %s %.0f mm", p, qPrintable(t->item(0, 1)->text()),
+          top[0].mm);
+    QVERIFY(top[0].mm > 0 && top[0].mm < 3000);
+    // The novice's markers wear the difference colours now, not orange alone.
+    w_->sceneView()->resetCamera();
+    const QImage img = w_->sceneView()->grabFramebuffer();
+    const QColor hot = md::ui::differenceColor(m->differences.scale_mm, m->differences.scale_mm);
+    QVERIFY(md::test::countHue(img, hot, {}, 20) > 50);
+    // Outside the pair: no list.
+    w_->cursor()->setStep(0);
+    QCOMPARE(t->rowCount(), 0);
+  }
+
+  void uiStaysResponsiveDuringAWholeTakeMatch() {
+    w_->comparePanel()->segmentCombo()->setCurrentIndex(0);  // whole takes
+    w_->setWholeTakeBand(10.0);
+    LatencyProbe probe;
+    QVERIFY(match());
+    const auto m = w_->lastMatch();
+    QVERIFY(m->wholeTake);
+    qInfo("whole takes aligned in %.0f ms, path %zu points; UI max gap %lld ms over %d ticks",
+          m->elapsed_ms, m->alignment.path.size(), static_cast<long long>(probe.maxGap),
+          probe.ticks);
+    QVERIFY(probe.ticks > 5);
+    QVERIFY2(probe.maxGap < 100, "the UI thread stalled while matching");
+    QCOMPARE(m->alignment.path.front(), (md::match::PathPoint{0, 0}));
+  }
+
+  void cancelStopsALongMatchQuickly() {
+    w_->comparePanel()->segmentCombo()->setCurrentIndex(0);
+    w_->setWholeTakeBand(0.0);  // the full matrix: seconds of work
+    QSignalSpy cancelled(w_->matcher(), &MatchRunner::cancelled);
+    QSignalSpy done(w_.get(), &MainWindow::matchDone);
+    w_->startMatch();
+    QVERIFY(w_->matcher()->isRunning());
+    QTest::qWait(700);  // well into the work
+    QVERIFY2(w_->matcher()->isRunning(), "the match ended before it could be cancelled");
+    QVERIFY(w_->comparePanel()->cancelButton()->isEnabled());
+    QElapsedTimer t;
+    t.start();
+    QTest::mouseClick(w_->comparePanel()->cancelButton(), Qt::LeftButton);
+    QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() == 1, 5000);
+    const qint64 ms = t.elapsed();
+    qInfo("cancelled %lld ms after pressing Cancel", static_cast<long long>(ms));
+    QVERIFY2(ms < 200, "cancelling took too long");
+    QCOMPARE(done.count(), 1);
+    QCOMPARE(done.first().at(0).toBool(), false);
+    QVERIFY(!w_->matcher()->isRunning());
+    QVERIFY(w_->matchAction()->isEnabled());
+    w_->setWholeTakeBand(10.0);
+  }
+
+  void noMarkerSetShowsTheCloudWithoutBones() {
+    MainWindow w([](const std::filesystem::path& p) {
+      return *md::test::syntheticTake(p.filename().string(), 200, 12, 80.0, 0.0);
+    });
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy loaded(w.loader(), &TakeLoader::loaded);
+    QSignalSpy idle(w.loader(), &TakeLoader::idle);
+    w.openTake(Role::Reference, "/x/synthetic");
+    QVERIFY(idle.wait(60000));
+    QCOMPARE(loaded.count(), 1);
+    QVERIFY(loaded.first().at(2).toString().contains("no marker set"));
+    QVERIFY(!w.document()->hasModel(Role::Reference));
+    w.cursor()->setStep(5);
+    QVERIFY(w.sceneView()->visibleMarkerCount(Role::Reference) > 0);
+    QCOMPARE(w.sceneView()->boneCount(Role::Reference), 0);
+    QVERIFY(!w.matchAction()->isEnabled());
+  }
+
+  void probeBaseline() {
+    if (qEnvironmentVariableIsEmpty("MD_PROBE")) QSKIP("diagnostic");
+    {
+      LatencyProbe probe;
+      QTest::qWait(1000);
+      qInfo("idle: max gap %lld ms, %d ticks", static_cast<long long>(probe.maxGap), probe.ticks);
+    }
+    {
+      w_->comparePanel()->setRunning(true);
+      LatencyProbe probe;
+      QTest::qWait(1000);
+      qInfo("busy bar: max gap %lld ms, %d ticks", static_cast<long long>(probe.maxGap), probe.ticks);
+      w_->comparePanel()->setRunning(false);
+    }
+    {
+      LatencyProbe probe;
+      for (int i = 0; i < 20; ++i) {
+        w_->cursor()->setStep(100 + i);
+        QTest::qWait(50);
+      }
+      qInfo("repaints: max gap %lld ms, %d ticks", static_cast<long long>(probe.maxGap), probe.ticks);
+    }
+  }
+
+  void cleanupTestCase() { w_.reset(); }
+};
+
+MD_UI_TEST_MAIN(TestMatch)
+#include "tst_match.moc"

@@ -1,0 +1,268 @@
+#include "window/ComparePanel.h"
+
+#include "Theme.h"
+
+#include <QAction>
+#include <QComboBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLinearGradient>
+#include <QPainter>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <cmath>
+
+namespace md::ui {
+
+namespace {
+
+QString framesText(const Segment& s) {
+  return QStringLiteral("%1\u2013%2").arg(s.start).arg(s.end);
+}
+
+QTableWidget* makeTable(int columns, const QStringList& headers, QWidget* parent) {
+  auto* t = new QTableWidget(0, columns, parent);
+  t->setHorizontalHeaderLabels(headers);
+  t->verticalHeader()->hide();
+  t->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  t->setSelectionBehavior(QAbstractItemView::SelectRows);
+  t->setSelectionMode(QAbstractItemView::NoSelection);
+  t->setFocusPolicy(Qt::NoFocus);
+  t->setShowGrid(false);
+  t->setAlternatingRowColors(true);
+  t->verticalHeader()->setDefaultSectionSize(22);
+  t->horizontalHeader()->setStretchLastSection(true);
+  t->horizontalHeader()->setHighlightSections(false);
+  return t;
+}
+
+QTableWidgetItem* item(const QString& text, Qt::Alignment align = Qt::AlignLeft) {
+  auto* i = new QTableWidgetItem(text);
+  i->setTextAlignment(align | Qt::AlignVCenter);
+  return i;
+}
+
+}  // namespace
+
+ColorScaleBar::ColorScaleBar(QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("differenceScale"));
+  setMinimumHeight(44);
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+}
+
+void ColorScaleBar::setScale(double scale_mm) {
+  scale_mm_ = scale_mm > 0 ? scale_mm : 200.0;
+  update();
+}
+
+QSize ColorScaleBar::sizeHint() const { return {240, 44}; }
+
+void ColorScaleBar::paintEvent(QPaintEvent*) {
+  QPainter p(this);
+  p.setRenderHint(QPainter::Antialiasing);
+  const QRectF bar(8, 4, width() - 16, 14);
+  QLinearGradient g(bar.topLeft(), bar.topRight());
+  for (int k = 0; k <= 10; ++k)
+    g.setColorAt(k / 10.0, differenceColor(scale_mm_ * k / 10.0, scale_mm_));
+  p.setPen(QPen(palette().color(QPalette::Mid), 1));
+  p.setBrush(g);
+  p.drawRoundedRect(bar, 3, 3);
+  p.setPen(palette().color(QPalette::WindowText));
+  const int ticks = 4;
+  for (int k = 0; k <= ticks; ++k) {
+    const double x = bar.left() + bar.width() * k / ticks;
+    p.drawLine(QPointF(x, bar.bottom() + 1), QPointF(x, bar.bottom() + 4));
+    QString label = QString::number(std::lround(scale_mm_ * k / ticks));
+    if (k == ticks) label = QStringLiteral("\u2265") + label + QStringLiteral(" mm");
+    const QRectF r(x - 40, bar.bottom() + 5, 80, 16);
+    Qt::Alignment a = Qt::AlignHCenter;
+    QRectF rr = r;
+    if (k == 0) {
+      rr = QRectF(x, r.top(), 80, 16);
+      a = Qt::AlignLeft;
+    } else if (k == ticks) {
+      rr = QRectF(x - 80, r.top(), 80, 16);
+      a = Qt::AlignRight;
+    }
+    p.drawText(rr, static_cast<int>(a | Qt::AlignTop), label);
+  }
+}
+
+ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : QWidget(parent) {
+  setObjectName(QStringLiteral("comparePanel"));
+  auto* col = new QVBoxLayout(this);
+  col->setContentsMargins(8, 8, 8, 8);
+
+  auto* setup = new QGroupBox(tr("Match"), this);
+  auto* form = new QFormLayout(setup);
+  segments_ = new QComboBox(setup);
+  segments_->setObjectName(QStringLiteral("segmentCombo"));
+  segments_->setToolTip(tr("The expert's motion to look for in the novice's take"));
+  mirror_ = new QComboBox(setup);
+  mirror_->setObjectName(QStringLiteral("mirrorCombo"));
+  mirror_->addItem(tr("As recorded"), static_cast<int>(analysis::MatchSettings::Mirror::Off));
+  mirror_->addItem(tr("Mirrored"), static_cast<int>(analysis::MatchSettings::Mirror::On));
+  mirror_->addItem(tr("Either (partners)"), static_cast<int>(analysis::MatchSettings::Mirror::Either));
+  mirror_->setToolTip(
+      tr("Partners dance mirror images: compare the novice as recorded, reflected, or whichever "
+         "fits better"));
+  mirror_->setCurrentIndex(2);
+  form->addRow(tr("Reference motion"), segments_);
+  form->addRow(tr("Target"), mirror_);
+  auto* buttons = new QHBoxLayout;
+  auto* matchButton = new QToolButton(setup);
+  matchButton->setDefaultAction(match);
+  matchButton->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
+  matchButton->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Preferred);
+  cancelButton_ = new QPushButton(tr("Cancel"), setup);
+  cancelButton_->setObjectName(QStringLiteral("cancelButton"));
+  connect(cancelButton_, &QPushButton::clicked, cancel, &QAction::trigger);
+  cancelButton_->setEnabled(false);
+  buttons->addWidget(matchButton, 1);
+  buttons->addWidget(cancelButton_);
+  form->addRow(buttons);
+  progress_ = new QProgressBar(setup);
+  progress_->setObjectName(QStringLiteral("matchProgress"));
+  progress_->setTextVisible(false);
+  progress_->setMaximumHeight(8);
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
+  form->addRow(progress_);
+  status_ = new QLabel(tr("Load both takes, then Match."), setup);
+  status_->setWordWrap(true);
+  form->addRow(status_);
+  col->addWidget(setup);
+
+  auto* rank = new QGroupBox(tr("Target motions, most similar first"), this);
+  auto* rl = new QVBoxLayout(rank);
+  ranking_ = makeTable(4, {tr("Motion"), tr("Frames"), tr("Cost"), tr("Side")}, rank);
+  ranking_->setObjectName(QStringLiteral("rankingTable"));
+  ranking_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  rl->addWidget(ranking_);
+  col->addWidget(rank, 1);
+
+  auto* diff = new QGroupBox(tr("Differences at the cursor"), this);
+  auto* dl = new QVBoxLayout(diff);
+  diffHeading_ = new QLabel(diff);
+  diffHeading_->setWordWrap(true);
+  dl->addWidget(diffHeading_);
+  diffs_ = makeTable(3, {QString(), tr("Marker"), tr("Distance")}, diff);
+  diffs_->setObjectName(QStringLiteral("differenceTable"));
+  diffs_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Fixed);
+  diffs_->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+  diffs_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::ResizeToContents);
+  diffs_->setColumnWidth(0, 22);
+  diffs_->setFixedHeight(22 * 5 + diffs_->horizontalHeader()->sizeHint().height() + 4);
+  dl->addWidget(diffs_);
+  auto* legendTitle = new QLabel(tr("Novice's markers: distance to the expert's (waist frame)"), diff);
+  legendTitle->setWordWrap(true);
+  legendTitle->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  dl->addWidget(legendTitle);
+  scale_ = new ColorScaleBar(diff);
+  dl->addWidget(scale_);
+  col->addWidget(diff);
+
+  connect(segments_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
+  connect(mirror_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
+  setReferenceSegments({});
+  showDifferences(tr("No match yet."), {});
+}
+
+void ComparePanel::setReferenceSegments(const std::vector<Segment>& segments) {
+  segmentList_ = segments;
+  const QSignalBlocker block(segments_);
+  segments_->clear();
+  segments_->addItem(tr("Whole takes"));
+  for (const Segment& s : segments)
+    segments_->addItem(
+        QStringLiteral("%1   (%2)").arg(QString::fromStdString(s.label), framesText(s)));
+  segments_->setCurrentIndex(segments.empty() ? 0 : 1);
+}
+
+std::optional<Segment> ComparePanel::referenceSegment() const {
+  const int i = segments_->currentIndex();
+  if (i <= 0 || i > static_cast<int>(segmentList_.size())) return std::nullopt;
+  return segmentList_[static_cast<size_t>(i - 1)];
+}
+
+bool ComparePanel::selectSegment(const QString& label) {
+  for (size_t k = 0; k < segmentList_.size(); ++k)
+    if (QString::fromStdString(segmentList_[k].label) == label) {
+      segments_->setCurrentIndex(static_cast<int>(k) + 1);
+      return true;
+    }
+  return false;
+}
+
+analysis::MatchSettings::Mirror ComparePanel::mirror() const {
+  return static_cast<analysis::MatchSettings::Mirror>(mirror_->currentData().toInt());
+}
+
+void ComparePanel::setMirror(analysis::MatchSettings::Mirror m) {
+  mirror_->setCurrentIndex(mirror_->findData(static_cast<int>(m)));
+}
+
+void ComparePanel::setRunning(bool running) {
+  cancelButton_->setEnabled(running);
+  segments_->setEnabled(!running);
+  mirror_->setEnabled(!running);
+  if (running) {
+    progress_->setRange(0, 0);  // busy until the first progress report
+  } else {
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+  }
+}
+
+void ComparePanel::setProgress(int done, int total) {
+  if (total <= 0) return;
+  progress_->setRange(0, total);
+  progress_->setValue(done);
+}
+
+void ComparePanel::setStatus(const QString& text) { status_->setText(text); }
+
+void ComparePanel::showResult(const MatchResult* r) {
+  ranking_->setRowCount(0);
+  if (!r) return;
+  const int best = 0;
+  ranking_->setRowCount(static_cast<int>(r->ranking.size()));
+  for (int row = 0; row < static_cast<int>(r->ranking.size()); ++row) {
+    const RankedTarget& t = r->ranking[static_cast<size_t>(row)];
+    ranking_->setItem(row, 0, item(QString::fromStdString(t.segment.label)));
+    ranking_->setItem(row, 1, item(framesText(t.segment)));
+    ranking_->setItem(row, 2,
+                      item(std::isfinite(t.cost) ? QString::number(t.cost, 'f', 1) : "\u2014",
+                           Qt::AlignRight));
+    ranking_->setItem(row, 3, item(t.mirrored ? tr("mirrored") : tr("as recorded")));
+    if (row == best)
+      for (int c = 0; c < 4; ++c) {
+        QFont f = ranking_->item(row, c)->font();
+        f.setBold(true);
+        ranking_->item(row, c)->setFont(f);
+      }
+  }
+  scale_->setScale(r->differences.scale_mm);
+}
+
+void ComparePanel::showDifferences(const QString& heading, const std::vector<Row>& rows) {
+  diffHeading_->setText(heading);
+  diffs_->setRowCount(static_cast<int>(rows.size()));
+  for (int k = 0; k < static_cast<int>(rows.size()); ++k) {
+    const Row& r = rows[static_cast<size_t>(k)];
+    auto* sw = item(QStringLiteral("\u25CF"), Qt::AlignCenter);
+    sw->setForeground(r.color);
+    diffs_->setItem(k, 0, sw);
+    diffs_->setItem(k, 1, item(r.name));
+    diffs_->setItem(k, 2, item(QStringLiteral("%1 mm").arg(std::lround(r.mm)), Qt::AlignRight));
+  }
+}
+
+}  // namespace md::ui
