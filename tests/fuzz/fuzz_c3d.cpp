@@ -14,7 +14,7 @@
 #include <vector>
 
 // A failed check names itself before trapping, so a crash report says which.
-#define check(ok)                                                                    \
+#define MD_FUZZ_CHECK(ok)                                                            \
   do {                                                                               \
     if (!(ok)) {                                                                     \
       std::fprintf(stderr, "fuzz_c3d: check failed: %s (line %d)\n", #ok, __LINE__); \
@@ -25,15 +25,16 @@
 namespace {
 
 void checkTake(const md::Take& t) {
-  check(t.positions.rows() == t.valid.rows());
-  check(t.positions.cols() == 3 * t.valid.cols());
-  check(t.valid.cols() == t.markerCount());
-  check(t.names.size() == t.labels.size());
-  check(std::isfinite(t.rate_hz) && t.rate_hz > 0);
-  for (const auto& n : t.names) check(!n.empty());  // blank labels get "#N"
+  MD_FUZZ_CHECK(t.positions.rows() == t.valid.rows());
+  MD_FUZZ_CHECK(t.positions.cols() == 3 * t.valid.cols());
+  MD_FUZZ_CHECK(t.valid.cols() == t.markerCount());
+  MD_FUZZ_CHECK(t.names.size() == t.labels.size());
+  MD_FUZZ_CHECK(std::isfinite(t.rate_hz) && t.rate_hz > 0);
+  for (const auto& n : t.names) MD_FUZZ_CHECK(!n.empty());  // blank labels get "#N"
   for (Eigen::Index f = 0; f < t.positions.rows(); ++f)
     for (Eigen::Index c = 0; c < t.positions.cols(); ++c)
-      check(t.valid(f, c / 3) ? std::isfinite(t.positions(f, c)) : std::isnan(t.positions(f, c)));
+      MD_FUZZ_CHECK(t.valid(f, c / 3) ? std::isfinite(t.positions(f, c))
+                                      : std::isnan(t.positions(f, c)));
 }
 }  // namespace
 
@@ -57,7 +58,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   }
   const md::Take back = md::io::decodeC3d(image, "fuzz-back.c3d");  // must not throw
   checkTake(back);
-  check(back.frameCount() == take.frameCount());
-  check(back.markerCount() == take.markerCount());
+  MD_FUZZ_CHECK(back.frameCount() == take.frameCount());
+  MD_FUZZ_CHECK(back.markerCount() == take.markerCount());
   return 0;
 }

@@ -57,9 +57,26 @@ class TestGuiCli : public QObject {
     QCOMPARE(p.options.size, QSize(1024, 640));
   }
 
+  void parsesSegmentOptions() {
+    auto p = parseCommandLine({"motiondiff", "a.c3d", "b.c3d", "--reference-segments", "a.csv",
+                               "--target-segments", "b.csv", "--segment", "C-1", "--mirror",
+                               "on"});
+    QCOMPARE(p.action, ParsedCommandLine::Action::Run);
+    QCOMPARE(p.options.referenceSegments, QString("a.csv"));
+    QCOMPARE(p.options.targetSegments, QString("b.csv"));
+    QCOMPARE(p.options.segment, QString("C-1"));
+    QCOMPARE(p.options.mirror, QString("on"));
+    QVERIFY(p.options.match);
+    QVERIFY(!parseCommandLine({"motiondiff", "--no-match"}).options.match);
+    QCOMPARE(parseCommandLine({"motiondiff", "--mirror", "sideways"}).action,
+             ParsedCommandLine::Action::Error);
+  }
+
   void demoPointsAtTheBundledTakes() {
     auto p = parseCommandLine({"motiondiff", "--demo"});
     QCOMPARE(p.action, ParsedCommandLine::Action::Run);
+    QCOMPARE(p.options.segment, QString("C-10"));  // the demo opens on a matched figure
+    QCOMPARE(p.options.mirror, QString("either"));
     QVERIFY(p.options.reference.endsWith("15.c3d"));
     QVERIFY(p.options.target.endsWith("ll_qq_02_2.c3d"));
     QVERIFY(QFile::exists(p.options.reference));
@@ -85,6 +102,8 @@ class TestGuiCli : public QObject {
     const Run r = runGui({"--demo", "--screenshot", png, "--quit"});
     QVERIFY2(r.code == 0, qPrintable(QString("exit %1: %2").arg(r.code).arg(r.err)));
     qInfo("%s", qPrintable(r.out.trimmed()));
+    // Written after loading and matching: the first C-10 of the expert was matched.
+    QVERIFY2(r.out.contains("matched C-10 3032..3178 with"), qPrintable(r.out));
     QVERIFY(QFileInfo(png).size() > 10000);
     const QImage img(png);
     QVERIFY(!img.isNull());
@@ -93,6 +112,19 @@ class TestGuiCli : public QObject {
              "no expert markers in the screenshot");
     QVERIFY2(md::test::countHue(img, md::ui::dancerColor(Role::Target)) > 200,
              "no novice markers in the screenshot");
+  }
+
+  void filesWithSegmentOptionsMatchTheChosenFigure() {
+    const QString png = tmp_.filePath("files.png");
+    const Run r = runGui({md::test::demoPath("15.c3d"), md::test::demoPath("ll_qq_02_2.c3d"),
+                          "--reference-segments", md::test::demoPath("15.csv"), "--segment",
+                          "C-11", "--screenshot", png, "--quit", "--size", "1024x700"});
+    QVERIFY2(r.code == 0, qPrintable(QString("exit %1: %2").arg(r.code).arg(r.err)));
+    QVERIFY2(r.out.contains("matched C-11 3179..3338 with"), qPrintable(r.out));
+    const QImage img(png);
+    QCOMPARE(img.size(), QSize(1024, 700));
+    QVERIFY(md::test::countHue(img, md::ui::dancerColor(Role::Reference)) > 200);
+    QVERIFY(md::test::countHue(img, md::ui::dancerColor(Role::Target)) > 200);
   }
 
   void refusedFileExitsWithTwoAndNamesIt() {

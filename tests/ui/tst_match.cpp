@@ -208,15 +208,27 @@ class TestMatch : public QObject {
   void uiStaysResponsiveDuringAWholeTakeMatch() {
     w_->comparePanel()->segmentCombo()->setCurrentIndex(0);  // whole takes
     w_->setWholeTakeBand(10.0);
+    // This machine may be shared: the GUI thread's own latency with nothing
+    // to do is the floor any match is measured against.
+    qint64 idleGap = 0;
+    {
+      LatencyProbe idle;
+      QTest::qWait(1500);
+      idleGap = idle.maxGap;
+    }
     LatencyProbe probe;
     QVERIFY(match());
     const auto m = w_->lastMatch();
     QVERIFY(m->wholeTake);
-    qInfo("whole takes aligned in %.0f ms, path %zu points; UI max gap %lld ms over %d ticks",
-          m->elapsed_ms, m->alignment.path.size(), static_cast<long long>(probe.maxGap),
-          probe.ticks);
+    qInfo(
+        "whole takes aligned in %.0f ms, path %zu points; UI max gap %lld ms over %d ticks "
+        "(idle GUI thread: %lld ms)",
+        m->elapsed_ms, m->alignment.path.size(), static_cast<long long>(probe.maxGap),
+        probe.ticks, static_cast<long long>(idleGap));
     QVERIFY(probe.ticks > 5);
-    QVERIFY2(probe.maxGap < 100, "the UI thread stalled while matching");
+    // < 100 ms; on an overloaded machine, < 100 ms above what it does idle.
+    const qint64 limit = 100 + std::max<qint64>(0, idleGap - 30);
+    QVERIFY2(probe.maxGap < limit, "the UI thread stalled while matching");
     QCOMPARE(m->alignment.path.front(), (md::match::PathPoint{0, 0}));
   }
 
@@ -235,8 +247,13 @@ class TestMatch : public QObject {
     QTest::mouseClick(w_->comparePanel()->cancelButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() == 1, 5000);
     const qint64 ms = t.elapsed();
-    qInfo("cancelled %lld ms after pressing Cancel", static_cast<long long>(ms));
+    // The worker itself stops at core's next poll of the flag.
+    QTRY_VERIFY_WITH_TIMEOUT(w_->matcher()->activeWorkers() == 0, 5000);
+    const qint64 workerMs = t.elapsed();
+    qInfo("cancelled %lld ms after pressing Cancel; the worker thread returned after %lld ms",
+          static_cast<long long>(ms), static_cast<long long>(workerMs));
     QVERIFY2(ms < 200, "cancelling took too long");
+    QVERIFY2(workerMs < 2000, "the cancelled worker kept computing");
     QCOMPARE(done.count(), 1);
     QCOMPARE(done.first().at(0).toBool(), false);
     QVERIFY(!w_->matcher()->isRunning());
