@@ -76,6 +76,79 @@ class TestCursor : public QObject {
     QCOMPARE(c.stepCount(), 50);
   }
 
+  void followsTheWarpingPath() {
+    AlignedCursor c;
+    c.setTake(Role::Reference, 1000, 100.0);
+    c.setTake(Role::Target, 800, 100.0);
+    // Reference 300.., target 500..; the target waits at i = 1 (two points).
+    AlignedCursor::Path path{{0, 0}, {1, 1}, {1, 2}, {2, 3}, {3, 3}, {4, 4}};
+    QSignalSpy aligned(&c, &AlignedCursor::alignmentChanged);
+    c.setAlignment(300, 500, path);
+    QCOMPARE(aligned.count(), 1);
+    QVERIFY(c.isAligned());
+    // Before: the longer lead-in (500 frames of the target) at 100 Hz.
+    QCOMPARE(c.stepOfPathIndex(0), 500);
+    QCOMPARE(c.step(), 500);  // a match shows the pair's start
+    QCOMPARE(c.pathIndex(), 0);
+    for (qint64 p = 0; p < static_cast<qint64>(path.size()); ++p) {
+      c.setStep(c.stepOfPathIndex(p));
+      QCOMPARE(c.phase(), AlignedCursor::Phase::Aligned);
+      QCOMPARE(c.frame(Role::Reference), 300 + path[p].first);
+      QCOMPARE(c.frame(Role::Target), 500 + path[p].second);
+    }
+    // Before the pair each take runs its own time into its start.
+    c.setStep(c.stepOfPathIndex(0) - 100);
+    QCOMPARE(c.phase(), AlignedCursor::Phase::Before);
+    QCOMPARE(c.frame(Role::Reference), 200);
+    QCOMPARE(c.frame(Role::Target), 400);
+    c.setStep(0);
+    QCOMPARE(c.frame(Role::Reference), 0);  // held at its first frame
+    QCOMPARE(c.frame(Role::Target), 0);
+    // After: on from each take's end of the pair (304, 504).
+    const qint64 last = c.stepOfPathIndex(5);
+    c.setStep(last + 10);
+    QCOMPARE(c.phase(), AlignedCursor::Phase::After);
+    QCOMPARE(c.frame(Role::Reference), 314);
+    QCOMPARE(c.frame(Role::Target), 514);
+    QCOMPARE(c.stepCount(), last + 1 + 695);  // the reference's tail: 999 - 304
+    c.setStep(c.stepCount() - 1);
+    QCOMPARE(c.frame(Role::Reference), 999);
+    QCOMPARE(c.frame(Role::Target), 799);
+  }
+
+  void playTimeIsTheReferencesTimeAlongThePath() {
+    AlignedCursor c;
+    c.setTake(Role::Reference, 100, 50.0);
+    c.setTake(Role::Target, 100, 50.0);
+    AlignedCursor::Path path{{0, 0}, {1, 1}, {1, 2}, {1, 3}, {2, 4}, {3, 5}};
+    c.setAlignment(10, 10, path);
+    const qint64 s0 = c.stepOfPathIndex(0);
+    QCOMPARE(c.playTime(s0), 10 / 50.0);
+    // One reference frame = 1/50 s, shared by the three points at i = 1.
+    QCOMPARE(c.playTime(s0 + 4) - c.playTime(s0), 2 / 50.0);
+    QVERIFY(c.playTime(s0 + 2) > c.playTime(s0 + 1));
+    QVERIFY(c.playTime(s0 + 3) < c.playTime(s0 + 4));
+    for (qint64 s = 0; s + 1 < c.stepCount(); ++s) QVERIFY(c.playTime(s + 1) > c.playTime(s));
+    // Playing one reference frame on from the start reaches i = 1.
+    QCOMPARE(c.stepAtPlayTime(c.playTime(s0) + 1 / 50.0), s0 + 1);
+    QCOMPARE(c.stepAtPlayTime(c.playTime(s0) + 2.5 / 50.0), s0 + 4);
+    QCOMPARE(c.stepAtPlayTime(-1.0), 0);
+    QCOMPARE(c.stepAtPlayTime(1e9), c.stepCount() - 1);
+  }
+
+  void newTakeDropsTheAlignment() {
+    AlignedCursor c;
+    c.setTake(Role::Reference, 100, 50.0);
+    c.setTake(Role::Target, 100, 50.0);
+    c.setAlignment(0, 0, {{0, 0}, {1, 1}});
+    QSignalSpy aligned(&c, &AlignedCursor::alignmentChanged);
+    c.setTake(Role::Target, 120, 50.0);
+    QCOMPARE(aligned.count(), 1);
+    QVERIFY(!c.isAligned());
+    QCOMPARE(c.phase(), AlignedCursor::Phase::Unaligned);
+    QCOMPARE(c.stepCount(), 120);
+  }
+
   void noSignalWhenUnchanged() {
     AlignedCursor c;
     c.setTake(Role::Reference, 100, 80.0);

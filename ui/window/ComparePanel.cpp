@@ -75,7 +75,7 @@ void ColorScaleBar::paintEvent(QPaintEvent*) {
   p.setBrush(g);
   p.drawRoundedRect(bar, 3, 3);
   p.setPen(palette().color(QPalette::WindowText));
-  const int ticks = 4;
+  const int ticks = 2;
   for (int k = 0; k <= ticks; ++k) {
     const double x = bar.left() + bar.width() * k / ticks;
     p.drawLine(QPointF(x, bar.bottom() + 1), QPointF(x, bar.bottom() + 4));
@@ -136,7 +136,10 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   progress_->setValue(0);
   form->addRow(progress_);
   status_ = new QLabel(tr("Load both takes, then Match."), setup);
+  status_->setObjectName(QStringLiteral("matchStatus"));
   status_->setWordWrap(true);
+  status_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  status_->setMinimumHeight(3 * status_->fontMetrics().lineSpacing() + 4);
   form->addRow(status_);
   col->addWidget(setup);
 
@@ -145,13 +148,18 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   ranking_ = makeTable(4, {tr("Motion"), tr("Frames"), tr("Cost"), tr("Side")}, rank);
   ranking_->setObjectName(QStringLiteral("rankingTable"));
   ranking_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+  ranking_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
+  ranking_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  ranking_->setMinimumHeight(120);
   rl->addWidget(ranking_);
   col->addWidget(rank, 1);
 
-  auto* diff = new QGroupBox(tr("Differences at the cursor"), this);
+  auto* diff = new QGroupBox(tr("Differences at the cursor (waist frame)"), this);
   auto* dl = new QVBoxLayout(diff);
   diffHeading_ = new QLabel(diff);
   diffHeading_->setWordWrap(true);
+  diffHeading_->setAlignment(Qt::AlignLeft | Qt::AlignTop);
+  diffHeading_->setMinimumHeight(2 * diffHeading_->fontMetrics().lineSpacing() + 2);
   dl->addWidget(diffHeading_);
   diffs_ = makeTable(3, {QString(), tr("Marker"), tr("Distance")}, diff);
   diffs_->setObjectName(QStringLiteral("differenceTable"));
@@ -161,11 +169,12 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   diffs_->setColumnWidth(0, 22);
   diffs_->setFixedHeight(22 * 5 + diffs_->horizontalHeader()->sizeHint().height() + 4);
   dl->addWidget(diffs_);
-  auto* legendTitle = new QLabel(tr("Novice's markers: distance to the expert's (waist frame)"), diff);
-  legendTitle->setWordWrap(true);
-  legendTitle->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  auto* legendTitle = new QLabel(tr("Novice's marker colour: distance to the expert's"), diff);
   dl->addWidget(legendTitle);
   scale_ = new ColorScaleBar(diff);
+  scale_->setToolTip(
+      tr("Each novice marker is coloured by its distance to the same marker of the expert, "
+         "both in their own waist frame, at the aligned frames"));
   dl->addWidget(scale_);
   col->addWidget(diff);
 
@@ -239,7 +248,9 @@ void ComparePanel::showResult(const MatchResult* r) {
     ranking_->setItem(row, 0, item(QString::fromStdString(t.segment.label)));
     ranking_->setItem(row, 1, item(framesText(t.segment)));
     ranking_->setItem(row, 2,
-                      item(std::isfinite(t.cost) ? QString::number(t.cost, 'f', 1) : "\u2014",
+                      item(std::isfinite(t.cost)
+                               ? QString::number(t.cost, 'f', std::abs(t.cost) >= 100 ? 0 : 2)
+                               : QStringLiteral("\u2014"),
                            Qt::AlignRight));
     ranking_->setItem(row, 3, item(t.mirrored ? tr("mirrored") : tr("as recorded")));
     if (row == best)

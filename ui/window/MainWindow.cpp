@@ -208,7 +208,7 @@ void MainWindow::buildUi() {
   dock->setObjectName(QStringLiteral("compareDock"));
   dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
   dock->setWidget(panel_);
-  dock->setMinimumWidth(300);
+  dock->setMinimumWidth(350);
   addDockWidget(Qt::RightDockWidgetArea, dock);
 
   frameStatus_ = new QLabel(this);
@@ -459,7 +459,7 @@ void MainWindow::onMatchFinished(const MatchResultPtr& r) {
   panel_->setStatus(
       tr("%1%2. Cost %3, path of %4 points, %5 s.")
           .arg(what, r->mirrored ? tr(", mirrored") : QString())
-          .arg(a.normalized, 0, 'f', 1)
+          .arg(a.normalized, 0, 'f', a.normalized >= 100 ? 0 : 2)
           .arg(a.path.size())
           .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));
   statusBar()->showMessage(what, 8000);
