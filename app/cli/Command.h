@@ -32,5 +32,7 @@ struct Registrar {
 
 #define MD_CLI_CONCAT2(a, b) a##b
 #define MD_CLI_CONCAT(a, b) MD_CLI_CONCAT2(a, b)
-#define MD_CLI_COMMAND(...) \
-  static ::md::cli::Registrar MD_CLI_CONCAT(md_cli_registrar_, __LINE__){::md::cli::Command{__VA_ARGS__}}
+#define MD_CLI_COMMAND(...)                                                \
+  static ::md::cli::Registrar MD_CLI_CONCAT(md_cli_registrar_, __LINE__) { \
+    ::md::cli::Command { __VA_ARGS__ }                                     \
+  }

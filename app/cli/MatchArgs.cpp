@@ -17,9 +17,8 @@ std::string mirrorName(analysis::MatchSettings::Mirror m) {
 }
 
 std::vector<std::string> matchValuedOptions() {
-  return {"criterion", "markers",     "marker-list", "cutoff",     "filter-order",
-          "band",      "step",        "skip-label",  "spike-speed", "max-gap",
-          "waist-frame", "mirror"};
+  return {"criterion", "markers",    "marker-list", "cutoff",  "filter-order", "band",
+          "step",      "skip-label", "spike-speed", "max-gap", "waist-frame",  "mirror"};
 }
 
 std::vector<std::string> matchFlagOptions() {
@@ -33,8 +32,8 @@ std::string matchOptionsUsage() {
     << "  --criterion NAME     distance, distance-variance, velocity, acceleration, angle,\n"
     << "                       angle-variance or combined ["
     << features::criterionName(d.criterion.criterion) << "]\n"
-    << "  --markers N          attention markers (joints for angle criteria) [" << d.criterion.markers
-    << "]\n"
+    << "  --markers N          attention markers (joints for angle criteria) ["
+    << d.criterion.markers << "]\n"
     << "  --marker-list A,B    explicit attention markers by name (instead of --markers)\n"
     << "  --cutoff HZ          low-pass cutoff [" << d.clean.filter.cutoff_hz << "]\n"
     << "  --filter-order N     Butterworth order per pass [" << d.clean.filter.order << "]\n"
@@ -97,14 +96,19 @@ analysis::MatchSettings matchSettings(const Args& a) {
   if (s.dtw.band_percent < 0 || s.dtw.band_percent > 100)
     throw ArgError("--band must be between 0 and 100");
   if (auto m = a.value("mirror")) {
-    if (*m == "off") s.mirror = analysis::MatchSettings::Mirror::Off;
-    else if (*m == "on") s.mirror = analysis::MatchSettings::Mirror::On;
-    else if (*m == "either") s.mirror = analysis::MatchSettings::Mirror::Either;
-    else throw ArgError("--mirror takes off, on or either, not '" + *m + "'");
+    if (*m == "off")
+      s.mirror = analysis::MatchSettings::Mirror::Off;
+    else if (*m == "on")
+      s.mirror = analysis::MatchSettings::Mirror::On;
+    else if (*m == "either")
+      s.mirror = analysis::MatchSettings::Mirror::Either;
+    else
+      throw ArgError("--mirror takes off, on or either, not '" + *m + "'");
   }
   s.features.normalise_size = a.flag("normalize-size");
   if (a.flag("no-level")) s.features.waist.level = false;
-  if (auto f = a.value("waist-frame")) s.features.waist.reference_frame = a.integer("waist-frame", -1);
+  if (auto f = a.value("waist-frame"))
+    s.features.waist.reference_frame = a.integer("waist-frame", -1);
   return s;
 }
 

@@ -22,11 +22,25 @@ std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
   return out;
 }
 
+ExperimentArgs parseExperimentArgs(const std::vector<std::string>& argv,
+                                   const std::vector<std::string>& extra) {
+  auto valued = matchValuedOptions();
+  for (const char* o : {"reference", "reference-segments", "target", "target-segments"})
+    valued.push_back(o);
+  valued.insert(valued.end(), extra.begin(), extra.end());
+  ExperimentArgs e{Args(argv, valued, matchFlagOptions()), {}, {}};
+  if (!e.args.positional().empty())
+    throw ArgError("unexpected argument '" + e.args.positional()[0] + "'");
+  e.references = takeArgs(e.args, "reference");
+  e.targets = takeArgs(e.args, "target");
+  if (e.references.empty() || e.targets.empty())
+    throw ArgError("give at least one --reference and one --target");
+  return e;
+}
+
 json::Value segmentJson(const analysis::SegmentId& s) {
-  return json::Object{{"file", s.file},
-                      {"label", s.label},
-                      {"start_frame", s.start},
-                      {"end_frame", s.end}};
+  return json::Object{
+      {"file", s.file}, {"label", s.label}, {"start_frame", s.start}, {"end_frame", s.end}};
 }
 
 json::Value scoreJson(const analysis::IdentificationScore& s) {

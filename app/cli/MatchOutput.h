@@ -16,6 +16,15 @@ std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
                                               const analysis::MatchSettings& settings,
                                               bool needSegments);
 
+// identify and sweep: parses `argv` with the matching options plus --reference,
+// --reference-segments, --target, --target-segments and `extra` valued options.
+struct ExperimentArgs {
+  Args args;
+  std::vector<TakeArg> references, targets;
+};
+ExperimentArgs parseExperimentArgs(const std::vector<std::string>& argv,
+                                   const std::vector<std::string>& extra = {});
+
 json::Value segmentJson(const analysis::SegmentId& s);
 json::Value scoreJson(const analysis::IdentificationScore& s);
 std::string percent(double v);

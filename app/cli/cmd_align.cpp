@@ -92,7 +92,8 @@ int run(const std::vector<std::string>& argv) {
 
   if (a.flag("json")) {
     json::Array path;
-    for (auto [i, j] : al.path) path.push_back(json::Array{static_cast<int64_t>(i), static_cast<int64_t>(j)});
+    for (auto [i, j] : al.path)
+      path.push_back(json::Array{static_cast<int64_t>(i), static_cast<int64_t>(j)});
     json::Array markers;
     json::Object per;
     for (size_t k = 0; k < al.markers.size(); ++k) {
@@ -103,8 +104,10 @@ int run(const std::vector<std::string>& argv) {
     }
     json::Value out = json::Object{
         {"criterion", std::string(features::criterionName(al.criterion))},
-        {"reference", json::Object{{"file", takes[0].file}, {"start_frame", ra.start}, {"end_frame", ra.end}}},
-        {"target", json::Object{{"file", takes[1].file}, {"start_frame", rb.start}, {"end_frame", rb.end}}},
+        {"reference",
+         json::Object{{"file", takes[0].file}, {"start_frame", ra.start}, {"end_frame", ra.end}}},
+        {"target",
+         json::Object{{"file", takes[1].file}, {"start_frame", rb.start}, {"end_frame", rb.end}}},
         {"cost", al.cost},
         {"normalized_cost", al.normalized},
         {"path", std::move(path)},
@@ -119,11 +122,13 @@ int run(const std::vector<std::string>& argv) {
             << "target    " << takes[1].file << " " << rb.start << ".." << rb.end << " ("
             << rb.length() << " frames)\n"
             << "cost " << al.cost << ", normalised " << al.normalized << ", path of "
-            << al.path.size() << " points\n\nmean difference along the path per attention marker:\n";
+            << al.path.size()
+            << " points\n\nmean difference along the path per attention marker:\n";
   for (size_t k = 0; k < al.markers.size(); ++k) {
     double s = 0;
     for (double d : al.per_marker[k]) s += d;
-    std::cout << "  " << al.markers[k] << "  " << (al.path.empty() ? 0.0 : s / al.path.size()) << "\n";
+    std::cout << "  " << al.markers[k] << "  " << (al.path.empty() ? 0.0 : s / al.path.size())
+              << "\n";
   }
   return kOk;
 }

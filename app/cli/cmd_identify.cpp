@@ -27,17 +27,11 @@ std::string usage() {
 }
 
 int run(const std::vector<std::string>& argv) {
-  auto valued = matchValuedOptions();
-  for (const char* o : {"reference", "reference-segments", "target", "target-segments"})
-    valued.push_back(o);
-  Args a(argv, valued, matchFlagOptions());
-  if (!a.positional().empty()) throw ArgError("unexpected argument '" + a.positional()[0] + "'");
-  auto refArgs = takeArgs(a, "reference");
-  auto tgtArgs = takeArgs(a, "target");
-  if (refArgs.empty() || tgtArgs.empty()) throw ArgError("give at least one --reference and one --target");
+  const ExperimentArgs e = parseExperimentArgs(argv);
+  const Args& a = e.args;
   const auto settings = matchSettings(a);
-  const auto refs = loadTakes(refArgs, settings, true);
-  const auto tgts = loadTakes(tgtArgs, settings, true);
+  const auto refs = loadTakes(e.references, settings, true);
+  const auto tgts = loadTakes(e.targets, settings, true);
   const auto res =
       analysis::identify(refs, tgts, settings, segmentFilter(a), terminalProgress("identify"));
 
@@ -80,8 +74,8 @@ int run(const std::vector<std::string>& argv) {
     }
   }
   std::cout << "\nidentification rate " << percent(res.score.rate) << " %  top-1 "
-            << percent(res.score.top1) << " %  balanced " << percent(res.score.balanced)
-            << " %  (" << res.score.references << " references, " << res.score.skipped
+            << percent(res.score.top1) << " %  balanced " << percent(res.score.balanced) << " %  ("
+            << res.score.references << " references, " << res.score.skipped
             << " skipped without a same-label target)\n";
   return kOk;
 }

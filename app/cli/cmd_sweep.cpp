@@ -23,15 +23,8 @@ std::string usage() {
 }
 
 int run(const std::vector<std::string>& argv) {
-  auto valued = matchValuedOptions();
-  for (const char* o : {"reference", "reference-segments", "target", "target-segments",
-                        "criteria", "max-markers"})
-    valued.push_back(o);
-  Args a(argv, valued, matchFlagOptions());
-  if (!a.positional().empty()) throw ArgError("unexpected argument '" + a.positional()[0] + "'");
-  auto refArgs = takeArgs(a, "reference");
-  auto tgtArgs = takeArgs(a, "target");
-  if (refArgs.empty() || tgtArgs.empty()) throw ArgError("give at least one --reference and one --target");
+  const ExperimentArgs e = parseExperimentArgs(argv, {"criteria", "max-markers"});
+  const Args& a = e.args;
   std::vector<features::Criterion> criteria;
   std::string list = a.value("criteria").value_or("all");
   if (list == "all") {
@@ -56,8 +49,8 @@ int run(const std::vector<std::string>& argv) {
   const int maxMarkers = a.integer("max-markers", 8);
   if (maxMarkers < 1 || maxMarkers > 64) throw ArgError("--max-markers must be 1..64");
   const auto settings = matchSettings(a);
-  const auto refs = loadTakes(refArgs, settings, true);
-  const auto tgts = loadTakes(tgtArgs, settings, true);
+  const auto refs = loadTakes(e.references, settings, true);
+  const auto tgts = loadTakes(e.targets, settings, true);
   const auto res = analysis::sweep(refs, tgts, settings, criteria, maxMarkers, segmentFilter(a),
                                    terminalProgress("sweep"));
   if (a.flag("json")) {
@@ -74,7 +67,8 @@ int run(const std::vector<std::string>& argv) {
   }
   // Table: one row per criterion, one column per n (identification rate, %).
   std::cout << std::left << std::setw(20) << "criterion";
-  for (int n = 1; n <= maxMarkers; ++n) std::cout << std::right << std::setw(7) << ("n=" + std::to_string(n));
+  for (int n = 1; n <= maxMarkers; ++n)
+    std::cout << std::right << std::setw(7) << ("n=" + std::to_string(n));
   std::cout << "\n";
   const analysis::SweepRow* best = nullptr;
   for (auto c : criteria) {

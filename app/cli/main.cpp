@@ -17,10 +17,11 @@ std::vector<Command>& registry() {
 namespace {
 void printHelp(std::ostream& os) {
   auto cmds = md::cli::registry();
-  std::sort(cmds.begin(), cmds.end(),
-            [](const auto& a, const auto& b) { return a.name < b.name; });
+  std::sort(cmds.begin(), cmds.end(), [](const auto& a, const auto& b) { return a.name < b.name; });
   os << "usage: motiondiff-cli COMMAND [ARGS...]\n\ncommands:\n";
-  for (const auto& c : cmds) os << "  " << c.name << std::string(12 - std::min<size_t>(11, c.name.size()), ' ') << c.summary << "\n";
+  for (const auto& c : cmds)
+    os << "  " << c.name << std::string(12 - std::min<size_t>(11, c.name.size()), ' ') << c.summary
+       << "\n";
   os << "\n'motiondiff-cli COMMAND --help' shows a command's options.\n";
 }
 }  // namespace

@@ -9,8 +9,8 @@
 #include "match/Dtw.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <cmath>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -69,8 +69,8 @@ Pool buildPool(const std::vector<PreparedTake>& references,
       throw std::runtime_error(t.file.string() + ": no segments (give its segment file)");
     for (const auto& s : t.segments) {
       if (!filter.accepts(s.label)) continue;
-      std::string identity = canonicalName(t.file) + "#" + std::to_string(s.start) + ".." +
-                             std::to_string(s.end);
+      std::string identity =
+          canonicalName(t.file) + "#" + std::to_string(s.start) + ".." + std::to_string(s.end);
       auto [it, fresh] = byKey.emplace(identity + (mirrored ? "#mirrored" : ""), pool.items.size());
       if (fresh) {
         pool.items.push_back({{t.file.string(), s.label, s.start, s.end}, identity, {}});
@@ -91,9 +91,8 @@ Pool buildPool(const std::vector<PreparedTake>& references,
   }
   detail::parallelFor(jobs.size(), control.threads, [&](size_t i) {
     const auto& j = jobs[i];
-    pool.items[i].f =
-        features::computeFeatures(j.take->take, j.take->model, j.seg->start, j.seg->end,
-                                  settings.features);
+    pool.items[i].f = features::computeFeatures(j.take->take, j.take->model, j.seg->start,
+                                                j.seg->end, settings.features);
   });
   return pool;
 }
@@ -201,8 +200,7 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
   for (size_t r = 0; r < R; ++r) {
     ReferenceRanking rr{pool.items[pool.refs[r]].id, attention[r], {}};
     for (size_t t = 0; t < T; ++t)
-      if (!pool.sameClip(r, t))
-        rr.targets.push_back({pool.items[pool.targets[t]].id, costs[r][t]});
+      if (!pool.sameClip(r, t)) rr.targets.push_back({pool.items[pool.targets[t]].id, costs[r][t]});
     std::stable_sort(rr.targets.begin(), rr.targets.end(),
                      [](const auto& a, const auto& b) { return a.cost < b.cost; });
     result.ranking.push_back(std::move(rr));
@@ -275,7 +273,8 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
               o.criterion = c;
               o.markers = n;
               o.attention.clear();
-              keep(rowOf(c, n), dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw));
+              keep(rowOf(c, n),
+                   dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw));
             }
             continue;
           }
@@ -304,8 +303,9 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
     if (c == Criterion::Combined) return max_markers;
     size_t fewest = SIZE_MAX;
     for (size_t r : pool.refs)
-      fewest = std::min(fewest, static_cast<size_t>(features::usesJoints(c) ? pool.items[r].f.joints
-                                                                            : pool.items[r].f.markers));
+      fewest =
+          std::min(fewest, static_cast<size_t>(features::usesJoints(c) ? pool.items[r].f.joints
+                                                                       : pool.items[r].f.markers));
     return static_cast<int>(std::min<size_t>(fewest, static_cast<size_t>(max_markers)));
   };
   for (size_t i = 0; i < rows.size(); ++i) {

@@ -12,10 +12,10 @@
 namespace md::analysis {
 
 struct MatchSettings {
-  signal::CleanOptions clean;             // spikes -> gaps -> low-pass (signal/Options.h)
-  features::FeatureOptions features;      // waist levelling, bridging, size normalisation
-  features::CriterionOptions criterion;   // criterion, n, attention list (features/Criterion.h)
-  match::DtwOptions dtw;                  // step pattern, band (match/DtwOptions.h)
+  signal::CleanOptions clean;            // spikes -> gaps -> low-pass (signal/Options.h)
+  features::FeatureOptions features;     // waist levelling, bridging, size normalisation
+  features::CriterionOptions criterion;  // criterion, n, attention list (features/Criterion.h)
+  match::DtwOptions dtw;                 // step pattern, band (match/DtwOptions.h)
   // Partner dances: leader and follower dance mirror images of one figure.
   // Off: compare as recorded; On: reflect every target left<->right;
   // Either: a target matches as recorded or reflected, whichever costs less.

@@ -269,9 +269,9 @@ class Parser {
   double number() {
     size_t start = pos_;
     if (pos_ < s_.size() && s_[pos_] == '-') ++pos_;
-    while (pos_ < s_.size() && (std::isdigit(static_cast<unsigned char>(s_[pos_])) ||
-                                s_[pos_] == '.' || s_[pos_] == 'e' || s_[pos_] == 'E' ||
-                                s_[pos_] == '+' || s_[pos_] == '-'))
+    while (pos_ < s_.size() &&
+           (std::isdigit(static_cast<unsigned char>(s_[pos_])) || s_[pos_] == '.' ||
+            s_[pos_] == 'e' || s_[pos_] == 'E' || s_[pos_] == '+' || s_[pos_] == '-'))
       ++pos_;
     if (start == pos_) fail("expected a value");
     double d = 0;
@@ -311,7 +311,10 @@ void writeString(std::string& out, const std::string& s) {
       out += static_cast<char>(c);
       ++i;
     } else {
-      const size_t len = c >= 0xf0 && c <= 0xf4 ? 4 : c >= 0xe0 && c < 0xf0 ? 3 : c >= 0xc2 && c < 0xe0 ? 2 : 0;
+      const size_t len = c >= 0xf0 && c <= 0xf4  ? 4
+                         : c >= 0xe0 && c < 0xf0 ? 3
+                         : c >= 0xc2 && c < 0xe0 ? 2
+                                                 : 0;
       bool ok = len > 0 && i + len <= n;
       for (size_t k = 1; ok && k < len; ++k) ok = (p[i + k] & 0xc0) == 0x80;
       if (ok) {

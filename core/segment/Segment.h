@@ -11,9 +11,9 @@
 namespace md {
 
 struct Segment {
-  std::string label;   // the motion class, e.g. "C-10"
-  int64_t start = 0;   // first frame (0-based stored-frame index)
-  int64_t end = 0;     // last frame, inclusive
+  std::string label;  // the motion class, e.g. "C-10"
+  int64_t start = 0;  // first frame (0-based stored-frame index)
+  int64_t end = 0;    // last frame, inclusive
   // Columns beyond label/start/end (e.g. "take"), kept in file order.
   std::vector<std::pair<std::string, std::string>> extra;
 

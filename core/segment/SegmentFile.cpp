@@ -83,8 +83,8 @@ std::vector<Segment> readSegments(const std::filesystem::path& path, int64_t fra
     if (header[c] == "end_frame") iEnd = static_cast<int>(c);
   }
   if (iLabel < 0 || iStart < 0 || iEnd < 0)
-    throw ReadError(path, "header must name the columns label, start_frame and end_frame",
-                    W::Line, lineNo);
+    throw ReadError(path, "header must name the columns label, start_frame and end_frame", W::Line,
+                    lineNo);
 
   std::vector<Segment> out;
   while (std::getline(in, line)) {
@@ -147,7 +147,8 @@ Segment parseRange(const std::string& text) {
   Segment s;
   if (dots == std::string::npos || !parseInt(trim(text.substr(0, dots)), s.start) ||
       !parseInt(trim(text.substr(dots + 2)), s.end) || s.start < 0 || s.end < s.start)
-    throw std::invalid_argument("bad frame range '" + text + "' (expected START..END, e.g. 10..250)");
+    throw std::invalid_argument("bad frame range '" + text +
+                                "' (expected START..END, e.g. 10..250)");
   return s;
 }
 

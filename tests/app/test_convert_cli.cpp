@@ -47,10 +47,10 @@ TEST(cli_Convert, WritesC3dTrcAndCsvThatReadBack) {
 
 TEST(cli_Convert, RefusesUnknownFormatsAndBadInput) {
   const auto dir = md::test::tempDir("convert-bad");
-  EXPECT_EQ(runCli({"convert", md::test::testData("c3d/pc_real.c3d").string(),
-                    (dir / "x.xyz").string()})
-                .code,
-            1);
+  EXPECT_EQ(
+      runCli({"convert", md::test::testData("c3d/pc_real.c3d").string(), (dir / "x.xyz").string()})
+          .code,
+      1);
   EXPECT_EQ(runCli({"convert"}).code, 1);
   auto r = runCli({"convert", (dir / "missing.c3d").string(), (dir / "o.csv").string()});
   EXPECT_EQ(r.code, 2);

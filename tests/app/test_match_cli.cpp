@@ -9,17 +9,19 @@ using md::test::runCli;
 namespace json = md::json;
 
 namespace {
-std::string demo(const std::string& f) { return (md::test::sourceDir() / "resources/demo" / f).string(); }
+std::string demo(const std::string& f) {
+  return (md::test::sourceDir() / "resources/demo" / f).string();
+}
 }  // namespace
 
 TEST(cli_Identify, JsonHoldsScoresAndRanking) {
-  auto r = runCli({"identify", "--reference", demo("15.c3d"), "--reference-segments", demo("15.csv"),
-                   "--target", demo("15.c3d"), "--criterion", "velocity", "--markers", "3",
-                   "--json"});
+  auto r =
+      runCli({"identify", "--reference", demo("15.c3d"), "--reference-segments", demo("15.csv"),
+              "--target", demo("15.c3d"), "--criterion", "velocity", "--markers", "3", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   auto v = json::parse(r.out);
-  for (const char* k : {"rate", "top1", "balanced", "references", "skipped", "criterion", "markers",
-                        "ranking"})
+  for (const char* k :
+       {"rate", "top1", "balanced", "references", "skipped", "criterion", "markers", "ranking"})
     EXPECT_NE(v.find(k), nullptr) << k;
   EXPECT_EQ(v.at("criterion").asString(), "velocity");
   EXPECT_EQ(v.at("markers").asInt(), 3);
@@ -56,8 +58,8 @@ TEST(cli_Identify, BadArgumentsExitOneAndRefusedFilesExitTwo) {
 }
 
 TEST(cli_Sweep, JsonListsEveryCriterionAndMarkerCount) {
-  auto r = runCli({"sweep", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
-                   "--criteria", "distance,angle-variance", "--max-markers", "3", "--json"});
+  auto r = runCli({"sweep", "--reference", demo("15.c3d"), "--target", demo("15.c3d"), "--criteria",
+                   "distance,angle-variance", "--max-markers", "3", "--json"});
   ASSERT_EQ(r.code, 0) << r.err;
   const auto doc = json::parse(r.out);
   const auto& rows = doc.at("results").asArray();

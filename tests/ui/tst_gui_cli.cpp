@@ -59,8 +59,7 @@ class TestGuiCli : public QObject {
 
   void parsesSegmentOptions() {
     auto p = parseCommandLine({"motiondiff", "a.c3d", "b.c3d", "--reference-segments", "a.csv",
-                               "--target-segments", "b.csv", "--segment", "C-1", "--mirror",
-                               "on"});
+                               "--target-segments", "b.csv", "--segment", "C-1", "--mirror", "on"});
     QCOMPARE(p.action, ParsedCommandLine::Action::Run);
     QCOMPARE(p.options.referenceSegments, QString("a.csv"));
     QCOMPARE(p.options.targetSegments, QString("b.csv"));
@@ -117,8 +116,8 @@ class TestGuiCli : public QObject {
   void filesWithSegmentOptionsMatchTheChosenFigure() {
     const QString png = tmp_.filePath("files.png");
     const Run r = runGui({md::test::demoPath("15.c3d"), md::test::demoPath("ll_qq_02_2.c3d"),
-                          "--reference-segments", md::test::demoPath("15.csv"), "--segment",
-                          "C-11", "--screenshot", png, "--quit", "--size", "1024x700"});
+                          "--reference-segments", md::test::demoPath("15.csv"), "--segment", "C-11",
+                          "--screenshot", png, "--quit", "--size", "1024x700"});
     QVERIFY2(r.code == 0, qPrintable(QString("exit %1: %2").arg(r.code).arg(r.err)));
     QVERIFY2(r.out.contains("matched C-11 3179..3338 with"), qPrintable(r.out));
     const QImage img(png);

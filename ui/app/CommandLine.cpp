@@ -49,8 +49,8 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
                                  QStringLiteral("N"));
   const QCommandLineOption size(
       QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."), QStringLiteral("WxH"));
-  p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, noMatch, shot, quit, frame,
-                size});
+  p.addOptions(
+      {help, version, demo, refSeg, tgtSeg, segment, mirror, noMatch, shot, quit, frame, size});
   p.addPositionalArgument(QStringLiteral("REFERENCE"), QStringLiteral("The expert's take."),
                           QStringLiteral("[REFERENCE"));
   p.addPositionalArgument(QStringLiteral("TARGET"), QStringLiteral("The novice's take."),

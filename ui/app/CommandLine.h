@@ -11,14 +11,14 @@
 namespace md::ui {
 
 struct GuiOptions {
-  QString reference;   // expert's take
-  QString target;      // novice's take
-  bool demo = false;   // load the bundled demo takes (MOTIONDIFF_DEMO_DIR)
+  QString reference;          // expert's take
+  QString target;             // novice's take
+  bool demo = false;          // load the bundled demo takes (MOTIONDIFF_DEMO_DIR)
   QString referenceSegments;  // segment files (empty: TAKE.csv beside the take)
   QString targetSegments;
-  QString segment;            // reference motion to match (first with this label)
+  QString segment;                            // reference motion to match (first with this label)
   QString mirror = QStringLiteral("either");  // off, on, either
-  bool match = true;          // match once both takes are loaded
+  bool match = true;                          // match once both takes are loaded
   QString screenshot;  // PNG of the whole window, written once loading and matching are done
   bool quit = false;   // exit once loading (and the screenshot) is done
   qint64 frame = -1;   // 1-based cursor step to show after loading; -1: first

@@ -55,15 +55,14 @@ int runGui(const GuiOptions& o) {
       if (window.saveScreenshot(o.screenshot, &error)) {
         const auto t = window.sceneView()->lastTiming();
         if (const auto m = window.lastMatch())
-          std::printf("motiondiff: matched %s %lld..%lld with %s %lld..%lld%s, cost %.2f, %.2f s\n",
-                      m->alignment.reference.label.c_str(),
-                      static_cast<long long>(m->alignment.reference.start),
-                      static_cast<long long>(m->alignment.reference.end),
-                      m->alignment.target.label.c_str(),
-                      static_cast<long long>(m->alignment.target.start),
-                      static_cast<long long>(m->alignment.target.end),
-                      m->mirrored ? " (mirrored)" : "", m->alignment.normalized,
-                      m->elapsed_ms / 1000.0);
+          std::printf(
+              "motiondiff: matched %s %lld..%lld with %s %lld..%lld%s, cost %.2f, %.2f s\n",
+              m->alignment.reference.label.c_str(),
+              static_cast<long long>(m->alignment.reference.start),
+              static_cast<long long>(m->alignment.reference.end), m->alignment.target.label.c_str(),
+              static_cast<long long>(m->alignment.target.start),
+              static_cast<long long>(m->alignment.target.end), m->mirrored ? " (mirrored)" : "",
+              m->alignment.normalized, m->elapsed_ms / 1000.0);
         std::printf("motiondiff: wrote %s (render %.1f ms, paint %.1f ms)\n",
                     qUtf8Printable(QFileInfo(o.screenshot).absoluteFilePath()), t.render_ms,
                     t.paint_ms);

@@ -55,7 +55,8 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path,
         // The file reads but no marker set fits (or it cannot be z-up): show
         // the markers without bones, and say why.
         p = unprepared(md::io::readTake(file), file);
-        r.note = QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
+        r.note =
+            QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
       }
     } else {
       Take take = read(file);
@@ -64,7 +65,8 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path,
         p.file = file;
       } catch (const std::runtime_error& e) {
         p = unprepared(std::move(take), file);
-        r.note = QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
+        r.note =
+            QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
       }
     }
     if (p.take.source.empty()) p.take.source = file;

@@ -46,7 +46,7 @@ class TakeLoader : public QObject {
   void idle();
 
  private:
-  ReadFunction read_;  // empty: loadPreparedTake
+  ReadFunction read_;                    // empty: loadPreparedTake
   std::array<quint64, 2> generation_{};  // per role: the newest request
   int pending_ = 0;
 };

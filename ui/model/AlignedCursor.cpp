@@ -141,8 +141,8 @@ void AlignedCursor::rebuildAligned() {
   double lead_s = 0.0, tail_s = 0.0;
   for (int r = 0; r < 2; ++r) {
     lead_s = std::max(lead_s, static_cast<double>(start_[r]) / tracks_[r].rate_hz);
-    tail_s = std::max(tail_s, static_cast<double>(tracks_[r].frames - 1 - end_[r]) /
-                                  tracks_[r].rate_hz);
+    tail_s =
+        std::max(tail_s, static_cast<double>(tracks_[r].frames - 1 - end_[r]) / tracks_[r].rate_hz);
   }
   before_ = static_cast<qint64>(std::ceil(lead_s * stepRate_ - 1e-9));
   const auto after = static_cast<qint64>(std::ceil(tail_s * stepRate_ - 1e-9));

@@ -109,7 +109,8 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   mirror_->setObjectName(QStringLiteral("mirrorCombo"));
   mirror_->addItem(tr("As recorded"), static_cast<int>(analysis::MatchSettings::Mirror::Off));
   mirror_->addItem(tr("Mirrored"), static_cast<int>(analysis::MatchSettings::Mirror::On));
-  mirror_->addItem(tr("Either (partners)"), static_cast<int>(analysis::MatchSettings::Mirror::Either));
+  mirror_->addItem(tr("Either (partners)"),
+                   static_cast<int>(analysis::MatchSettings::Mirror::Either));
   mirror_->setToolTip(
       tr("Partners dance mirror images: compare the novice as recorded, reflected, or whichever "
          "fits better"));
@@ -151,6 +152,10 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   ranking_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
   ranking_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   ranking_->setMinimumHeight(120);
+  ranking_->setToolTip(tr("Click a motion to align the reference with it"));
+  ranking_->setCursor(Qt::PointingHandCursor);
+  connect(ranking_, &QTableWidget::cellClicked, this,
+          [this](int row, int) { emit rankingRowActivated(row); });
   rl->addWidget(ranking_);
   col->addWidget(rank, 1);
 
@@ -241,19 +246,22 @@ void ComparePanel::setStatus(const QString& text) { status_->setText(text); }
 void ComparePanel::showResult(const MatchResult* r) {
   ranking_->setRowCount(0);
   if (!r) return;
-  const int best = 0;
+  // The row shown (the best, or the one the user picked) is bold.
+  int shown = 0;
+  for (size_t k = 0; k < r->ranking.size(); ++k)
+    if (r->ranking[k].segment == r->alignment.target) shown = static_cast<int>(k);
   ranking_->setRowCount(static_cast<int>(r->ranking.size()));
   for (int row = 0; row < static_cast<int>(r->ranking.size()); ++row) {
     const RankedTarget& t = r->ranking[static_cast<size_t>(row)];
     ranking_->setItem(row, 0, item(QString::fromStdString(t.segment.label)));
     ranking_->setItem(row, 1, item(framesText(t.segment)));
-    ranking_->setItem(row, 2,
-                      item(std::isfinite(t.cost)
-                               ? QString::number(t.cost, 'f', std::abs(t.cost) >= 100 ? 0 : 2)
-                               : QStringLiteral("\u2014"),
-                           Qt::AlignRight));
+    ranking_->setItem(
+        row, 2,
+        item(std::isfinite(t.cost) ? QString::number(t.cost, 'f', std::abs(t.cost) >= 100 ? 0 : 2)
+                                   : QStringLiteral("\u2014"),
+             Qt::AlignRight));
     ranking_->setItem(row, 3, item(t.mirrored ? tr("mirrored") : tr("as recorded")));
-    if (row == best)
+    if (row == shown)
       for (int c = 0; c < 4; ++c) {
         QFont f = ranking_->item(row, c)->font();
         f.setBold(true);

@@ -76,6 +76,8 @@ class ComparePanel : public QWidget {
 
  signals:
   void settingsChanged();
+  // The user picked row `row` of the ranking: show that target motion.
+  void rankingRowActivated(int row);
 
  private:
   QComboBox* segments_ = nullptr;

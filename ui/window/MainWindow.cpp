@@ -117,6 +117,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
     panel_->setRunning(false);
     panel_->setStatus(tr("Match cancelled."));
     statusBar()->showMessage(tr("Match cancelled"), 4000);
+    keepRanking_.clear();
     updateActions();
     emit matchDone(false);
   });
@@ -124,10 +125,12 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
     panel_->setRunning(false);
     panel_->setStatus(tr("Could not match: %1").arg(reason));
     statusBar()->showMessage(tr("Could not match: %1").arg(reason), 8000);
+    keepRanking_.clear();
     updateActions();
     emit matchDone(false);
   });
   connect(panel_, &ComparePanel::settingsChanged, this, &MainWindow::updateActions);
+  connect(panel_, &ComparePanel::rankingRowActivated, this, &MainWindow::showRankedTarget);
 
   onTimelineChanged(0);
   onFramesChanged(-1, -1);
@@ -419,6 +422,7 @@ void MainWindow::updateActions() {
 }
 
 void MainWindow::startMatch() {
+  keepRanking_.clear();
   if (!document_->hasModel(Role::Reference) || !document_->hasModel(Role::Target)) {
     emit matchDone(false);
     return;
@@ -439,7 +443,33 @@ void MainWindow::startMatch() {
 
 void MainWindow::cancelMatch() { matcher_->cancel(); }
 
-void MainWindow::onMatchFinished(const MatchResultPtr& r) {
+void MainWindow::showRankedTarget(int row) {
+  if (!match_ || match_->wholeTake || matcher_->isRunning()) return;
+  if (row < 0 || row >= static_cast<int>(match_->ranking.size())) return;
+  const RankedTarget& t = match_->ranking[static_cast<size_t>(row)];
+  if (t.segment == match_->alignment.target) return;
+  stopPlaying();
+  MatchRequest rq;
+  rq.reference = document_->prepared(Role::Reference);
+  rq.target = document_->prepared(Role::Target);
+  rq.referenceSegment = match_->alignment.reference;
+  rq.targetSegment = t.segment;
+  rq.settings.mirror =
+      t.mirrored ? analysis::MatchSettings::Mirror::On : analysis::MatchSettings::Mirror::Off;
+  keepRanking_ = match_->ranking;  // the new result ranks one motion only
+  matcher_->start(std::move(rq));
+}
+
+void MainWindow::onMatchFinished(const MatchResultPtr& result) {
+  MatchResultPtr r = result;
+  const bool picked = !keepRanking_.empty();
+  if (picked) {
+    // A row picked from the ranking: keep the full ranking on show.
+    auto merged = std::make_shared<MatchResult>(*result);
+    merged->ranking = std::move(keepRanking_);
+    keepRanking_.clear();
+    r = std::move(merged);
+  }
   match_ = r;
   panel_->setRunning(false);
   panel_->showResult(r.get());
@@ -447,21 +477,21 @@ void MainWindow::onMatchFinished(const MatchResultPtr& r) {
   AlignedCursor::Path path;
   path.reserve(a.path.size());
   for (auto [i, j] : a.path) path.emplace_back(i, j);
-  const QString what =
-      r->wholeTake ? tr("Whole takes aligned")
-                   : tr("%1 (%2\u2013%3) best matches target %4 (%5\u2013%6)")
-                         .arg(QString::fromStdString(a.reference.label))
-                         .arg(a.reference.start)
-                         .arg(a.reference.end)
-                         .arg(QString::fromStdString(a.target.label))
-                         .arg(a.target.start)
-                         .arg(a.target.end);
-  panel_->setStatus(
-      tr("%1%2. Cost %3, path of %4 points, %5 s.")
-          .arg(what, r->mirrored ? tr(", mirrored") : QString())
-          .arg(a.normalized, 0, 'f', a.normalized >= 100 ? 0 : 2)
-          .arg(a.path.size())
-          .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));
+  const QString what = r->wholeTake
+                           ? tr("Whole takes aligned")
+                           : (picked ? tr("%1 (%2\u2013%3) aligned with target %4 (%5\u2013%6)")
+                                     : tr("%1 (%2\u2013%3) best matches target %4 (%5\u2013%6)"))
+                                 .arg(QString::fromStdString(a.reference.label))
+                                 .arg(a.reference.start)
+                                 .arg(a.reference.end)
+                                 .arg(QString::fromStdString(a.target.label))
+                                 .arg(a.target.start)
+                                 .arg(a.target.end);
+  panel_->setStatus(tr("%1%2. Cost %3, path of %4 points, %5 s.")
+                        .arg(what, r->mirrored ? tr(", mirrored") : QString())
+                        .arg(a.normalized, 0, 'f', a.normalized >= 100 ? 0 : 2)
+                        .arg(a.path.size())
+                        .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));
   statusBar()->showMessage(what, 8000);
   cursor_->setAlignment(a.reference.start, a.target.start, std::move(path));
   view_->resetCamera();  // frame both dancers at the start of the aligned pair

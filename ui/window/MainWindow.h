@@ -83,6 +83,8 @@ class MainWindow : public QMainWindow {
   // worker thread; the result arrives as MatchRunner::finished.
   void startMatch();
   void cancelMatch();
+  // Aligns the reference motion with row `row` of the last ranking instead.
+  void showRankedTarget(int row);
 
  private:
   void buildUi();
@@ -122,7 +124,8 @@ class MainWindow : public QMainWindow {
   QComboBox* speed_ = nullptr;
   MatchResultPtr match_;
   double wholeTakeBand_ = 10.0;
-  std::array<QString, 2> notes_;  // load notes per role (no marker set, ...)
+  std::vector<RankedTarget> keepRanking_;  // shown again after showRankedTarget
+  std::array<QString, 2> notes_;           // load notes per role (no marker set, ...)
   QString lastDir_;
 };
 

@@ -51,8 +51,8 @@ Differences computeDifferences(const analysis::PreparedTake& reference,
               std::numeric_limits<float>::quiet_NaN());
   if (a.path.empty()) return d;
 
-  const auto R = body::toWaistFrame(reference.take, reference.model, a.reference.start,
-                                    a.reference.end);
+  const auto R =
+      body::toWaistFrame(reference.take, reference.model, a.reference.start, a.reference.end);
   const auto T = body::toWaistFrame(compared.take, compared.model, a.target.start, a.target.end);
   // Column c of the mirrored take holds the reflected data of original marker perm[c].
   std::vector<int> perm;
@@ -65,7 +65,8 @@ Differences computeDifferences(const analysis::PreparedTake& reference,
   for (int mr : reference.model.markers) {
     const int mc = compared.take.find(reference.take.names[static_cast<size_t>(mr)]);
     if (mc < 0) continue;
-    const int shown = mirrored && mc < static_cast<int>(perm.size()) ? perm[static_cast<size_t>(mc)] : mc;
+    const int shown =
+        mirrored && mc < static_cast<int>(perm.size()) ? perm[static_cast<size_t>(mc)] : mc;
     if (shown < d.markers) pairs.push_back({mr, mc, shown});
   }
   std::vector<float> all;

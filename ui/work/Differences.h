@@ -15,10 +15,10 @@
 namespace md::ui {
 
 struct Differences {
-  int markers = 0;           // markers of the displayed target take
-  std::vector<float> mm;     // path points x markers, row-major; NaN: not compared
+  int markers = 0;                 // markers of the displayed target take
+  std::vector<float> mm;           // path points x markers, row-major; NaN: not compared
   std::vector<std::string> names;  // display name per target marker ("left elbow")
-  double scale_mm = 200.0;   // top of the colour scale: the 95th percentile, rounded up
+  double scale_mm = 200.0;         // top of the colour scale: the 95th percentile, rounded up
 
   size_t points() const { return markers > 0 ? mm.size() / static_cast<size_t>(markers) : 0; }
   float at(size_t point, int marker) const {

@@ -37,11 +37,12 @@ analysis::Alignment alignCancellable(const analysis::PreparedTake& ref, const Se
                                      const std::function<void()>& step) {
   using features::Criterion;
   const auto& opts = settings.criterion;
-  if (opts.criterion == Criterion::Combined)
-    return analysis::align(ref, rs, tgt, ts, settings);
-  const auto R = features::computeFeatures(ref.take, ref.model, rs.start, rs.end, settings.features);
+  if (opts.criterion == Criterion::Combined) return analysis::align(ref, rs, tgt, ts, settings);
+  const auto R =
+      features::computeFeatures(ref.take, ref.model, rs.start, rs.end, settings.features);
   check(cancel);
-  const auto T = features::computeFeatures(tgt.take, tgt.model, ts.start, ts.end, settings.features);
+  const auto T =
+      features::computeFeatures(tgt.take, tgt.model, ts.start, ts.end, settings.features);
   check(cancel);
   const std::vector<int> idx = features::selectAttention(R, opts.criterion, opts);
   // Accumulated with the roles swapped: every criterion's per-cell cost is
@@ -110,7 +111,9 @@ MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
 
     const Segment refSeg = whole ? analysis::wholeTake(ref) : *rq.referenceSegment;
     std::vector<Segment> candidates;
-    if (whole || tgt.segments.empty())
+    if (rq.targetSegment && !whole)
+      candidates.push_back(*rq.targetSegment);
+    else if (whole || tgt.segments.empty())
       candidates.push_back(analysis::wholeTake(tgt));
     else
       candidates = tgt.segments;

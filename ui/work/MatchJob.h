@@ -22,6 +22,8 @@ struct MatchRequest {
   PreparedPtr reference, target;
   // The reference motion; nullopt: the whole takes are aligned.
   std::optional<Segment> referenceSegment;
+  // Only this target motion (a row of an earlier ranking); nullopt: rank all.
+  std::optional<Segment> targetSegment;
   analysis::MatchSettings settings;
   // Whole-take alignment: band half-width (percent); 0 = the full matrix (slow).
   double wholeTakeBand_percent = 10.0;

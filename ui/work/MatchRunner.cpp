@@ -82,8 +82,8 @@ void MatchRunner::start(MatchRequest request) {
     else
       emit failed(QString::fromStdString(o.error));
   });
-  watcher->setFuture(QtConcurrent::run(
-      [rq = std::move(request), flag = cancel_](QPromise<MatchOutcome>& promise) {
+  watcher->setFuture(
+      QtConcurrent::run([rq = std::move(request), flag = cancel_](QPromise<MatchOutcome>& promise) {
         auto report = [&promise](int done, int total) {
           promise.setProgressRange(0, total);
           promise.setProgressValue(done);

@@ -48,7 +48,8 @@ TEST(Identification, LeavesEachClipOutOfItsOwnRanking) {
       EXPECT_FALSE(t.segment.start == r.reference.start && t.segment.end == r.reference.end);
       EXPECT_TRUE(std::isfinite(t.cost));
     }
-    for (size_t i = 1; i < r.targets.size(); ++i) EXPECT_LE(r.targets[i - 1].cost, r.targets[i].cost);
+    for (size_t i = 1; i < r.targets.size(); ++i)
+      EXPECT_LE(r.targets[i - 1].cost, r.targets[i].cost);
     EXPECT_EQ(r.attention.size(), 2u);
   }
   // performer B dances C-1, C-2, C-10 and C-11 twice each: 4 labels x 2 clips score.
@@ -118,12 +119,14 @@ TEST(Identification, CancelStopsPromptly) {
   auto t0 = std::chrono::steady_clock::now();
   auto res = sweep(takes, takes, MatchSettings{}, {Criterion::Distance, Criterion::Acceleration}, 8,
                    {}, rc);
-  auto ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  auto ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_TRUE(res.cancelled);
   RunControl none;
   auto t1 = std::chrono::steady_clock::now();
   sweep({takes[0]}, {takes[0]}, MatchSettings{}, {Criterion::Distance}, 1, {}, none);
-  auto oneMs = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
+  auto oneMs =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t1).count();
   // The full run would be many times the cheapest one; the cancelled run stops early.
   EXPECT_LT(ms, 20 * oneMs + 500) << "cancelled after " << ms << " ms";
 }
@@ -175,11 +178,11 @@ TEST(Identification, ReproducesTheIndependentBaselineOnTheChaChaPool) {
   std::vector<PreparedTake> pool;
   for (const char* f : {"15", "ll_qq_02_2", "ll_qq_03_1", "ll_qq_03_2", "ll_qq_03_3", "ll_qq_03_4",
                         "ll_qq_04_2", "ll_qq_4_1"})
-    pool.push_back(loadPreparedTake(test::sharedData(std::string("choreonet/c3d/") + f + ".c3d"),
-                                    test::sharedData(std::string("choreonet/segments/") + f + ".csv"),
-                                    s));
-  auto sw = sweep(pool, pool, s, {Criterion::Distance, Criterion::Velocity, Criterion::Acceleration},
-                  8);
+    pool.push_back(
+        loadPreparedTake(test::sharedData(std::string("choreonet/c3d/") + f + ".c3d"),
+                         test::sharedData(std::string("choreonet/segments/") + f + ".csv"), s));
+  auto sw =
+      sweep(pool, pool, s, {Criterion::Distance, Criterion::Velocity, Criterion::Acceleration}, 8);
   auto rate = [&](Criterion c, int n) {
     for (const auto& r : sw.rows)
       if (r.criterion == c && r.markers == n) return r.score;

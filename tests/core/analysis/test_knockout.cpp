@@ -63,7 +63,8 @@ struct KnockoutResult {
   std::array<std::array<std::array<Acc, 2>, kLengthsS.size()>, kMethods> total;
   // [method][length][index into kMarkers]
   std::array<std::array<std::vector<Acc>, kLengthsS.size()>, kMethods> perMarker;
-  std::vector<bool> rigidFillable;  // per kMarkers entry
+  std::array<int64_t, kLengthsS.size()> planned{};  // samples meant to be deleted per length
+  std::vector<bool> rigidFillable;                  // per kMarkers entry
   std::string takes;
 };
 
@@ -121,6 +122,7 @@ KnockoutResult runKnockout() {
 
     for (size_t li = 0; li < kLengthsS.size(); ++li) {
       const auto n = static_cast<int64_t>(std::lround(kLengthsS[li] * truth.rate_hz));
+      res.planned[li] += n * kGapsPerMarker * static_cast<int64_t>(kMarkers.size());
       Take holed = truth;
       for (size_t k = 0; k < kMarkers.size(); ++k) {
         if (idx[k] < 0) continue;
@@ -138,14 +140,15 @@ KnockoutResult runKnockout() {
           const int m = idx[k];
           for (int64_t c : centres[k])
             for (int64_t f = c - n / 2; f < c - n / 2 + n; ++f) {
-              std::vector<Acc*> accs = {&res.total[mi][li][0], &res.perMarker[mi][li][k]};
-              if (res.rigidFillable[k]) accs.push_back(&res.total[mi][li][1]);
+              Acc* accs[3] = {&res.total[mi][li][0], &res.perMarker[mi][li][k],
+                              res.rigidFillable[k] ? &res.total[mi][li][1] : nullptr};
               double e = 0.0;
               const bool filled = t.valid(f, m);
               if (filled)
                 e = (t.positions.block<1, 3>(f, 3 * m) - truth.positions.block<1, 3>(f, 3 * m))
                         .norm();
               for (Acc* acc : accs) {
+                if (!acc) continue;
                 ++acc->deleted;
                 if (!filled) continue;
                 ++acc->filled;
@@ -179,9 +182,10 @@ void printTable(const KnockoutResult& r) {
   std::ostringstream o;
   o << "Knock-out gap filling: " << r.takes << "; " << kMarkers.size() << " markers x "
     << kGapsPerMarker << " gaps per take and length, seed " << kSeed << "\n";
-  auto header = [&](const char* title) {
-    o << "\n" << title << "\n" << std::left << std::setw(22) << "method";
-    for (double l : kLengthsS) o << std::right << std::setw(14) << (std::to_string(l).substr(0, 4) + " s");
+  auto header = [&](const char* title, const char* first = "method") {
+    o << "\n" << title << "\n" << std::left << std::setw(22) << first;
+    for (double l : kLengthsS)
+      o << std::right << std::setw(14) << (std::to_string(l).substr(0, 4) + " s");
     o << "\n";
   };
   const char* subset[2] = {"RMS mm (filled share), all markers",
@@ -209,7 +213,7 @@ void printTable(const KnockoutResult& r) {
     }
     o << "\n";
   }
-  header("RMS mm per marker (spline / rigid; '-' = not filled)");
+  header("RMS mm per marker (spline / rigid; '-' = not filled)", "marker");
   for (size_t k = 0; k < kMarkers.size(); ++k) {
     o << std::left << std::setw(22) << kMarkers[k];
     for (size_t li = 0; li < kLengthsS.size(); ++li)
@@ -229,11 +233,9 @@ TEST(GapFillKnockout, PrintsTheTable) {
   const KnockoutResult& r = knockout();
   printTable(r);
   ASSERT_EQ(r.rigidFillable.size(), kMarkers.size());
-  // Enough samples for an RMS to mean something: every gap of every marker was placed.
+  // Every gap of every marker was placed (none fell off a take too short for its slots).
   for (size_t li = 0; li < kLengthsS.size(); ++li)
-    EXPECT_EQ(r.total[Spline][li][0].deleted,
-              2 * static_cast<int64_t>(kMarkers.size()) * kGapsPerMarker *
-                  std::lround(kLengthsS[li] * 80.0));
+    EXPECT_EQ(r.total[Spline][li][0].deleted, r.planned[li]) << kLengthsS[li] << " s";
 }
 
 TEST(GapFillKnockout, SplineBridgesShortGapsWithinMillimetres) {
@@ -255,7 +257,7 @@ TEST(GapFillKnockout, SplineBridgesShortGapsWithinMillimetres) {
 TEST(GapFillKnockout, RigidBodyKeepsLongGapsWithinCentimetres) {
   const KnockoutResult& r = knockout();
   // Head, waist, upper back and feet each have a >= 4-marker group; the arm and shank
-  // groups have three markers, two donors too few for a rigid fit, so those stay unfilled.
+  // groups have three markers: two donors, one fewer than a rigid fit needs; they stay unfilled.
   for (size_t k = 0; k < kMarkers.size(); ++k)
     EXPECT_EQ(r.rigidFillable[k], kMarkers[k] != "RSHO" && kMarkers[k] != "LELB" &&
                                       kMarkers[k] != "RWRA" && kMarkers[k] != "RKNE")

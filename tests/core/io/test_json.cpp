@@ -81,9 +81,13 @@ TEST(Json, TypedAccessNamesTheExpectedType) {
 }
 
 TEST(Json, WriterReplacesInvalidUtf8SoOutputParses) {
-  std::string bad = "L\xff\xfe" "ABC\xC3";  // stray bytes and a truncated sequence
+  std::string bad =
+      "L\xff\xfe"
+      "ABC\xC3";  // stray bytes and a truncated sequence
   std::string out = write(Value(md::json::Array{Value(bad), Value("\xC3\xA9")}));
   Value back = parse(out);
-  EXPECT_EQ(back.asArray()[0].asString(), "L\xEF\xBF\xBD\xEF\xBF\xBD" "ABC\xEF\xBF\xBD");
+  EXPECT_EQ(back.asArray()[0].asString(),
+            "L\xEF\xBF\xBD\xEF\xBF\xBD"
+            "ABC\xEF\xBF\xBD");
   EXPECT_EQ(back.asArray()[1].asString(), "\xC3\xA9");
 }

@@ -1,4 +1,4 @@
-#include "MiniJson.h"
+#include "ReferenceJson.h"
 #include "SignalTestUtil.h"
 #include "TestData.h"
 #include "signal/Butterworth.h"
@@ -28,28 +28,29 @@ void expectCoefficients(const FilterCoefficients& got, const std::vector<double>
 TEST(SignalButterworth, MatchesScipyCoefficients) {
   const auto path = referenceFile("butter_coefficients.json");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (skipped)";
-  const test::Json j = test::readJsonFile(path);
-  const test::Json& filters = j["filters"];
-  ASSERT_GT(filters.size(), 0u);
-  for (const test::Json& f : filters.array) {
-    const int order = static_cast<int>(f["order"].number);
+  const json::Value j = test::readJsonFile(path);
+  const json::Value& filters = j.at("filters");
+  ASSERT_GT(filters.asArray().size(), 0u);
+  for (const json::Value& f : filters.asArray()) {
+    const int order = static_cast<int>(f.at("order").asNumber());
     const std::string what = "order " + std::to_string(order) + " cutoff " +
-                             std::to_string(f["cutoff"].number) + " fs " +
-                             std::to_string(f["fs"].number);
-    expectCoefficients(butterworthLowpass(order, f["cutoff"].number, f["fs"].number),
-                       f["b"].numbers(), f["a"].numbers(), what);
-    expectCoefficients(butter(order, f["Wn"].number), f["b"].numbers(), f["a"].numbers(), what);
+                             std::to_string(f.at("cutoff").asNumber()) + " fs " +
+                             std::to_string(f.at("fs").asNumber());
+    expectCoefficients(butterworthLowpass(order, f.at("cutoff").asNumber(), f.at("fs").asNumber()),
+                       test::numbers(f.at("b")), test::numbers(f.at("a")), what);
+    expectCoefficients(butter(order, f.at("Wn").asNumber()), test::numbers(f.at("b")),
+                       test::numbers(f.at("a")), what);
   }
 }
 
 TEST(SignalButterworth, MatchesScipyCoefficientsOfFiltfiltCases) {
   const auto path = referenceFile("butterworth_filtfilt.json");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (skipped)";
-  const test::Json j = test::readJsonFile(path);
-  for (const test::Json& c : j["cases"].array)
-    expectCoefficients(
-        butterworthLowpass(static_cast<int>(c["order"].number), c["cutoff"].number, c["fs"].number),
-        c["b"].numbers(), c["a"].numbers(), c["name"].string);
+  const json::Value j = test::readJsonFile(path);
+  for (const json::Value& c : j.at("cases").asArray())
+    expectCoefficients(butterworthLowpass(static_cast<int>(c.at("order").asNumber()),
+                                          c.at("cutoff").asNumber(), c.at("fs").asNumber()),
+                       test::numbers(c.at("b")), test::numbers(c.at("a")), c.at("name").asString());
 }
 
 // The bilinear-transformed Butterworth has the closed-form response

@@ -1,4 +1,4 @@
-#include "MiniJson.h"
+#include "ReferenceJson.h"
 #include "SignalTestUtil.h"
 #include "TestData.h"
 #include "signal/ZeroPhaseFilter.h"
@@ -16,25 +16,27 @@ namespace {
 TEST(SignalFiltFilt, MatchesScipyFiltfiltOnAllReferenceCases) {
   const auto path = test::sharedData("reference/butterworth_filtfilt.json");
   if (!std::filesystem::exists(path)) GTEST_SKIP() << path << " not found (skipped)";
-  const test::Json j = test::readJsonFile(path);
-  ASSERT_GE(j["cases"].size(), 5u);
+  const json::Value j = test::readJsonFile(path);
+  ASSERT_GE(j.at("cases").asArray().size(), 5u);
   double worst = 0.0;
-  for (const test::Json& c : j["cases"].array) {
-    const std::vector<double> x = c["input"].numbers();
-    const std::vector<double> expected = c["output"].numbers();
+  for (const json::Value& c : j.at("cases").asArray()) {
+    const std::vector<double> x = test::numbers(c.at("input"));
+    const std::vector<double> expected = test::numbers(c.at("output"));
     ASSERT_EQ(x.size(), expected.size());
     const FilterCoefficients coefs =
-        butterworthLowpass(static_cast<int>(c["order"].number), c["cutoff"].number, c["fs"].number);
+        butterworthLowpass(static_cast<int>(c.at("order").asNumber()), c.at("cutoff").asNumber(),
+                           c.at("fs").asNumber());
     ZeroPhaseFilter f(coefs);
-    EXPECT_EQ(f.defaultPadlen(), static_cast<int>(c["padlen"].number)) << c["name"].string;
+    EXPECT_EQ(f.defaultPadlen(), static_cast<int>(c.at("padlen").asNumber()))
+        << c.at("name").asString();
     const std::vector<double> y = filtfilt(coefs, x);
     const double scale = test::maxAbs(x);
     const double rel = test::maxAbsDiff(y, expected) / scale;
     worst = std::max(worst, rel);
-    EXPECT_LE(rel, 1e-9) << c["name"].string;
+    EXPECT_LE(rel, 1e-9) << c.at("name").asString();
     // The plainly written version agrees too (checks the reference reading and the brute force).
     const std::vector<double> brute = test::bruteFiltfilt(coefs, x, f.defaultPadlen());
-    EXPECT_LE(test::maxAbsDiff(brute, expected) / scale, 1e-9) << c["name"].string;
+    EXPECT_LE(test::maxAbsDiff(brute, expected) / scale, 1e-9) << c.at("name").asString();
   }
   RecordProperty("max_relative_error", std::to_string(worst));
   std::printf("[ reference ] max |filtfilt - scipy| / max|x| = %.3g\n", worst);
