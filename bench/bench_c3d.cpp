@@ -16,6 +16,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
 #include <unistd.h>
 #include <cmath>
 #include <cstdint>
@@ -151,6 +152,9 @@ void BM_PeakMemory(benchmark::State& state) {
   if (decodeOnly) bytes = md::io::detail::readFileBytes(path);
   double grown = 0, decoded = 0;
   for (auto _ : state) {
+    // Hand freed heap pages back first: otherwise memory that earlier
+    // benchmarks freed (still resident) would be reused unseen.
+    ::malloc_trim(0);
     if (!resetPeak()) {
       state.SkipWithError("cannot reset VmHWM (/proc/self/clear_refs)");
       return;

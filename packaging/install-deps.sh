@@ -13,6 +13,8 @@ PACKAGES=(
   libgtest-dev libgmock-dev libbenchmark-dev
   # GUI tests under a virtual X server
   xvfb xauth libgl1-mesa-dri
+  # a font for the GUI's text (a bare Debian has none)
+  fonts-dejavu-core
   # packaging checks
   desktop-file-utils shared-mime-info
 )
