@@ -20,6 +20,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -42,7 +43,9 @@ md::Take syntheticTake(int64_t frames, int markers) {
   t.labels.resize(markers);
   t.names.resize(markers);
   for (int m = 0; m < markers; ++m) {
-    t.labels[m] = t.names[m] = "M" + std::to_string(m);
+    char label[16];  // (not "M" + to_string: GCC 12's false -Wrestrict, bug 105329)
+    std::snprintf(label, sizeof label, "M%d", m);
+    t.labels[m] = t.names[m] = label;
   }
   for (int64_t f = 0; f < frames; ++f)
     for (int m = 0; m < markers; ++m) {

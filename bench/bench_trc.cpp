@@ -10,6 +10,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <string>
 #include <string_view>
@@ -35,7 +36,11 @@ struct File {
     t.resize(kFrames, kMarkers);
     t.labels.resize(kMarkers);
     t.names.resize(kMarkers);
-    for (int m = 0; m < kMarkers; ++m) t.labels[m] = t.names[m] = "M" + std::to_string(m);
+    for (int m = 0; m < kMarkers; ++m) {
+      char label[16];  // (not "M" + to_string: GCC 12's false -Wrestrict, bug 105329)
+      std::snprintf(label, sizeof label, "M%d", m);
+      t.labels[m] = t.names[m] = label;
+    }
     for (int64_t f = 0; f < kFrames; ++f)
       for (int m = 0; m < kMarkers; ++m) {
         if ((f * 7 + m * 13) % 100 == 0) continue;  // gap

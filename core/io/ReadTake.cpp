@@ -4,8 +4,8 @@
 
 #include "io/BvhReader.h"
 #include "io/C3dReader.h"
-#include "io/TrcReader.h"
 #include "io/ReadError.h"
+#include "io/TrcReader.h"
 #include "io/detail/FileBytes.h"
 
 #include <algorithm>

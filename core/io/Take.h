@@ -19,8 +19,8 @@ using Positions = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::R
 using Validity = Eigen::Array<bool, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // One marker's trajectory: frames x 3, rows strided by the take's row length.
-using Trajectory = Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>, 0,
-                              Eigen::OuterStride<>>;
+using Trajectory =
+    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>, 0, Eigen::OuterStride<>>;
 using ConstTrajectory = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::RowMajor>,
                                    0, Eigen::OuterStride<>>;
 
@@ -35,18 +35,18 @@ struct Event {
 };
 
 struct Take {
-  std::string name;               // display name (file stem unless the file says better)
-  std::filesystem::path source;   // where it was read from; empty when made in memory
-  std::string format;             // "c3d", "trc", "bvh", ...
-  double rate_hz = 0.0;           // point frame rate
-  int64_t first_frame = 1;        // first frame number as stored in the file
-  std::vector<std::string> labels;  // as stored (blanks and duplicates kept, in order)
-  std::vector<std::string> names;   // clean names: subject prefix such as "vskvsk2:" removed
-  Positions positions;            // millimetres; NaN where !valid
-  Validity valid;                 // the truth about gaps
+  std::string name;                  // display name (file stem unless the file says better)
+  std::filesystem::path source;      // where it was read from; empty when made in memory
+  std::string format;                // "c3d", "trc", "bvh", ...
+  double rate_hz = 0.0;              // point frame rate
+  int64_t first_frame = 1;           // first frame number as stored in the file
+  std::vector<std::string> labels;   // as stored (blanks and duplicates kept, in order)
+  std::vector<std::string> names;    // clean names: subject prefix such as "vskvsk2:" removed
+  Positions positions;               // millimetres; NaN where !valid
+  Validity valid;                    // the truth about gaps
   std::string original_unit = "mm";  // unit the file stored ("mm", "cm", "m", ...)
   std::vector<Event> events;
-  Axis vertical = Axis::Z;        // the lab's vertical axis as stored in the file
+  Axis vertical = Axis::Z;            // the lab's vertical axis as stored in the file
   std::vector<std::string> warnings;  // non-fatal oddities found while reading
 
   int64_t frameCount() const { return positions.rows(); }

@@ -1,8 +1,8 @@
 #include "TestData.h"
 
+#include <unistd.h>
 #include <atomic>
 #include <chrono>
-#include <unistd.h>
 
 namespace md::test {
 

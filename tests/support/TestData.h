@@ -17,9 +17,9 @@ std::filesystem::path tempDir(const std::string& tag);
 }  // namespace md::test
 
 // Skips the current test with a clear message when the shared suite is absent.
-#define MD_REQUIRE_SHARED_DATA()                                                        \
-  do {                                                                                  \
-    if (!::md::test::haveSharedData())                                                  \
+#define MD_REQUIRE_SHARED_DATA()                                                    \
+  do {                                                                              \
+    if (!::md::test::haveSharedData())                                              \
       GTEST_SKIP() << "shared data suite not found at " << ::md::test::sharedData() \
-                   << " (skipped)";                                                     \
+                   << " (skipped)";                                                 \
   } while (0)

@@ -117,11 +117,11 @@ class TestGuiCli : public QObject {
     const QString png = tmp_.filePath("files.png");
     const Run r = runGui({md::test::demoPath("15.c3d"), md::test::demoPath("ll_qq_02_2.c3d"),
                           "--reference-segments", md::test::demoPath("15.csv"), "--segment", "C-11",
-                          "--screenshot", png, "--quit", "--size", "1024x700"});
+                          "--screenshot", png, "--quit", "--size", "1200x760"});
     QVERIFY2(r.code == 0, qPrintable(QString("exit %1: %2").arg(r.code).arg(r.err)));
     QVERIFY2(r.out.contains("matched C-11 3179..3338 with"), qPrintable(r.out));
     const QImage img(png);
-    QCOMPARE(img.size(), QSize(1024, 700));
+    QCOMPARE(img.size(), QSize(1200, 760));
     QVERIFY(md::test::countHue(img, md::ui::dancerColor(Role::Reference)) > 200);
     QVERIFY(md::test::countHue(img, md::ui::dancerColor(Role::Target)) > 200);
   }

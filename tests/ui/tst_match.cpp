@@ -9,6 +9,7 @@
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "window/ComparePanel.h"
+#include "window/TimelineSlider.h"
 
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -140,6 +141,10 @@ class TestMatch : public QObject {
     const auto& a = m->alignment;
     const auto& path = a.path;
     QVERIFY(path.size() > 100);
+    // The slider marks the aligned pair.
+    QCOMPARE(w_->timeline()->alignedFirst(), w_->cursor()->stepOfPathIndex(0));
+    QCOMPARE(w_->timeline()->alignedLast(),
+             w_->cursor()->stepOfPathIndex(static_cast<qint64>(path.size()) - 1));
     for (size_t p : {size_t{0}, path.size() / 3, path.size() / 2, path.size() - 1}) {
       w_->slider()->setValue(static_cast<int>(w_->cursor()->stepOfPathIndex(p)));
       QCOMPARE(w_->cursor()->pathIndex(), static_cast<qint64>(p));
@@ -166,12 +171,18 @@ class TestMatch : public QObject {
     w_->cursor()->setStep(w_->cursor()->stepOfPathIndex(0));
     w_->speedCombo()->setCurrentIndex(w_->speedCombo()->findData(2.0));
     QCOMPARE(w_->playSpeed(), 2.0);
+    QElapsedTimer clock;
+    clock.start();
     w_->togglePlay();
     QTest::qWait(500);  // 0.5 s at 2x = 1 s of the reference: 80 frames at 80 Hz
     w_->togglePlay();
+    // The clock, not the timer, sets the position: compare with the real time
+    // that passed (a loaded machine may stretch the wait).
+    const double expected = clock.nsecsElapsed() * 1e-9 * 2.0 * 80.0;
     const qint64 moved = w_->sceneView()->displayedFrame(Role::Reference) - a.reference.start;
-    qInfo("reference advanced %lld frames in 0.5 s at 2x", static_cast<long long>(moved));
-    QVERIFY(moved >= 50 && moved <= 110);
+    qInfo("reference advanced %lld frames at 2x, %.0f expected from the clock",
+          static_cast<long long>(moved), expected);
+    QVERIFY(moved >= 0.6 * expected - 5 && moved <= expected + 3);
     // Still on the path: both frames are a path point's.
     const qint64 p = w_->cursor()->pathIndex();
     QVERIFY(p >= 0);
@@ -312,32 +323,6 @@ class TestMatch : public QObject {
     QVERIFY(w.sceneView()->visibleMarkerCount(Role::Reference) > 0);
     QCOMPARE(w.sceneView()->boneCount(Role::Reference), 0);
     QVERIFY(!w.matchAction()->isEnabled());
-  }
-
-  void probeBaseline() {
-    if (qEnvironmentVariableIsEmpty("MD_PROBE")) QSKIP("diagnostic");
-    {
-      LatencyProbe probe;
-      QTest::qWait(1000);
-      qInfo("idle: max gap %lld ms, %d ticks", static_cast<long long>(probe.maxGap), probe.ticks);
-    }
-    {
-      w_->comparePanel()->setRunning(true);
-      LatencyProbe probe;
-      QTest::qWait(1000);
-      qInfo("busy bar: max gap %lld ms, %d ticks", static_cast<long long>(probe.maxGap),
-            probe.ticks);
-      w_->comparePanel()->setRunning(false);
-    }
-    {
-      LatencyProbe probe;
-      for (int i = 0; i < 20; ++i) {
-        w_->cursor()->setStep(100 + i);
-        QTest::qWait(50);
-      }
-      qInfo("repaints: max gap %lld ms, %d ticks", static_cast<long long>(probe.maxGap),
-            probe.ticks);
-    }
   }
 
   void cleanupTestCase() { w_.reset(); }

@@ -92,6 +92,25 @@ class TestSceneView : public QObject {
     QCOMPARE(qAlpha(img.pixel(img.width() / 2, 2)), 255);
   }
 
+  void drawsBonesInOneActorPerDancer() {
+    SceneView v;
+    showView(v);
+    v.setTake(Role::Reference, ref_);
+    v.showFrames(1, -1);
+    const int markersOnly =
+        md::test::countHue(v.grabFramebuffer(), md::ui::dancerColor(Role::Reference));
+    v.setBones(Role::Reference, {{0, 1}, {1, 2}, {2, 3}, {5, 40}, {3, 99}, {-1, 2}});
+    QCOMPARE(v.boneCount(Role::Reference), 4);  // out-of-range links are skipped
+    const int withBones =
+        md::test::countHue(v.grabFramebuffer(), md::ui::dancerColor(Role::Reference));
+    qInfo("reference pixels: markers %d, with 4 bones %d", markersOnly, withBones);
+    QVERIFY(withBones > markersOnly + 100);
+    v.showFrames(10, -1);  // marker 0 is a gap there: the bone 0-1 is not drawn
+    QCOMPARE(v.boneCount(Role::Reference), 3);
+    v.setTake(Role::Reference, tgt_);  // bones belong to a take
+    QCOMPARE(v.boneCount(Role::Reference), 0);
+  }
+
   void nothingDrawnWithoutFrames() {
     SceneView v;
     showView(v);
@@ -121,6 +140,11 @@ class TestSceneView : public QObject {
     showView(v, {1280, 720});
     v.setTake(Role::Reference, ref_);
     v.setTake(Role::Target, tgt_);
+    // Two skeletons as the GUI draws them: 40 bones each, one tube actor per dancer.
+    std::vector<std::pair<int, int>> chain;
+    for (int m = 0; m + 1 < 41; ++m) chain.emplace_back(m, m + 1);
+    v.setBones(Role::Reference, chain);
+    v.setBones(Role::Target, chain);
     v.setFinishForTiming(true);  // wait for llvmpipe, so the numbers are the real cost
     QTest::qWait(200);           // let the first frame (shader compilation) pass
     // Play: each rendered frame asks for the next, as playback does, so the
@@ -139,7 +163,7 @@ class TestSceneView : public QObject {
     QTRY_VERIFY_WITH_TIMEOUT(n >= kFrames, 60000);
     const double whole = period.nsecsElapsed() * 1e-6 / kFrames;
     qInfo(
-        "1280x720, 2 x 41 markers, %d frames: Render() median %.1f ms (min %.1f), "
+        "1280x720, 2 x 41 markers + 2 x 40 bones, %d frames: Render() median %.1f ms (min %.1f), "
         "paintGL median %.1f ms (min %.1f), frame period with Qt %.1f ms",
         kFrames, median(render), *std::min_element(render.begin(), render.end()), median(paint),
         *std::min_element(paint.begin(), paint.end()), whole);

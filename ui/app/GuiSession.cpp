@@ -39,6 +39,7 @@ int runGui(const GuiOptions& o) {
   struct State {
     bool loaded = false;
     bool matched = false;
+    bool started = false;  // the start-up match runs once, not after later loads
     bool drawn = false;
     bool done = false;
   };
@@ -84,6 +85,8 @@ int runGui(const GuiOptions& o) {
     QTimer::singleShot(0, finish);
   });
   QObject::connect(window.loader(), &TakeLoader::idle, &window, [&window, &o, st, finish] {
+    if (st->started) return;
+    st->started = true;
     st->loaded = true;
     // Matching starts once both takes are in, so a new user sees the
     // comparison at once.

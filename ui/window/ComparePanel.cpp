@@ -151,7 +151,7 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   ranking_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
   ranking_->horizontalHeader()->setSectionResizeMode(3, QHeaderView::Stretch);
   ranking_->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
-  ranking_->setMinimumHeight(120);
+  ranking_->setMinimumHeight(70);
   ranking_->setToolTip(tr("Click a motion to align the reference with it"));
   ranking_->setCursor(Qt::PointingHandCursor);
   connect(ranking_, &QTableWidget::cellClicked, this,
@@ -227,12 +227,11 @@ void ComparePanel::setRunning(bool running) {
   cancelButton_->setEnabled(running);
   segments_->setEnabled(!running);
   mirror_->setEnabled(!running);
-  if (running) {
-    progress_->setRange(0, 0);  // busy until the first progress report
-  } else {
-    progress_->setRange(0, 1);
-    progress_->setValue(0);
-  }
+  // Never the indeterminate ("busy") mode: its animation repaints the window
+  // continuously, and with a GL view in it every repaint is a composition on
+  // the GUI thread (llvmpipe: tens of ms each).
+  progress_->setRange(0, 1);
+  progress_->setValue(0);
 }
 
 void ComparePanel::setProgress(int done, int total) {

@@ -8,6 +8,7 @@
 #include "view/SceneView.h"
 #include "window/ComparePanel.h"
 #include "window/TakeLegend.h"
+#include "window/TimelineSlider.h"
 
 #include <QAction>
 #include <QApplication>
@@ -162,9 +163,10 @@ void MainWindow::buildUi() {
   playButton_->setToolTip(tr("Play / pause (Space)"));
   playButton_->setAutoRaise(true);
   connect(playButton_, &QToolButton::clicked, this, &MainWindow::togglePlay);
-  slider_ = new QSlider(Qt::Horizontal, transport);
+  slider_ = new TimelineSlider(transport);
   slider_->setObjectName(QStringLiteral("frameSlider"));
-  slider_->setToolTip(tr("Frame (Left/Right step, Home/End)"));
+  slider_->setToolTip(
+      tr("Frame (Left/Right step, Home/End); the red mark under it is the aligned pair"));
   timeLabel_ = new QLabel(transport);
   timeLabel_->setMinimumWidth(130);
   timeLabel_->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
@@ -304,6 +306,12 @@ void MainWindow::onTakeChanged(Role role) {
 
 void MainWindow::onTimelineChanged(qint64 steps) {
   const QSignalBlocker block(slider_);
+  if (cursor_->isAligned())
+    slider_->setAlignedRange(
+        cursor_->stepOfPathIndex(0),
+        cursor_->stepOfPathIndex(static_cast<qint64>(cursor_->path().size()) - 1));
+  else
+    slider_->setAlignedRange(-1, -1);
   slider_->setRange(0, static_cast<int>(std::max<qint64>(0, steps - 1)));
   slider_->setPageStep(static_cast<int>(std::max(1.0, std::round(cursor_->stepRate()))));
   slider_->setValue(static_cast<int>(cursor_->step()));
@@ -399,6 +407,8 @@ void MainWindow::updateTitle() {
     setWindowTitle(QStringLiteral("MotionDiff \u2014 %1 vs %2")
                        .arg(name(Role::Reference), name(Role::Target)));
 }
+
+QSlider* MainWindow::slider() const { return slider_; }
 
 double MainWindow::playSpeed() const {
   const double v = speed_->currentData().toDouble();

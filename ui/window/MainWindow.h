@@ -27,6 +27,7 @@ class ComparePanel;
 class SceneView;
 class TakeDocument;
 class TakeLegend;
+class TimelineSlider;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -56,7 +57,8 @@ class MainWindow : public QMainWindow {
   TakeLoader* loader() const { return loader_; }
   SceneView* sceneView() const { return view_; }
   TakeLegend* legend() const { return legend_; }
-  QSlider* slider() const { return slider_; }
+  QSlider* slider() const;
+  TimelineSlider* timeline() const { return slider_; }
   MatchRunner* matcher() const { return matcher_; }
   ComparePanel* comparePanel() const { return panel_; }
   QAction* matchAction() const { return matchAction_; }
@@ -106,7 +108,7 @@ class MainWindow : public QMainWindow {
   TakeLoader* loader_ = nullptr;
   SceneView* view_ = nullptr;
   TakeLegend* legend_ = nullptr;
-  QSlider* slider_ = nullptr;
+  TimelineSlider* slider_ = nullptr;
   QToolButton* playButton_ = nullptr;
   QLabel* timeLabel_ = nullptr;
   QLabel* frameStatus_ = nullptr;
