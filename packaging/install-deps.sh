@@ -10,7 +10,7 @@ PACKAGES=(
   qt6-base-dev libqt6opengl6-dev qt6-charts-dev qt6-svg-dev
   libvtk9-dev libeigen3-dev libopencv-dev
   # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  libgtest-dev libgmock-dev libbenchmark-dev clang-format
   # GUI tests under a virtual X server
   xvfb xauth libgl1-mesa-dri
   # a font for the GUI's text (a bare Debian has none)

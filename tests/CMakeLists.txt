@@ -32,6 +32,14 @@ if(_app_tests)
   gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 
+# One formatting for the whole tree (.clang-format): any drift fails the suite.
+find_program(CLANG_FORMAT clang-format)
+if(CLANG_FORMAT)
+  add_test(NAME style.clang_format
+    COMMAND sh -c "find core app ui tests bench -name '*.cpp' -o -name '*.h' | xargs '${CLANG_FORMAT}' --dry-run -Werror"
+    WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+endif()
+
 if(MOTIONDIFF_BUILD_GUI)
   add_subdirectory(ui)
 endif()
