@@ -16,4 +16,13 @@ export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
 export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
 cmake --preset asan
 cmake --build --preset asan
-ctest --preset asan -j "$(nproc)"
+# Left out under ASan (both still run in the release suite above):
+# - Ranking.CancellationStopsAllWorkersQuickly asserts a wall-clock stop
+#   latency (< 100 ms); ASan's 2-3x slowdown alone breaks it (158 ms measured),
+#   so under ASan it tests the sanitizer, not the code.
+# - Identification.ReproducesTheIndependentBaselineOnTheChaChaPool runs the
+#   whole leave-one-out identification over the 8 shared Cha-cha takes: several
+#   minutes under ASan on 2 cores, for code the smaller Identification.* tests
+#   already cover under ASan.
+ASAN_EXCLUDE='^(Ranking\.CancellationStopsAllWorkersQuickly|Identification\.ReproducesTheIndependentBaselineOnTheChaChaPool)$'
+ctest --preset asan -j "$(nproc)" -E "$ASAN_EXCLUDE"

@@ -1,6 +1,8 @@
 #include "signal/GapFill.h"
 
 #include "signal/CubicSpline.h"
+
+#include <optional>
 #include "signal/RigidFit.h"
 
 #include <algorithm>
@@ -34,7 +36,8 @@ class RigidFiller {
               const RigidGroups& groups)
       : p_(p), measured_(measured), valid_(valid), report_(report), groups_(groups) {}
 
-  void fillMarker(int m) {
+  // Fills the frames of marker m's gaps that are at least min_len samples long.
+  void fillMarker(int m, int64_t min_len = 0) {
     const int64_t frames = measured_.rows();
     candidates_.clear();
     for (size_t g = 0; g < groups_.size(); ++g) {
@@ -44,6 +47,7 @@ class RigidFiller {
     }
     if (candidates_.empty()) return;
     forEachRun(valid_, m, false, [&](int64_t g0, int64_t g1) {
+      if (g1 - g0 < min_len) return;
       cache_.assign(candidates_.size(), Cache{});
       for (int64_t f = g0; f < g1; ++f) fillFrame(m, f, g0, g1, frames);
     });
@@ -171,6 +175,17 @@ GapFillReport fillGaps(Positions& positions, Validity& valid, double rate_hz,
   const int64_t max_len = static_cast<int64_t>(std::floor(options.max_gap_s * rate_hz + 1e-9));
   const int support = std::max(1, options.spline_support);
 
+  // Knock-out tests on real takes (docs/gapfill-evaluation.md): from about 0.1 s a
+  // rigid-body estimate beats the spline wherever a group has donors, so such
+  // gaps get the rigid fit first and the spline only where it cannot reach.
+  const bool rigid = options.rigid_body && !groups.empty();
+  std::optional<RigidFiller> rigidFiller;
+  if (rigid) rigidFiller.emplace(positions, measured, valid, report, groups);
+  const int64_t rigid_from =
+      std::max<int64_t>(1, static_cast<int64_t>(std::ceil(options.rigid_from_s * rate_hz - 1e-9)));
+  if (rigid && options.rigid_from_s < options.max_gap_s)
+    for (int m = 0; m < markers; ++m) rigidFiller->fillMarker(m, rigid_from);
+
   CubicSpline spline;
   std::vector<double> kx, ky;
   kx.reserve(2 * support);
@@ -178,6 +193,8 @@ GapFillReport fillGaps(Positions& positions, Validity& valid, double rate_hz,
   for (int m = 0; m < markers; ++m) {
     forEachRun(measured, m, false, [&](int64_t g0, int64_t g1) {
       if (g0 == 0 || g1 == frames || g1 - g0 > max_len) return;
+      for (int64_t f = g0; f < g1; ++f)
+        if (valid(f, m)) return;  // (partly) filled by the rigid fit already
       kx.clear();
       ky.clear();
       int64_t first = g0;
@@ -199,10 +216,8 @@ GapFillReport fillGaps(Positions& positions, Validity& valid, double rate_hz,
     });
   }
 
-  if (options.rigid_body && !groups.empty()) {
-    RigidFiller rigid(positions, measured, valid, report, groups);
-    for (int m = 0; m < markers; ++m) rigid.fillMarker(m);
-  }
+  if (rigid)
+    for (int m = 0; m < markers; ++m) rigidFiller->fillMarker(m);
 
   for (int m = 0; m < markers; ++m)
     forEachRun(valid, m, false, [&](int64_t b, int64_t e) {

@@ -23,6 +23,9 @@ struct GapFillOptions {
   SplineEnd spline_end = SplineEnd::NotAKnot;
   int spline_support = 4;  // measured samples used on each side of a gap
   bool rigid_body = true;  // use the rigid groups for gaps the spline may not bridge
+  // Gaps at least this long try the rigid-body estimate before the spline
+  // (measured: docs/gapfill-evaluation.md); >= max_gap_s: spline first always.
+  double rigid_from_s = 0.1;
 };
 
 // Zero-phase (forward-backward) Butterworth low-pass, as scipy.signal.filtfilt.

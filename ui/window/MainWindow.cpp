@@ -112,7 +112,8 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
     panel_->setStatus(tr("Matching…"));
     updateActions();
   });
-  connect(matcher_, &MatchRunner::progress, panel_, &ComparePanel::setProgress);
+  if (!qEnvironmentVariableIsSet("MD_NOPROGRESS"))
+    connect(matcher_, &MatchRunner::progress, panel_, &ComparePanel::setProgress);
   connect(matcher_, &MatchRunner::finished, this, &MainWindow::onMatchFinished);
   connect(matcher_, &MatchRunner::cancelled, this, [this] {
     panel_->setRunning(false);

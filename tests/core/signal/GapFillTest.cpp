@@ -99,7 +99,9 @@ TEST(SignalGapFill, LongGapIsFilledFromTheRigidGroup) {
   makeGap(t, 0, 100, 200);  // 1 s: far too long for the spline
   makeGap(t, 4, 150, 160);  // a donor missing for a while: the others (3) still suffice
   const RigidGroups groups{{0, 1, 2, 3, 4}};
-  const GapFillReport r = fillGaps(t, GapFillOptions{}, groups);
+  GapFillOptions o;
+  o.rigid_from_s = o.max_gap_s;  // spline first for every gap it may bridge
+  const GapFillReport r = fillGaps(t, o, groups);
   // Marker 4's short gap goes by spline (first stage), marker 0's long one by rigid body.
   ASSERT_EQ(r.filled.size(), 2u);
   EXPECT_EQ(r.filled[0].marker, 4);
@@ -113,6 +115,18 @@ TEST(SignalGapFill, LongGapIsFilledFromTheRigidGroup) {
     EXPECT_TRUE(r.filled_mask(f, 0));
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(t.positions(f, a), truth.positions(f, a), 1e-8) << f;
   }
+}
+
+TEST(SignalGapFill, DefaultPrefersTheRigidFitFromATenthOfASecond) {
+  Take t = rigidBody(300);
+  ASSERT_DOUBLE_EQ(t.rate_hz, 100.0);
+  makeGap(t, 0, 100, 110);  // 0.1 s: rigid fit first (GapFillOptions::rigid_from_s)
+  makeGap(t, 1, 150, 155);  // 0.05 s: spline
+  const GapFillReport r = fillGaps(t, GapFillOptions{}, RigidGroups{{0, 1, 2, 3, 4}});
+  ASSERT_EQ(r.filled.size(), 2u);
+  for (const auto& f : r.filled)
+    EXPECT_EQ(f.method, f.marker == 0 ? FillMethod::RigidBody : FillMethod::Spline) << f.marker;
+  EXPECT_TRUE(r.unfilled.empty());
 }
 
 TEST(SignalGapFill, RigidFillNeedsThreeNonCollinearDonorsAndReportsTheRest) {
