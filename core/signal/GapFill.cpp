@@ -1,14 +1,13 @@
 #include "signal/GapFill.h"
 
 #include "signal/CubicSpline.h"
-
-#include <optional>
 #include "signal/RigidFit.h"
 
 #include <algorithm>
 #include <array>
 #include <bit>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace md::signal {
