@@ -240,6 +240,9 @@ class TestMatch : public QObject {
   void uiStaysResponsiveDuringAWholeTakeMatch() {
     w_->comparePanel()->segmentCombo()->setCurrentIndex(0);  // whole takes
     w_->setWholeTakeBand(10.0);
+    // Let the repaints still queued from the last test (a 3D frame costs tens
+    // of ms under llvmpipe) happen before measuring.
+    QTest::qWait(400);
     LatencyProbe probe;
     // "While matching" ends when the result reaches the GUI thread; drawing
     // it afterwards is a render like any other (llvmpipe, on the GUI thread).

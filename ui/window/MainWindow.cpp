@@ -112,8 +112,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
     panel_->setStatus(tr("Matching…"));
     updateActions();
   });
-  if (!qEnvironmentVariableIsSet("MD_NOPROGRESS"))
-    connect(matcher_, &MatchRunner::progress, panel_, &ComparePanel::setProgress);
+  connect(matcher_, &MatchRunner::progress, panel_, &ComparePanel::setProgress);
   connect(matcher_, &MatchRunner::finished, this, &MainWindow::onMatchFinished);
   connect(matcher_, &MatchRunner::cancelled, this, [this] {
     panel_->setRunning(false);
