@@ -21,8 +21,8 @@ cmake --build --preset asan
 #   latency (< 100 ms); ASan's 2-3x slowdown alone breaks it (158 ms measured),
 #   so under ASan it tests the sanitizer, not the code.
 # - Identification.ReproducesTheIndependentBaselineOnTheChaChaPool runs the
-#   whole leave-one-out identification over the 8 shared Cha-cha takes: several
-#   minutes under ASan on 2 cores, for code the smaller Identification.* tests
-#   already cover under ASan.
+#   whole leave-one-out identification over the 8 shared Cha-cha takes: 174 s
+#   under ASan on the 2-core box (it passed, ASan-clean), 3/4 of the asan ctest
+#   time, for code the smaller Identification.* tests already cover under ASan.
 ASAN_EXCLUDE='^(Ranking\.CancellationStopsAllWorkersQuickly|Identification\.ReproducesTheIndependentBaselineOnTheChaChaPool)$'
 ctest --preset asan -j "$(nproc)" -E "$ASAN_EXCLUDE"

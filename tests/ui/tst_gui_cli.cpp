@@ -75,7 +75,16 @@ class TestGuiCli : public QObject {
     auto p = parseCommandLine({"motiondiff", "--demo"});
     QCOMPARE(p.action, ParsedCommandLine::Action::Run);
     QCOMPARE(p.options.segment, QString("C-10"));  // the demo opens on a matched figure
-    QCOMPARE(p.options.mirror, QString("either"));
+    // The demo's dancers are partners: compared mirrored, by marker distance.
+    QCOMPARE(p.options.mirror, QString("on"));
+    QCOMPARE(p.options.criterion, QString("distance"));
+    QCOMPARE(parseCommandLine({"motiondiff", "--demo", "--mirror", "either"}).options.mirror,
+             QString("either"));
+    QCOMPARE(
+        parseCommandLine({"motiondiff", "--criterion", "angle", "--markers", "4"}).options.markers,
+        4);
+    QCOMPARE(parseCommandLine({"motiondiff", "--criterion", "nonsense"}).action,
+             ParsedCommandLine::Action::Error);
     QVERIFY(p.options.reference.endsWith("15.c3d"));
     QVERIFY(p.options.target.endsWith("ll_qq_02_2.c3d"));
     QVERIFY(QFile::exists(p.options.reference));
@@ -103,6 +112,8 @@ class TestGuiCli : public QObject {
     qInfo("%s", qPrintable(r.out.trimmed()));
     // Written after loading and matching: the first C-10 of the expert was matched.
     QVERIFY2(r.out.contains("matched C-10 3032..3178 with"), qPrintable(r.out));
+    // The demo compares the partners mirrored by distance: it finds the same figure.
+    QVERIFY2(r.out.contains("with C-10 2364..2520 (mirrored)"), qPrintable(r.out));
     QVERIFY(QFileInfo(png).size() > 10000);
     const QImage img(png);
     QVERIFY(!img.isNull());

@@ -1,5 +1,7 @@
 #include "app/CommandLine.h"
 
+#include "features/Criterion.h"
+
 #include <QCommandLineParser>
 #include <QDir>
 #include <QRegularExpression>
@@ -37,6 +39,14 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
       QStringLiteral("Compare the target as recorded (off), reflected (on) or either "
                      "(default)."),
       QStringLiteral("MODE"));
+  const QCommandLineOption criterion(
+      QStringLiteral("criterion"),
+      QStringLiteral("distance, distance-variance, velocity, acceleration, angle, "
+                     "angle-variance or combined (default: the engine's; --demo: distance)."),
+      QStringLiteral("NAME"));
+  const QCommandLineOption markers(QStringLiteral("markers"),
+                                   QStringLiteral("Attention markers (joints for angles)."),
+                                   QStringLiteral("N"));
   const QCommandLineOption noMatch(QStringLiteral("no-match"),
                                    QStringLiteral("Do not match automatically after loading."));
   const QCommandLineOption shot(
@@ -49,8 +59,8 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
                                  QStringLiteral("N"));
   const QCommandLineOption size(
       QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."), QStringLiteral("WxH"));
-  p.addOptions(
-      {help, version, demo, refSeg, tgtSeg, segment, mirror, noMatch, shot, quit, frame, size});
+  p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, criterion, markers, noMatch,
+                shot, quit, frame, size});
   p.addPositionalArgument(QStringLiteral("REFERENCE"), QStringLiteral("The expert's take."),
                           QStringLiteral("[REFERENCE"));
   p.addPositionalArgument(QStringLiteral("TARGET"), QStringLiteral("The novice's take."),
@@ -88,10 +98,27 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
   o.targetSegments = p.value(tgtSeg);
   o.segment = p.value(segment);
   if (o.demo && o.segment.isEmpty()) o.segment = QStringLiteral("C-10");
+  // The demo's dancers are partners: C dances B's figures mirrored. Compared
+  // reflected, marker positions find the shared figures (docs/evaluation.md §2).
+  if (o.demo) {
+    o.mirror = QStringLiteral("on");
+    o.criterion = QStringLiteral("distance");
+  }
   if (p.isSet(mirror)) {
     o.mirror = p.value(mirror).toLower();
     if (o.mirror != "off" && o.mirror != "on" && o.mirror != "either")
       return fail(QStringLiteral("--mirror wants off, on or either"));
+  }
+  if (p.isSet(criterion)) {
+    o.criterion = p.value(criterion).toLower();
+    if (!features::tryParseCriterion(o.criterion.toStdString()))
+      return fail(QStringLiteral("unknown --criterion '%1'").arg(o.criterion));
+  }
+  if (p.isSet(markers)) {
+    bool ok = false;
+    o.markers = p.value(markers).toInt(&ok);
+    if (!ok || o.markers < 1 || o.markers > 64)
+      return fail(QStringLiteral("--markers wants a whole number from 1 to 64"));
   }
   o.match = !p.isSet(noMatch);
   o.screenshot = p.value(shot);

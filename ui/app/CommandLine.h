@@ -18,6 +18,8 @@ struct GuiOptions {
   QString targetSegments;
   QString segment;                            // reference motion to match (first with this label)
   QString mirror = QStringLiteral("either");  // off, on, either
+  QString criterion;                          // empty: the engine's default (MatchSettings{})
+  int markers = 0;                            // 0: the engine's default
   bool match = true;                          // match once both takes are loaded
   QString screenshot;  // PNG of the whole window, written once loading and matching are done
   bool quit = false;   // exit once loading (and the screenshot) is done

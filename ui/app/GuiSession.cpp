@@ -1,5 +1,7 @@
 #include "app/GuiSession.h"
 
+#include "features/Criterion.h"
+
 #include "model/AlignedCursor.h"
 #include "view/SceneView.h"
 #include "window/ComparePanel.h"
@@ -32,6 +34,9 @@ int runGui(const GuiOptions& o) {
   window.comparePanel()->setMirror(o.mirror == "off"  ? Mirror::Off
                                    : o.mirror == "on" ? Mirror::On
                                                       : Mirror::Either);
+  if (!o.criterion.isEmpty())
+    window.comparePanel()->setCriterion(features::parseCriterion(o.criterion.toStdString()));
+  if (o.markers > 0) window.comparePanel()->setMarkers(o.markers);
 
   // The screenshot waits for three things: loading finished, the match (if
   // one runs) finished, and the GL view initialised and drawn once (before

@@ -13,6 +13,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSpinBox>
 #include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
@@ -115,8 +116,34 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
       tr("Partners dance mirror images: compare the novice as recorded, reflected, or whichever "
          "fits better"));
   mirror_->setCurrentIndex(2);
+  // The criterion and n: the engine's defaults (MatchSettings{}) preselected.
+  const analysis::MatchSettings defaults;
+  criterion_ = new QComboBox(setup);
+  criterion_->setObjectName(QStringLiteral("criterionCombo"));
+  for (auto c : features::kBaseCriteria)
+    criterion_->addItem(QString::fromUtf8(features::criterionName(c).data()), static_cast<int>(c));
+  criterion_->addItem(
+      QString::fromUtf8(features::criterionName(features::Criterion::Combined).data()),
+      static_cast<int>(features::Criterion::Combined));
+  criterion_->setCurrentIndex(criterion_->findData(static_cast<int>(defaults.criterion.criterion)));
+  criterion_->setToolTip(
+      tr("What is compared frame by frame: marker positions (distance), speeds, accelerations "
+         "or joint angles, in the waist frame"));
+  markers_ = new QSpinBox(setup);
+  markers_->setObjectName(QStringLiteral("markersSpin"));
+  markers_->setRange(1, 64);
+  markers_->setValue(defaults.criterion.markers);
+  markers_->setToolTip(
+      tr("How many markers (joints for angles) the comparison attends to: "
+         "those that move most in the expert's motion"));
   form->addRow(tr("Reference motion"), segments_);
   form->addRow(tr("Target"), mirror_);
+  // One row for both, so the panel stays as short as before.
+  auto* compare = new QHBoxLayout;
+  compare->addWidget(criterion_, 1);
+  compare->addWidget(new QLabel(tr("n"), setup));
+  compare->addWidget(markers_);
+  form->addRow(tr("Compare"), compare);
   auto* buttons = new QHBoxLayout;
   auto* matchButton = new QToolButton(setup);
   matchButton->setDefaultAction(match);
@@ -185,6 +212,8 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
 
   connect(segments_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
   connect(mirror_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
+  connect(criterion_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
+  connect(markers_, &QSpinBox::valueChanged, this, &ComparePanel::settingsChanged);
   setReferenceSegments({});
   showDifferences(tr("No match yet."), {});
 }
@@ -223,10 +252,24 @@ void ComparePanel::setMirror(analysis::MatchSettings::Mirror m) {
   mirror_->setCurrentIndex(mirror_->findData(static_cast<int>(m)));
 }
 
+features::Criterion ComparePanel::criterion() const {
+  return static_cast<features::Criterion>(criterion_->currentData().toInt());
+}
+
+void ComparePanel::setCriterion(features::Criterion c) {
+  criterion_->setCurrentIndex(criterion_->findData(static_cast<int>(c)));
+}
+
+int ComparePanel::markers() const { return markers_->value(); }
+
+void ComparePanel::setMarkers(int n) { markers_->setValue(n); }
+
 void ComparePanel::setRunning(bool running) {
   cancelButton_->setEnabled(running);
   segments_->setEnabled(!running);
   mirror_->setEnabled(!running);
+  criterion_->setEnabled(!running);
+  markers_->setEnabled(!running);
   // Never the indeterminate ("busy") mode: its animation repaints the window
   // continuously, and with a GL view in it every repaint is a composition on
   // the GUI thread (llvmpipe: tens of ms each).

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "analysis/MatchSettings.h"
+#include "features/Criterion.h"
 #include "segment/Segment.h"
 #include "work/MatchJob.h"
 
@@ -15,6 +16,7 @@
 #include <vector>
 
 class QComboBox;
+class QSpinBox;
 class QLabel;
 class QProgressBar;
 class QPushButton;
@@ -54,6 +56,10 @@ class ComparePanel : public QWidget {
   bool selectSegment(const QString& label);
   analysis::MatchSettings::Mirror mirror() const;
   void setMirror(analysis::MatchSettings::Mirror m);
+  features::Criterion criterion() const;
+  void setCriterion(features::Criterion c);
+  int markers() const;
+  void setMarkers(int n);
 
   void setRunning(bool running);
   void setProgress(int done, int total);
@@ -82,6 +88,8 @@ class ComparePanel : public QWidget {
  private:
   QComboBox* segments_ = nullptr;
   QComboBox* mirror_ = nullptr;
+  QComboBox* criterion_ = nullptr;
+  QSpinBox* markers_ = nullptr;
   QPushButton* cancelButton_ = nullptr;
   QProgressBar* progress_ = nullptr;
   QLabel* status_ = nullptr;

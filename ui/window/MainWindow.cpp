@@ -443,6 +443,8 @@ void MainWindow::startMatch() {
   rq.target = document_->prepared(Role::Target);
   rq.referenceSegment = panel_->referenceSegment();
   rq.settings.mirror = panel_->mirror();
+  rq.settings.criterion.criterion = panel_->criterion();
+  rq.settings.criterion.markers = panel_->markers();
   rq.wholeTakeBand_percent = wholeTakeBand_;
   statusBar()->showMessage(rq.referenceSegment
                                ? tr("Matching %1 against the target's motions\u2026")
@@ -466,6 +468,8 @@ void MainWindow::showRankedTarget(int row) {
   rq.targetSegment = t.segment;
   rq.settings.mirror =
       t.mirrored ? analysis::MatchSettings::Mirror::On : analysis::MatchSettings::Mirror::Off;
+  rq.settings.criterion.criterion = panel_->criterion();
+  rq.settings.criterion.markers = panel_->markers();
   keepRanking_ = match_->ranking;  // the new result ranks one motion only
   matcher_->start(std::move(rq));
 }
