@@ -13,5 +13,6 @@ foreach(src IN LISTS _uitests)
     MD_TEST_DATA="${MD_TEST_DATA}" MD_GUI="$<TARGET_FILE:motiondiff>")
   add_dependencies(${name} motiondiff)
   add_test(NAME ui.${name} COMMAND ${name})
-  set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS gui)
+  # Alone on the machine: the GUI tests measure latency and render times.
+  set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
 endforeach()
