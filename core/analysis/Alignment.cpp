@@ -4,6 +4,7 @@
 #include "features/LocalCost.h"
 #include "features/SegmentCost.h"
 #include "features/SegmentFeatures.h"
+#include "match/Cancelled.h"
 #include "match/Dtw.h"
 
 #include <memory>
@@ -21,7 +22,7 @@ Segment wholeTake(const PreparedTake& t) {
 
 Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                 const PreparedTake& target, const Segment& targetRange,
-                const MatchSettings& settings) {
+                const MatchSettings& settings, const AlignControl& control) {
   using features::Criterion;
   auto check = [](const PreparedTake& p, const Segment& s) {
     if (s.start < 0 || s.end < s.start || s.end >= p.take.frameCount())
@@ -31,18 +32,53 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   };
   check(reference, referenceRange);
   check(target, targetRange);
+  auto poll = [&] {
+    if (control.cancel && control.cancel->load()) throw match::Cancelled();
+  };
 
   const auto R = features::computeFeatures(reference.take, reference.model, referenceRange.start,
                                            referenceRange.end, settings.features);
+  poll();
   const auto T = features::computeFeatures(target.take, target.model, targetRange.start,
                                            targetRange.end, settings.features);
+  poll();
   const auto& opts = settings.criterion;
-  std::unique_ptr<features::CriterionScales> scales;
-  if (opts.criterion == Criterion::Combined)
-    scales = std::make_unique<features::CriterionScales>(features::estimateScales({R}, opts));
+  match::DtwOptions dtw = settings.dtw;
+  if (control.cancel) dtw.cancel = control.cancel;
 
-  match::CostMatrix local = features::segmentCost(R, T, opts, scales.get());
-  auto res = match::dtwPath(match::CostRef(local), settings.dtw);
+  match::DtwPathResult res;
+  if (opts.criterion == Criterion::Combined) {
+    const features::CriterionScales scales = features::estimateScales({R}, opts);
+    match::CostMatrix local = features::segmentCost(R, T, opts, &scales);
+    poll();
+    res = match::dtwPath(match::CostRef(local), dtw);
+  } else {
+    // Accumulated with the roles swapped: every criterion's per-cell cost is
+    // symmetric, and T against R gives an M x N column-major matrix whose memory
+    // is the N x M row-major matrix the DTW reads, so a whole take's matrix
+    // (hundreds of MB) is never copied. One marker at a time, polling cancel.
+    const std::vector<int> idx = features::selectAttention(R, opts.criterion, opts);
+    const bool joints = features::usesJoints(opts.criterion);
+    const auto& names = joints ? R.joint_names : R.marker_names;
+    features::CostAccumulator acc(T, R, opts.criterion);
+    for (int k : idx) {
+      const std::string& name = names.at(static_cast<size_t>(k));
+      const int kt = joints ? T.jointIndex(name) : T.markerIndex(name);
+      if (kt < 0) throw std::invalid_argument(target.file.string() + " has no " + name);
+      acc.add(kt);
+      poll();
+      if (control.step) control.step();
+    }
+    Eigen::MatrixXd variance;
+    const Eigen::MatrixXd* cost = &acc.sum();
+    if (features::isVariance(opts.criterion)) {
+      acc.cost(variance);
+      cost = &variance;
+    }
+    poll();
+    const Eigen::Map<const match::CostMatrix> local(cost->data(), R.frames, T.frames);
+    res = match::dtwPath(match::CostRef(local), dtw);
+  }
 
   Alignment a;
   a.criterion = opts.criterion;
@@ -62,11 +98,13 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   Eigen::MatrixXd m;
   for (int k : idx) {
     a.markers.push_back(names.at(static_cast<size_t>(k)));
+    if (!control.per_marker) continue;
     features::markerCost(R, T, shown, k, m);
     std::vector<double> along;
     along.reserve(a.path.size());
     for (auto [i, j] : a.path) along.push_back(m(i, j));
     a.per_marker.push_back(std::move(along));
+    poll();
   }
   return a;
 }

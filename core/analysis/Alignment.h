@@ -8,6 +8,8 @@
 #include "match/WarpingPath.h"
 #include "segment/Segment.h"
 
+#include <atomic>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,10 +27,19 @@ struct Alignment {
   std::vector<std::vector<double>> per_marker;
 };
 
-// Throws std::invalid_argument for ranges outside the takes.
+// For long alignments (whole takes): cancellation, progress, and whether to
+// compute per_marker (one N x M matrix per attention marker).
+struct AlignControl {
+  const std::atomic<bool>* cancel = nullptr;  // polled between markers and inside the DTW
+  bool per_marker = true;
+  std::function<void()> step;  // called after each attention marker's costs are added
+};
+
+// Throws std::invalid_argument for ranges outside the takes, match::Cancelled
+// when control.cancel is raised.
 Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                 const PreparedTake& target, const Segment& targetRange,
-                const MatchSettings& settings);
+                const MatchSettings& settings, const AlignControl& control = {});
 
 // The whole take as one segment.
 Segment wholeTake(const PreparedTake& t);

@@ -21,65 +21,6 @@ struct Version {
   bool mirrored;
 };
 
-void check(const std::atomic<bool>& cancel) {
-  if (cancel.load()) throw match::Cancelled();
-}
-
-// analysis::align for two whole takes, cut into steps that each poll the
-// cancel flag: one marker's cost matrix at a time (a long take's matrix has
-// millions of cells), then the DTW (which polls it itself). align's per-marker
-// matrices are skipped: the GUI shows Differences instead. Same cost as
-// align for every criterion but Combined, which goes to align itself.
-analysis::Alignment alignCancellable(const analysis::PreparedTake& ref, const Segment& rs,
-                                     const analysis::PreparedTake& tgt, const Segment& ts,
-                                     const analysis::MatchSettings& settings,
-                                     const std::atomic<bool>& cancel,
-                                     const std::function<void()>& step) {
-  using features::Criterion;
-  const auto& opts = settings.criterion;
-  if (opts.criterion == Criterion::Combined) return analysis::align(ref, rs, tgt, ts, settings);
-  const auto R =
-      features::computeFeatures(ref.take, ref.model, rs.start, rs.end, settings.features);
-  check(cancel);
-  const auto T =
-      features::computeFeatures(tgt.take, tgt.model, ts.start, ts.end, settings.features);
-  check(cancel);
-  const std::vector<int> idx = features::selectAttention(R, opts.criterion, opts);
-  // Accumulated with the roles swapped: every criterion's per-cell cost is
-  // symmetric, and T-against-R gives an M x N column-major matrix whose memory
-  // is exactly the N x M row-major matrix the DTW reads, so the (hundreds of
-  // MB) matrix is never copied or transposed.
-  const bool joints = features::usesJoints(opts.criterion);
-  const auto& names = joints ? R.joint_names : R.marker_names;
-  features::CostAccumulator acc(T, R, opts.criterion);
-  for (int k : idx) {
-    const std::string& name = names.at(static_cast<size_t>(k));
-    const int kt = joints ? T.jointIndex(name) : T.markerIndex(name);
-    if (kt < 0) throw std::invalid_argument(tgt.file.string() + " has no " + name);
-    acc.add(kt);
-    check(cancel);
-    if (step) step();
-  }
-  Eigen::MatrixXd variance;
-  const Eigen::MatrixXd* sum = &acc.sum();
-  if (features::isVariance(opts.criterion)) {
-    acc.cost(variance);
-    sum = &variance;
-  }
-  check(cancel);
-  const Eigen::Map<const match::CostMatrix> local(sum->data(), R.frames, T.frames);
-  auto res = match::dtwPath(match::CostRef(local), settings.dtw);
-  analysis::Alignment a;
-  a.criterion = opts.criterion;
-  a.reference = rs;
-  a.target = ts;
-  a.cost = res.cost;
-  a.normalized = res.normalized;
-  a.path = std::move(res.path);
-  for (int k : idx) a.markers.push_back(names.at(static_cast<size_t>(k)));
-  return a;
-}
-
 }  // namespace
 
 MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
@@ -135,7 +76,8 @@ MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
       for (const Version& v : versions) {
         if (cancel.load()) throw match::Cancelled();
         analysis::Alignment a =
-            whole ? alignCancellable(ref, refSeg, *v.take, cand, settings, cancel, tick)
+            // Whole takes: no per-marker matrices (the GUI shows Differences).
+            whole ? analysis::align(ref, refSeg, *v.take, cand, settings, {&cancel, false, tick})
                   : analysis::align(ref, refSeg, *v.take, cand, settings);
         if (a.normalized < row.cost) {
           row.cost = a.normalized;

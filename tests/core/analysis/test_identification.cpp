@@ -1,6 +1,7 @@
 #include "analysis/Alignment.h"
 #include "analysis/Identification.h"
 #include "analysis/PreparedTake.h"
+#include "match/Cancelled.h"
 #include "match/WarpingPath.h"
 
 #include <gtest/gtest.h>
@@ -167,6 +168,28 @@ TEST(Alignment, PathCoversBothSegmentsAndReportsMarkers) {
   Segment bad = ra;
   bad.end = takes[0].take.frameCount() + 5;
   EXPECT_THROW(align(takes[0], bad, takes[1], rb, MatchSettings{}), std::invalid_argument);
+}
+
+TEST(Alignment, WholeTakesCancelPromptlyAndSkipPerMarkerWhenAsked) {
+  const auto& takes = demoTakes();
+  Segment ra{"", 0, 1999, {}}, rb{"", 0, 1799, {}};
+  auto s = with(Criterion::Velocity, 3);
+  s.dtw.band_percent = 10;
+  std::atomic<bool> cancel{false};
+  int steps = 0;
+  auto lean = align(takes[0], ra, takes[1], rb, s, {&cancel, false, [&] { ++steps; }});
+  EXPECT_EQ(steps, 3);
+  EXPECT_TRUE(lean.per_marker.empty());
+  EXPECT_EQ(lean.markers.size(), 3u);
+  auto full = align(takes[0], ra, takes[1], rb, s);
+  EXPECT_DOUBLE_EQ(lean.cost, full.cost);  // same alignment, with or without per_marker
+  EXPECT_EQ(lean.path, full.path);
+  // Raised after the first marker: stops there instead of finishing.
+  cancel = false;
+  auto t0 = std::chrono::steady_clock::now();
+  EXPECT_THROW(align(takes[0], ra, takes[1], rb, s, {&cancel, false, [&] { cancel = true; }}),
+               match::Cancelled);
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0);
 }
 
 TEST(Identification, ReproducesTheIndependentBaselineOnTheChaChaPool) {
