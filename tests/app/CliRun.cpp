@@ -28,11 +28,19 @@ std::string shellQuote(const std::string& s) {
 
 CliRun runCli(const std::vector<std::string>& args) {
   static std::atomic<int> n{0};
-  const auto dir = tempDir("cli-" + std::to_string(n++));
+  std::string tag = "cli-";
+  tag.append(std::to_string(n++));
+  const auto dir = tempDir(tag);
+  // Appended piecewise: g++ 12 warns falsely (-Wrestrict) on chained operator+.
   std::string cmd = shellQuote(MD_CLI);
-  for (const auto& a : args) cmd += " " + shellQuote(a);
-  cmd += " </dev/null >" + shellQuote((dir / "out").string()) + " 2>" +
-         shellQuote((dir / "err").string());
+  for (const auto& a : args) {
+    cmd.append(" ");
+    cmd.append(shellQuote(a));
+  }
+  cmd.append(" </dev/null >");
+  cmd.append(shellQuote((dir / "out").string()));
+  cmd.append(" 2>");
+  cmd.append(shellQuote((dir / "err").string()));
   const int status = std::system(cmd.c_str());
   CliRun r;
   r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
