@@ -4,7 +4,8 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash packaging/install-deps.sh
-cmake --preset release
+# Explicit: the demo command configures the same build without tests.
+cmake --preset release -DMOTIONDIFF_BUILD_TESTS=ON -DMOTIONDIFF_BUILD_BENCH=ON
 cmake --build --preset release
 # GUI tests draw the 3D view: run the suite under a virtual X server.
 xvfb-run -a -s "-screen 0 1920x1080x24" ctest --preset release -j "$(nproc)"
