@@ -11,6 +11,8 @@ PACKAGES=(
   libvtk9-dev libeigen3-dev libopencv-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev clang-format
+  # the libFuzzer targets (clang with its sanitizer and fuzzer runtimes)
+  clang libclang-rt-14-dev
   # GUI tests under a virtual X server
   xvfb xauth libgl1-mesa-dri
   # a font for the GUI's text (a bare Debian has none)
@@ -18,9 +20,6 @@ PACKAGES=(
   # packaging checks
   desktop-file-utils shared-mime-info
 )
-if [ "${MOTIONDIFF_WITH_CLANG:-0}" = 1 ]; then
-  PACKAGES+=(clang libclang-rt-14-dev)
-fi
 
 missing=()
 for p in "${PACKAGES[@]}"; do

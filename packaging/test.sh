@@ -27,3 +27,9 @@ cmake --build --preset asan
 #   time, for code the smaller Identification.* tests already cover under ASan.
 ASAN_EXCLUDE='^(Ranking\.CancellationStopsAllWorkersQuickly|Identification\.ReproducesTheIndependentBaselineOnTheChaChaPool)$'
 ctest --preset asan -j "$(nproc)" -E "$ASAN_EXCLUDE"
+
+# The libFuzzer targets (clang), each for a fixed, seeded number of runs over
+# the seed corpus (tests/fuzz/CMakeLists.txt). Long runs: docs/fuzzing.md.
+cmake --preset fuzz
+cmake --build --preset fuzz --target fuzz_c3d fuzz_trc fuzz_bvh
+ctest --preset fuzz -j "$(nproc)"
