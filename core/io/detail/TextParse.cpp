@@ -47,7 +47,10 @@ std::string_view trim(std::string_view s) {
 
 bool isBlankLine(std::string_view s) { return trim(s).empty(); }
 
-bool parseDouble(std::string_view s, double& out) {
+namespace {
+// The whole field must be the number: blanks around it and a leading '+' allowed.
+template <class T>
+bool parseNumber(std::string_view s, T& out) {
   s = trim(s);
   if (!s.empty() && s.front() == '+') s.remove_prefix(1);
   if (s.empty()) return false;
@@ -55,15 +58,11 @@ bool parseDouble(std::string_view s, double& out) {
   const auto r = std::from_chars(s.data(), end, out);
   return r.ec == std::errc() && r.ptr == end;
 }
+}  // namespace
 
-bool parseInt64(std::string_view s, int64_t& out) {
-  s = trim(s);
-  if (!s.empty() && s.front() == '+') s.remove_prefix(1);
-  if (s.empty()) return false;
-  const char* end = s.data() + s.size();
-  const auto r = std::from_chars(s.data(), end, out);
-  return r.ec == std::errc() && r.ptr == end;
-}
+bool parseDouble(std::string_view s, double& out) { return parseNumber(s, out); }
+
+bool parseInt64(std::string_view s, int64_t& out) { return parseNumber(s, out); }
 
 bool LineReader::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;

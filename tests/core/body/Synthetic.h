@@ -4,6 +4,8 @@
 // whole body moving, turning and tilting in the lab.
 #pragma once
 
+#include "TestData.h"
+#include "body/MarkerSet.h"
 #include "io/Take.h"
 
 #include <Eigen/Geometry>
@@ -14,6 +16,13 @@
 #include <vector>
 
 namespace md::test {
+
+// The 41-marker dance set of the shared captures, loaded once.
+inline const body::MarkerSet& dance41() {
+  static const body::MarkerSet s =
+      body::loadMarkerSet(sourceDir() / "resources" / "markersets" / "dance41.json");
+  return s;
+}
 
 struct SyntheticOptions {
   int frames = 240;

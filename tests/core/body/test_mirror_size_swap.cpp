@@ -16,11 +16,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-const MarkerSet& dance41() {
-  static const MarkerSet s =
-      loadMarkerSet(md::test::sourceDir() / "resources" / "markersets" / "dance41.json");
-  return s;
-}
+using md::test::dance41;
 
 bool samePositions(const md::Positions& a, const md::Positions& b) {
   if (a.rows() != b.rows() || a.cols() != b.cols()) return false;

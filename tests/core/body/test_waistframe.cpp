@@ -13,11 +13,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-const MarkerSet& dance41() {
-  static const MarkerSet s =
-      loadMarkerSet(md::test::sourceDir() / "resources" / "markersets" / "dance41.json");
-  return s;
-}
+using md::test::dance41;
 
 // Max |a - b| relative to max |a| over finite entries; NaN positions must match.
 double relDiff(const md::Positions& a, const md::Positions& b) {

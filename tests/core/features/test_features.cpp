@@ -20,11 +20,7 @@ using Eigen::Vector3d;
 
 namespace {
 
-const md::body::MarkerSet& dance41() {
-  static const md::body::MarkerSet s =
-      md::body::loadMarkerSet(md::test::sourceDir() / "resources" / "markersets" / "dance41.json");
-  return s;
-}
+using md::test::dance41;
 
 void setMarker(md::Take& t, int m, int f, const Vector3d& p) {
   t.positions.row(f).segment<3>(3 * m) = p.transpose();
