@@ -18,6 +18,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 namespace md::ui {
@@ -219,6 +220,10 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
 }
 
 void ComparePanel::setReferenceSegments(const std::vector<Segment>& segments) {
+  // An edit of the list (rename, new segment) keeps the motion the coach
+  // picked when it is still there; a new take starts at its first motion.
+  const std::optional<Segment> picked = referenceSegment();
+  const bool whole = !segmentList_.empty() && segments_->currentIndex() == 0;
   segmentList_ = segments;
   const QSignalBlocker block(segments_);
   segments_->clear();
@@ -226,7 +231,16 @@ void ComparePanel::setReferenceSegments(const std::vector<Segment>& segments) {
   for (const Segment& s : segments)
     segments_->addItem(
         QStringLiteral("%1   (%2)").arg(QString::fromStdString(s.label), framesText(s)));
-  segments_->setCurrentIndex(segments.empty() ? 0 : 1);
+  int current = segments.empty() || whole ? 0 : 1;
+  if (picked) {
+    const auto same = [&](const Segment& s) {
+      return s.start == picked->start && s.end == picked->end;
+    };
+    if (auto it = std::find_if(segments.begin(), segments.end(), same); it != segments.end())
+      current = static_cast<int>(it - segments.begin()) + 1;
+  }
+  segments_->setCurrentIndex(current);
+  emit settingsChanged();
 }
 
 std::optional<Segment> ComparePanel::referenceSegment() const {

@@ -32,6 +32,7 @@
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -99,6 +100,9 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   connect(loader_, &TakeLoader::idle, busy_, &QWidget::hide);
 
   connect(document_, &TakeDocument::takeChanged, this, &MainWindow::onTakeChanged);
+  connect(document_, &TakeDocument::segmentsChanged, this, [this](Role role) {
+    if (role == Role::Reference) panel_->setReferenceSegments(document_->segments(role));
+  });
   connect(cursor_, &AlignedCursor::timelineChanged, this, &MainWindow::onTimelineChanged);
   connect(cursor_, &AlignedCursor::framesChanged, this, &MainWindow::onFramesChanged);
   connect(cursor_, &AlignedCursor::stepChanged, this, [this](qint64 step) {
@@ -244,6 +248,17 @@ void MainWindow::buildMenus() {
   quit->setShortcut(QKeySequence::Quit);
   quit->setMenuRole(QAction::QuitRole);
 
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  edit->setObjectName(QStringLiteral("editMenu"));
+  QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  undo->setObjectName(QStringLiteral("undoAction"));
+  QAction* redo = document_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  redo->setObjectName(QStringLiteral("redoAction"));
+  edit->addAction(undo);
+  edit->addAction(redo);
+
   QMenu* view = menuBar()->addMenu(tr("&View"));
   QAction* reset = view->addAction(tr("&Reset camera"), view_, &SceneView::resetCamera);
   reset->setShortcut(QKeySequence(Qt::Key_R));
@@ -296,8 +311,6 @@ void MainWindow::onTakeChanged(Role role) {
   view_->setTake(role, take);
   if (prepared) view_->setBones(role, prepared->model.links);
   legend_->setTake(role, take);
-  if (role == Role::Reference)
-    panel_->setReferenceSegments(prepared ? prepared->segments : std::vector<Segment>{});
   updateActions();
   // The cursor then announces the frames, which the view and legend show.
   cursor_->setTake(role, take ? take->frameCount() : 0, take ? take->rate_hz : 0.0);
