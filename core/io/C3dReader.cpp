@@ -10,6 +10,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -151,19 +152,46 @@ void decodeAny(Processor p, bool isFloat, const uint8_t* base, int64_t frames, i
   }
 }
 
+// The parameter section never runs into the data (sample18 has a record that
+// does). Its block count (byte 3 of its header) is not used as a bound: the
+// PhoeniX, Peak and Mega files understate it.
+size_t parameterLimit(const Header& h, unsigned paramBlock, size_t size) {
+  if (h.dataStart > paramBlock) return std::min(size, (h.dataStart - 1) * kBlock);
+  return size;
+}
+
+// The processor byte of the parameter header (84 Intel, 85 DEC, 86 MIPS), or -1.
+int processorCode(std::span<const uint8_t> headerAndParams, size_t size) {
+  const unsigned paramBlock = headerAndParams[0];
+  const size_t paramStart = paramBlock >= 1 ? (paramBlock - 1) * kBlock : 0;
+  const bool have = paramBlock >= 2 && paramStart + 4 <= size;
+  return have && paramStart + 3 < headerAndParams.size() ? headerAndParams[paramStart + 3] : -1;
+}
+
+// The file as the decoder sees it: `head` holds its first bytes (header and
+// parameters at least), view() any other range. Reading a file, the data
+// section then streams through one reused buffer instead of being held whole
+// beside the positions decoded from it (peak memory: docs/performance.md).
+struct ByteSource {
+  std::span<const uint8_t> head;
+  size_t size = 0;  // of the whole file
+  // Bytes [offset, offset + len), valid until the next call; offset + len <= size.
+  std::function<const uint8_t*(size_t offset, size_t len)> view;
+};
+
 // Share of point samples in the first frames at `offset` that are valid and
 // within 100 m of the origin: tells a real data start from a wrong one.
-double plausibility(std::span<const uint8_t> file, size_t offset, Processor p, bool isFloat,
-                    int points, size_t frameBytes, double factor) {
-  if (points == 0 || frameBytes == 0 || offset >= file.size()) return 0.0;
+double plausibility(const ByteSource& file, size_t offset, Processor p, bool isFloat, int points,
+                    size_t frameBytes, double factor) {
+  if (points == 0 || frameBytes == 0 || offset >= file.size) return 0.0;
   const int64_t frames =
-      std::min<int64_t>(10, static_cast<int64_t>((file.size() - offset) / frameBytes));
+      std::min<int64_t>(10, static_cast<int64_t>((file.size - offset) / frameBytes));
   if (frames <= 0) return 0.0;
   std::vector<double> pos(static_cast<size_t>(frames) * 3 * points);
   std::vector<char> valid(static_cast<size_t>(frames) * points);
   static_assert(sizeof(bool) == sizeof(char));
-  decodeAny(p, isFloat, file.data() + offset, frames, points, frameBytes, factor, pos.data(),
-            reinterpret_cast<bool*>(valid.data()));
+  decodeAny(p, isFloat, file.view(offset, static_cast<size_t>(frames) * frameBytes), frames, points,
+            frameBytes, factor, pos.data(), reinterpret_cast<bool*>(valid.data()));
   int64_t good = 0;
   for (size_t i = 0; i < valid.size(); ++i) {
     if (!valid[i]) continue;
@@ -226,21 +254,14 @@ void readEvents(const C3dParameters& P, const uint8_t* b, Processor proc, Take& 
                    [](const Event& a, const Event& b2) { return a.time_s < b2.time_s; });
 }
 
-}  // namespace
-
-Take readC3d(const std::filesystem::path& path) {
-  const std::vector<uint8_t> bytes = detail::readFileBytes(path);
-  return decodeC3d(bytes, path);
-}
-
-Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path) {
+Take decode(const ByteSource& file, const std::filesystem::path& path) {
   Take t;
   t.source = path;
   t.format = "c3d";
   t.name = path.stem().string();
   auto& W = t.warnings;
-  const size_t size = file.size();
-  const uint8_t* b = file.data();
+  const size_t size = file.size;
+  const uint8_t* b = file.head.data();
   auto fail = [&](const std::string& what, size_t at) -> void {
     throw ReadError(path, what, ReadError::Where::Byte, static_cast<int64_t>(at));
   };
@@ -259,7 +280,7 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
   const size_t paramStart = paramBlock >= 1 ? (paramBlock - 1) * kBlock : 0;
   const bool haveParamHeader = paramBlock >= 2 && paramStart + 4 <= size;
   Processor proc = Processor::Intel;
-  const int code = haveParamHeader ? b[paramStart + 3] : -1;
+  const int code = processorCode(file.head, size);
   if (code >= 84 && code <= 86) {
     proc = static_cast<Processor>(code);
   } else {
@@ -270,14 +291,11 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
   }
   const Header h = readHeader(b, proc);
 
-  // The parameter section never runs into the data (sample18 has a record that
-  // does). Its block count (byte 3 of its header) is not used as a bound: the
-  // PhoeniX, Peak and Mega files understate it.
   C3dParameters P;
   if (haveParamHeader) {
-    size_t limit = size;
-    if (h.dataStart > paramBlock) limit = std::min(limit, (h.dataStart - 1) * kBlock);
-    P = C3dParameters::parse(file, paramStart, limit, proc, W);
+    const size_t limit = parameterLimit(h, paramBlock, size);
+    if (limit > file.head.size()) fail("internal: parameter section not read", limit);
+    P = C3dParameters::parse(file.head, paramStart, limit, proc, W);
   }
   if (P.empty())
     W.push_back("no parameters in the file: using the header only (labels blank, names generated)");
@@ -462,8 +480,17 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
   // Every entry is written by the decoder, so skip Take::resize's NaN fill.
   t.positions.resize(frames, 3 * static_cast<Eigen::Index>(points));
   t.valid.resize(frames, points);
-  decodeAny(proc, isFloat, b + dataOffset, frames, points, frameBytes, factor, t.positions.data(),
-            t.valid.data());
+  // In chunks of whole frames (about 1 MB), each through file.view().
+  const int64_t chunk = frameBytes > 0 ? std::max<int64_t>(1, (1 << 20) / frameBytes) : frames;
+  for (int64_t f0 = 0; f0 < frames; f0 += chunk) {
+    const int64_t n = std::min(chunk, frames - f0);
+    const uint8_t* bytes = frameBytes > 0
+                               ? file.view(dataOffset + static_cast<size_t>(f0) * frameBytes,
+                                           static_cast<size_t>(n) * frameBytes)
+                               : b;
+    decodeAny(proc, isFloat, bytes, n, points, frameBytes, factor,
+              t.positions.data() + f0 * 3 * points, t.valid.data() + f0 * points);
+  }
 
   // Labels: only the first POINT:USED of POINT:LABELS (+ LABELS2, ...).
   const auto stored = allLabels(P);
@@ -496,6 +523,39 @@ Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path)
                 " detected (" + why + ")");
   }
   return t;
+}
+
+}  // namespace
+
+Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path) {
+  ByteSource src{file, file.size(), [file](size_t offset, size_t) { return file.data() + offset; }};
+  return decode(src, path);
+}
+
+Take readC3d(const std::filesystem::path& path) {
+  detail::FileReader f(path);
+  // The head: the header block and the parameter section as decode() bounds
+  // it (the whole file when the data start does not lie after the parameters).
+  std::vector<uint8_t> head = f.read(0, std::min<size_t>(f.size(), kBlock));
+  if (head.size() == kBlock && head[1] == 0x50) {
+    const unsigned paramBlock = head[0];
+    const size_t paramStart = paramBlock >= 1 ? (paramBlock - 1) * kBlock : 0;
+    if (paramStart + 4 <= f.size()) {
+      const std::vector<uint8_t> ph = f.read(paramStart, 4);
+      const int code = paramBlock >= 2 ? ph[3] : -1;
+      const Processor proc =
+          code >= 84 && code <= 86 ? static_cast<Processor>(code) : guessProcessor(head.data());
+      const size_t want = parameterLimit(readHeader(head.data(), proc), paramBlock, f.size());
+      if (want > head.size()) head = f.read(0, std::max(want, paramStart + 4));
+    }
+  }
+  std::vector<uint8_t> buffer;
+  ByteSource src{head, f.size(), [&](size_t offset, size_t len) -> const uint8_t* {
+                   if (offset + len <= head.size()) return head.data() + offset;
+                   f.readInto(offset, len, buffer);
+                   return buffer.data();
+                 }};
+  return decode(src, path);
 }
 
 }  // namespace md::io
