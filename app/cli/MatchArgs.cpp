@@ -5,6 +5,7 @@
 
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -16,9 +17,21 @@ std::string mirrorName(analysis::MatchSettings::Mirror m) {
   return m == M::Off ? "off" : m == M::On ? "on" : "either";
 }
 
+std::string mirrorChoiceName(analysis::MatchSettings::MirrorChoice c) {
+  return c == analysis::MatchSettings::MirrorChoice::PerSegment ? "segment" : "take";
+}
+
+std::string weightsText(const std::vector<features::CombinedTerm>& terms) {
+  std::ostringstream o;
+  for (size_t k = 0; k < terms.size(); ++k)
+    o << (k ? "," : "") << features::criterionName(terms[k].criterion) << "=" << terms[k].weight;
+  return o.str();
+}
+
 std::vector<std::string> matchValuedOptions() {
-  return {"criterion", "markers",    "marker-list", "cutoff",  "filter-order", "band",
-          "step",      "skip-label", "spike-speed", "max-gap", "waist-frame",  "mirror"};
+  return {"criterion",   "markers", "marker-list",   "cutoff",      "filter-order",
+          "band",        "step",    "skip-label",    "spike-speed", "max-gap",
+          "waist-frame", "mirror",  "mirror-choice", "weights"};
 }
 
 std::vector<std::string> matchFlagOptions() {
@@ -48,6 +61,13 @@ std::string matchOptionsUsage() {
     << "  --mirror MODE        off, on (reflect targets left<->right) or either (a target\n"
     << "                       matches as recorded or reflected, whichever is closer) ["
     << mirrorName(d.mirror) << "]\n"
+    << "  --mirror-choice C    with --mirror either, where the cheaper version is chosen:\n"
+    << "                       segment (per segment pair) or take (once per pair of takes,\n"
+    << "                       from all their segments) [" << mirrorChoiceName(d.mirror_choice)
+    << "]\n"
+    << "  --weights C=W,...    terms of the combined criterion, e.g. distance=1,velocity=0.5\n"
+    << "                       (each divided by its scale from the reference segments)\n"
+    << "                       [" << weightsText(d.criterion.combined) << "]\n"
     << "  --normalize-size     scale every take to a standard body size\n"
     << "  --no-level           skip the waist frame's tilt correction\n"
     << "  --waist-frame F      levelling posture frame (default: first valid of each segment)\n"
@@ -71,6 +91,38 @@ std::vector<std::string> splitList(const std::string& s) {
   return out;
 }
 }  // namespace
+
+std::vector<features::CombinedTerm> parseWeights(const std::string& text) {
+  std::vector<features::CombinedTerm> terms;
+  for (const auto& item : splitList(text)) {
+    const auto eq = item.find('=');
+    if (eq == std::string::npos)
+      throw ArgError("--weights: '" + item + "' is not CRITERION=WEIGHT");
+    const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
+    const auto c = features::tryParseCriterion(name);
+    if (!c || *c == features::Criterion::Combined)
+      throw ArgError("--weights: unknown criterion '" + name +
+                     "' (distance, distance-variance, velocity, acceleration, angle, "
+                     "angle-variance)");
+    double w = 0;
+    size_t used = 0;
+    try {
+      w = std::stod(value, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != value.size() || !std::isfinite(w) || w < 0)
+      throw ArgError("--weights: the weight of " + name + " must be a number >= 0, not '" + value +
+                     "'");
+    for (const auto& t : terms)
+      if (t.criterion == *c) throw ArgError("--weights: " + name + " is given twice");
+    terms.push_back({*c, w});
+  }
+  bool any = false;
+  for (const auto& t : terms) any = any || t.weight > 0;
+  if (!any) throw ArgError("--weights needs at least one positive weight");
+  return terms;
+}
 
 analysis::MatchSettings matchSettings(const Args& a) {
   analysis::MatchSettings s;
@@ -105,6 +157,17 @@ analysis::MatchSettings matchSettings(const Args& a) {
     else
       throw ArgError("--mirror takes off, on or either, not '" + *m + "'");
   }
+  if (auto c = a.value("mirror-choice")) {
+    if (*c == "segment")
+      s.mirror_choice = analysis::MatchSettings::MirrorChoice::PerSegment;
+    else if (*c == "take")
+      s.mirror_choice = analysis::MatchSettings::MirrorChoice::PerTakePair;
+    else
+      throw ArgError("--mirror-choice takes segment or take, not '" + *c + "'");
+    if (s.mirror != analysis::MatchSettings::Mirror::Either)
+      throw ArgError("--mirror-choice applies only with --mirror either");
+  }
+  if (auto w = a.value("weights")) s.criterion.combined = parseWeights(*w);
   s.features.normalise_size = a.flag("normalize-size");
   if (a.flag("no-level")) s.features.waist.level = false;
   if (auto f = a.value("waist-frame"))

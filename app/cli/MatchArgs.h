@@ -6,6 +6,7 @@
 
 #include "analysis/Identification.h"
 #include "analysis/MatchSettings.h"
+#include "features/Criterion.h"
 
 #include <string>
 #include <vector>
@@ -13,6 +14,12 @@
 namespace md::cli {
 
 std::string mirrorName(analysis::MatchSettings::Mirror m);
+std::string mirrorChoiceName(analysis::MatchSettings::MirrorChoice c);
+// "distance=1,velocity=0.5" for the combined criterion's terms, and back.
+// Throws ArgError naming --weights for an unknown criterion, a missing or
+// negative weight, a repeated criterion or no positive weight.
+std::vector<features::CombinedTerm> parseWeights(const std::string& text);
+std::string weightsText(const std::vector<features::CombinedTerm>& terms);
 
 // Option names (without "--") that take a value, and flags.
 std::vector<std::string> matchValuedOptions();

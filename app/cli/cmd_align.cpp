@@ -2,8 +2,10 @@
 // DTW cost, the warping path and each attention marker's difference along it.
 #include "Command.h"
 #include "MatchOutput.h"
+#include "SegmentArg.h"
 
 #include "analysis/Alignment.h"
+#include "analysis/DifferenceTable.h"
 #include "features/Criterion.h"
 #include "segment/SegmentFile.h"
 
@@ -23,28 +25,47 @@ std::string usage() {
          "take.\n\n" +
          matchOptionsUsage() +
          "  --json               JSON: cost, normalized_cost, path [[i, j], ...] in segment\n"
-         "                       frames, markers, per_marker {label: [difference along path]}\n";
+         "                       frames, markers, per_marker {label: [difference along path]}\n"
+         "  --csv FILE           also write the difference table: one row per path point\n"
+         "                       (path_index, reference_frame, target_frame, reference_time_s,\n"
+         "                       then each attention marker's difference, in the criterion's\n"
+         "                       unit: mm for distance)\n";
 }
 
-Segment resolve(const analysis::PreparedTake& t, const std::string& spec) {
-  if (spec.empty()) return analysis::wholeTake(t);
-  if (spec.find("..") != std::string::npos) {
-    try {
-      return segment::parseRange(spec);
-    } catch (const std::invalid_argument& e) {
-      throw ArgError(e.what());
-    }
+// The unit of the per-marker quantity (Alignment::per_marker) of criterion `c`.
+std::string perMarkerUnit(features::Criterion c) {
+  using features::Criterion;
+  switch (c) {
+    case Criterion::Velocity:
+      return "mm/s";
+    case Criterion::Acceleration:
+      return "mm/s^2";
+    case Criterion::Angle:
+    case Criterion::AngleVariance:
+      return "deg";
+    default:  // distance, its variance, and combined (which shows distances)
+      return "mm";
   }
-  auto it = std::find_if(t.segments.begin(), t.segments.end(),
-                         [&](const Segment& s) { return s.label == spec; });
-  if (it == t.segments.end())
-    throw ArgError("no segment labelled '" + spec + "' in the segment file of " + t.file.string());
-  return *it;
+}
+
+void writeCsv(const std::string& file, const analysis::Alignment& al, double rate_hz) {
+  analysis::DifferenceTable t;
+  t.markers = al.markers;
+  t.unit = perMarkerUnit(al.criterion);
+  t.reference_rate_hz = rate_hz;
+  t.frames.reserve(al.path.size());
+  for (auto [i, j] : al.path) t.frames.emplace_back(al.reference.start + i, al.target.start + j);
+  const size_t m = al.markers.size();
+  t.values.assign(al.path.size() * m, 0.0);
+  for (size_t k = 0; k < m && k < al.per_marker.size(); ++k)
+    for (size_t p = 0; p < al.path.size(); ++p) t.values[p * m + k] = al.per_marker[k][p];
+  analysis::writeDifferenceTable(file, t);
 }
 
 int run(const std::vector<std::string>& argv) {
   auto valued = matchValuedOptions();
   valued.push_back("segment");
+  valued.push_back("csv");
   Args a(argv, valued, matchFlagOptions());
   std::vector<TakeArg> takes;
   std::vector<std::string> specs;
@@ -59,6 +80,8 @@ int run(const std::vector<std::string>& argv) {
     }
   }
   if (takes.size() != 2) throw ArgError("give exactly two takes: the reference and the target");
+  const std::string csv = a.value("csv").value_or("");
+  if (a.value("csv") && csv.empty()) throw ArgError("--csv needs a file name");
   for (auto& t : takes) {
     auto sibling = std::filesystem::path(t.file).replace_extension(".csv");
     if (std::filesystem::is_regular_file(sibling)) t.segments = sibling.string();
@@ -66,8 +89,8 @@ int run(const std::vector<std::string>& argv) {
   const auto settings = matchSettings(a);
   auto loaded = loadTakes(takes, settings, false);
   // align shows one path: "either" picks the closer version of the target.
-  const Segment ra0 = resolve(loaded[0], specs[0]);
-  const Segment rb0 = resolve(loaded[1], specs[1]);
+  const Segment ra0 = resolveSegment(loaded[0], specs[0]);
+  const Segment rb0 = resolveSegment(loaded[1], specs[1]);
   using M = analysis::MatchSettings::Mirror;
   if (settings.mirror == M::On) {
     loaded[1] = analysis::mirroredCopy(loaded[1]);
@@ -81,14 +104,17 @@ int run(const std::vector<std::string>& argv) {
       throw ArgError(e.what());
     }
   }
-  const Segment ra = resolve(loaded[0], specs[0]);
-  const Segment rb = resolve(loaded[1], specs[1]);
+  const Segment ra = resolveSegment(loaded[0], specs[0]);
+  const Segment rb = resolveSegment(loaded[1], specs[1]);
   analysis::Alignment al;
   try {
     al = analysis::align(loaded[0], ra, loaded[1], rb, settings);
   } catch (const std::invalid_argument& e) {
     throw ArgError(e.what());
   }
+
+  // Written before any report, so a write error fails the command cleanly.
+  if (!csv.empty()) writeCsv(csv, al, loaded[0].take.rate_hz);
 
   if (a.flag("json")) {
     json::Array path;

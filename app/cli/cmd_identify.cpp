@@ -22,7 +22,8 @@ std::string usage() {
          "others.\n\n" +
          matchOptionsUsage() +
          "  --json               one JSON object: rate, top1, balanced, references, skipped,\n"
-         "                       criterion, markers, ranking\n"
+         "                       criterion, markers, ranking, and mirror_decisions when\n"
+         "                       mirroring is decided per take pair\n"
          "\nexit status: 0 ok, 1 bad arguments, 2 a file was refused\n";
 }
 
@@ -57,6 +58,14 @@ int run(const std::vector<std::string>& argv) {
                            ? json::Value(res.markers)
                            : json::Value(static_cast<int>(settings.criterion.attention.size())));
     out.set("ranking", std::move(ranking));
+    if (!res.mirror_decisions.empty()) {
+      json::Array decisions;
+      for (const auto& d : res.mirror_decisions)
+        decisions.push_back(json::Object{{"reference_file", d.reference_file},
+                                         {"target_file", d.target_file},
+                                         {"reflected", d.reflected}});
+      out.set("mirror_decisions", std::move(decisions));
+    }
     std::cout << json::write(out, 1) << "\n";
     return kOk;
   }
@@ -73,6 +82,9 @@ int run(const std::vector<std::string>& argv) {
                 << t.segment.start << ".." << t.segment.end << "\n";
     }
   }
+  for (const auto& d : res.mirror_decisions)
+    if (d.reflected)
+      std::cout << "\nreflected: " << d.target_file << " against " << d.reference_file;
   std::cout << "\nidentification rate " << percent(res.score.rate) << " %  top-1 "
             << percent(res.score.top1) << " %  balanced " << percent(res.score.balanced) << " %  ("
             << res.score.references << " references, " << res.score.skipped

@@ -20,18 +20,19 @@ Segment wholeTake(const PreparedTake& t) {
   return s;
 }
 
+void requireInside(const PreparedTake& p, const Segment& s) {
+  if (s.start < 0 || s.end < s.start || s.end >= p.take.frameCount())
+    throw std::invalid_argument(p.file.string() + ": frames " + std::to_string(s.start) + ".." +
+                                std::to_string(s.end) + " are outside the take (0.." +
+                                std::to_string(p.take.frameCount() - 1) + ")");
+}
+
 Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                 const PreparedTake& target, const Segment& targetRange,
                 const MatchSettings& settings, const AlignControl& control) {
   using features::Criterion;
-  auto check = [](const PreparedTake& p, const Segment& s) {
-    if (s.start < 0 || s.end < s.start || s.end >= p.take.frameCount())
-      throw std::invalid_argument(p.file.string() + ": frames " + std::to_string(s.start) + ".." +
-                                  std::to_string(s.end) + " are outside the take (0.." +
-                                  std::to_string(p.take.frameCount() - 1) + ")");
-  };
-  check(reference, referenceRange);
-  check(target, targetRange);
+  requireInside(reference, referenceRange);
+  requireInside(target, targetRange);
   auto poll = [&] {
     if (control.cancel && control.cancel->load()) throw match::Cancelled();
   };

@@ -44,4 +44,8 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
 // The whole take as one segment.
 Segment wholeTake(const PreparedTake& t);
 
+// Throws std::invalid_argument naming the take when `range` is empty or not
+// inside it.
+void requireInside(const PreparedTake& take, const Segment& range);
+
 }  // namespace md::analysis

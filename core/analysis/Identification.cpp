@@ -41,6 +41,9 @@ struct Pool {
   // Mirror::Either: the reflected twin of each target (same order as targets).
   std::vector<size_t> twins;
   std::vector<PreparedTake> mirrored;  // owns mirrored target takes
+  // The take (index into the references or targets given) of each refs / targets entry.
+  std::vector<size_t> ref_take, target_take;
+  std::vector<std::string> ref_files, target_files;  // canonical names of the takes
 
   bool sameClip(size_t r, size_t t) const {
     return items[refs[r]].identity == items[targets[t]].identity;
@@ -64,7 +67,9 @@ Pool buildPool(const std::vector<PreparedTake>& references,
   };
   std::vector<Job> jobs;
   std::map<std::string, size_t> byKey;
-  auto add = [&](const PreparedTake& t, bool mirrored, std::vector<size_t>& side) {
+  // side gets each segment's item, sideTake the index of its take in its list.
+  auto add = [&](const PreparedTake& t, size_t take, bool mirrored, std::vector<size_t>& side,
+                 std::vector<size_t>& sideTake) {
     if (t.segments.empty())
       throw std::runtime_error(t.file.string() + ": no segments (give its segment file)");
     for (const auto& s : t.segments) {
@@ -77,17 +82,24 @@ Pool buildPool(const std::vector<PreparedTake>& references,
         jobs.push_back({&t, &s, mirrored});
       }
       side.push_back(it->second);
+      sideTake.push_back(take);
     }
   };
-  for (const auto& t : references) add(t, false, pool.refs);
+  for (const auto& t : references) pool.ref_files.push_back(canonicalName(t.file));
+  for (const auto& t : targets) pool.target_files.push_back(canonicalName(t.file));
+  for (size_t k = 0; k < references.size(); ++k)
+    add(references[k], k, false, pool.refs, pool.ref_take);
   using Mirror = MatchSettings::Mirror;
   if (settings.mirror != Mirror::On)
-    for (const auto& t : targets) add(t, false, pool.targets);
+    for (size_t k = 0; k < targets.size(); ++k)
+      add(targets[k], k, false, pool.targets, pool.target_take);
   if (settings.mirror != Mirror::Off) {
     pool.mirrored.reserve(targets.size());  // keeps the pointers in jobs valid
     for (const auto& t : targets) pool.mirrored.push_back(mirroredCopy(t));
-    for (const auto& t : pool.mirrored)
-      add(t, true, settings.mirror == Mirror::On ? pool.targets : pool.twins);
+    std::vector<size_t> twinTake;  // equals target_take: twins follow the targets' order
+    for (size_t k = 0; k < pool.mirrored.size(); ++k)
+      add(pool.mirrored[k], k, true, settings.mirror == Mirror::On ? pool.targets : pool.twins,
+          settings.mirror == Mirror::On ? pool.target_take : twinTake);
   }
   detail::parallelFor(jobs.size(), control.threads, [&](size_t i) {
     const auto& j = jobs[i];
@@ -113,16 +125,23 @@ std::vector<std::string> attentionNames(const SegmentFeatures& R, Criterion c,
   return names;
 }
 
-// The pair's cost: as recorded, or the cheaper of as recorded and reflected.
-template <class CostFn>
-double pairCost(const Pool& pool, size_t t, CostFn&& cost) {
-  double c = cost(pool.items[pool.targets[t]].f);
-  if (!pool.twins.empty()) c = std::min(c, cost(pool.items[pool.twins[t]].f));
-  return c;
+// Mirror::Either: each cell keeps the cheaper of as recorded and reflected, or
+// (MirrorChoice::PerTakePair) the version its take pair chose.
+CostTable chooseVersions(const Pool& pool, const MatchSettings& settings, CostTable recorded,
+                         const CostTable& reflected, std::vector<TakePairMirror>* decisions) {
+  if (pool.twins.empty()) return recorded;
+  if (settings.mirror_choice == MatchSettings::MirrorChoice::PerTakePair)
+    return choosePerTakePair(
+        recorded, reflected, pool.ref_take, pool.target_take,
+        [&](size_t a, size_t b) { return pool.ref_files[a] == pool.target_files[b]; }, decisions);
+  for (size_t r = 0; r < recorded.size(); ++r)
+    for (size_t t = 0; t < recorded[r].size(); ++t)
+      if (!(recorded[r][t] <= reflected[r][t])) recorded[r][t] = reflected[r][t];
+  return recorded;
 }
 
 // costs[r][t] (NaN where t is r itself) -> queries for scoring.
-std::vector<Query> toQueries(const Pool& pool, const std::vector<std::vector<double>>& costs) {
+std::vector<Query> toQueries(const Pool& pool, const CostTable& costs) {
   std::vector<Query> qs;
   for (size_t r = 0; r < pool.refs.size(); ++r) {
     Query q{pool.items[pool.refs[r]].id.label, {}};
@@ -170,7 +189,7 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
   dtw.cancel = control.cancel;
 
   const size_t R = pool.refs.size(), T = pool.targets.size();
-  std::vector<std::vector<double>> costs(R, std::vector<double>(T, std::nan("")));
+  CostTable costs(R, std::vector<double>(T, std::nan(""))), reflected = costs;
   std::vector<std::vector<std::string>> attention(R);
   ProgressCounter progress(control, R);
   std::atomic<bool> cancelled{false};
@@ -183,10 +202,13 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
       for (size_t t = 0; t < T; ++t) {
         if (pool.sameClip(r, t)) continue;
         if (isCancelled(control)) throw match::Cancelled();
-        costs[r][t] = pairCost(pool, t, [&](const SegmentFeatures& tgt) {
-          return dtwNormalized(features::segmentCost(ref, tgt, settings.criterion, scales.get()),
-                               dtw);
-        });
+        auto cost = [&](size_t item) {
+          return dtwNormalized(
+              features::segmentCost(ref, pool.items[item].f, settings.criterion, scales.get()),
+              dtw);
+        };
+        costs[r][t] = cost(pool.targets[t]);
+        if (!pool.twins.empty()) reflected[r][t] = cost(pool.twins[t]);
       }
     } catch (const match::Cancelled&) {
       cancelled = true;
@@ -196,6 +218,11 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
   });
   result.cancelled = cancelled;
 
+  std::vector<TakePairMirror> decisions;
+  costs = chooseVersions(pool, settings, std::move(costs), reflected, &decisions);
+  for (const auto& d : decisions)
+    result.mirror_decisions.push_back({references[d.reference_take].file.string(),
+                                       targets[d.target_take].file.string(), d.reflected});
   result.score = score(toQueries(pool, costs));
   for (size_t r = 0; r < R; ++r) {
     ReferenceRanking rr{pool.items[pool.refs[r]].id, attention[r], {}};
@@ -226,8 +253,9 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
       if (rows[i].criterion == c && rows[i].markers == n) return static_cast<int>(i);
     return -1;
   };
-  std::vector<std::vector<std::vector<double>>> costs(
-      rows.size(), std::vector<std::vector<double>>(R, std::vector<double>(T, std::nan(""))));
+  // costs[row][r][t] as recorded; reflected: the same for the twins (Mirror::Either).
+  std::vector<CostTable> costs(rows.size(), CostTable(R, std::vector<double>(T, std::nan(""))));
+  std::vector<CostTable> reflected = pool.twins.empty() ? std::vector<CostTable>{} : costs;
 
   // Combined needs its scales per n, from the reference segments alone.
   std::vector<std::unique_ptr<features::CriterionScales>> scales(max_markers + 1);
@@ -258,15 +286,12 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
       for (size_t t = 0; t < T; ++t) {
         if (pool.sameClip(r, t)) continue;
         if (isCancelled(control)) throw match::Cancelled();
-        // As recorded, then (Mirror::Either) the reflected twin: keep the cheaper.
+        // As recorded, then (Mirror::Either) the reflected twin.
         std::vector<size_t> versions = {pool.targets[t]};
         if (!pool.twins.empty()) versions.push_back(pool.twins[t]);
-        for (size_t v : versions) {
-          const auto& tgt = pool.items[v].f;
-          auto keep = [&](int row, double cost) {
-            double& slot = costs[row][r][t];
-            slot = std::isnan(slot) ? cost : std::min(slot, cost);
-          };
+        for (size_t v = 0; v < versions.size(); ++v) {
+          const auto& tgt = pool.items[versions[v]].f;
+          auto keep = [&](int row, double cost) { (v ? reflected : costs)[row][r][t] = cost; };
           if (c == Criterion::Combined) {
             for (int n = 1; n <= max_markers; ++n) {
               auto o = settings.criterion;
@@ -310,7 +335,11 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
   };
   for (size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].markers > available(rows[i].criterion)) continue;
-    rows[i].score = score(toQueries(pool, costs[i]));
+    const CostTable chosen =
+        pool.twins.empty()
+            ? std::move(costs[i])
+            : chooseVersions(pool, settings, std::move(costs[i]), reflected[i], nullptr);
+    rows[i].score = score(toQueries(pool, chosen));
     out.rows.push_back(rows[i]);
   }
   return out;

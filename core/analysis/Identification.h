@@ -8,6 +8,7 @@
 
 #include "analysis/IdentificationScore.h"
 #include "analysis/MatchSettings.h"
+#include "analysis/MirrorDecision.h"
 #include "analysis/PreparedTake.h"
 #include "features/Criterion.h"
 
@@ -44,10 +45,17 @@ struct ReferenceRanking {
   std::vector<RankedSegment> targets;  // ascending cost
 };
 
+// A take-level mirroring decision (MirrorChoice::PerTakePair), by file.
+struct MirrorDecisionReport {
+  std::string reference_file, target_file;
+  bool reflected = false;
+};
+
 struct IdentifyResult {
   features::Criterion criterion = features::Criterion::Distance;
   int markers = 0;
   IdentificationScore score;
+  std::vector<MirrorDecisionReport> mirror_decisions;  // PerTakePair only
   std::vector<ReferenceRanking> ranking;
   bool cancelled = false;
 };

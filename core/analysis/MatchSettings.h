@@ -19,8 +19,16 @@ struct MatchSettings {
   // Partner dances: leader and follower dance mirror images of one figure.
   // Off: compare as recorded; On: reflect every target left<->right;
   // Either: a target matches as recorded or reflected, whichever costs less.
+  // Program default: Either, decided per take pair (below): label-free, and on
+  // the Cha-cha pool it beats as-recorded on both measures (docs/evaluation.md).
   enum class Mirror { Off, On, Either };
-  Mirror mirror = Mirror::Off;
+  Mirror mirror = Mirror::Either;
+  // With Mirror::Either, where "whichever costs less" is decided: per segment
+  // pair, or once per (reference take, target take) pair from all of its
+  // segments (analysis/MirrorDecision.h), since a dancer keeps one side
+  // through a take.
+  enum class MirrorChoice { PerSegment, PerTakePair };
+  MirrorChoice mirror_choice = MirrorChoice::PerTakePair;
   // Takes at other rates are resampled to this one; 0: the first reference's rate.
   double common_rate_hz = 0.0;
 };

@@ -20,11 +20,7 @@ std::vector<Occurrence> searchOne(const PreparedTake& reference, const Segment& 
                                   const SearchOptions& options) {
   using features::Criterion;
   const Segment whole = wholeTake(target);
-  if (referenceRange.start < 0 || referenceRange.end < referenceRange.start ||
-      referenceRange.end >= reference.take.frameCount())
-    throw std::invalid_argument(reference.file.string() + ": frames " +
-                                std::to_string(referenceRange.start) + ".." +
-                                std::to_string(referenceRange.end) + " are outside the take");
+  requireInside(reference, referenceRange);
   if (whole.end < 0) throw std::invalid_argument(target.file.string() + " has no frames");
   auto poll = [&] {
     if (options.cancel && options.cancel->load()) throw match::Cancelled();

@@ -91,3 +91,71 @@ TEST(cli_Align, JsonHasPathAndPerMarkerDifferences) {
   EXPECT_EQ(runCli({"align", demo("15.c3d"), "--segment", "10..5", demo("15.c3d")}).code, 1);
   EXPECT_EQ(runCli({"align", demo("15.c3d")}).code, 1);
 }
+
+TEST(cli_Identify, WeightsSetTheCombinedCriterionsTerms) {
+  // combined with the single term distance=1 is distance divided by a constant
+  // scale: the same ranking and rate as --criterion distance.
+  const std::vector<std::string> base = {
+      "identify",  "--reference", demo("15.c3d"), "--target", demo("ll_qq_02_2.c3d"),
+      "--markers", "4",           "--mirror",     "on",       "--json"};
+  auto run = [&](std::vector<std::string> extra) {
+    auto args = base;
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto r = runCli(args);
+    EXPECT_EQ(r.code, 0) << r.err;
+    return json::parse(r.out);
+  };
+  auto order = [](const json::Value& v) {
+    std::vector<int64_t> starts;
+    for (const auto& t : v.at("ranking").asArray()[0].at("targets").asArray())
+      starts.push_back(t.at("start_frame").asInt());
+    return starts;
+  };
+  const auto distance = run({"--criterion", "distance"});
+  const auto single = run({"--criterion", "combined", "--weights", "distance=1"});
+  EXPECT_EQ(single.at("criterion").asString(), "combined");
+  EXPECT_DOUBLE_EQ(single.at("rate").asNumber(), distance.at("rate").asNumber());
+  EXPECT_EQ(order(single), order(distance));
+  // Another weighting is another criterion.
+  const auto mixed =
+      run({"--criterion", "combined", "--weights", "distance=1,acceleration=0.5,angle=2"});
+  const auto defaults = run({"--criterion", "combined"});
+  EXPECT_NE(order(mixed), order(single));
+  EXPECT_NE(mixed.at("ranking").asArray()[0].at("targets").asArray()[0].at("cost").asNumber(),
+            defaults.at("ranking").asArray()[0].at("targets").asArray()[0].at("cost").asNumber());
+}
+
+TEST(cli_Identify, BadWeightsAndMirrorChoiceNameTheOption) {
+  for (const char* bad : {"distance", "speed=1", "distance=-1", "distance=x",
+                          "distance=1,distance=2", "distance=0", "combined=1"}) {
+    auto r = runCli({"identify", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
+                     "--criterion", "combined", "--weights", bad});
+    EXPECT_EQ(r.code, 1) << bad;
+    EXPECT_NE(r.err.find("--weights"), std::string::npos) << bad << ": " << r.err;
+  }
+  auto r = runCli({"identify", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
+                   "--mirror-choice", "frame"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--mirror-choice"), std::string::npos) << r.err;
+  r = runCli({"identify", "--reference", demo("15.c3d"), "--target", demo("15.c3d"), "--mirror",
+              "on", "--mirror-choice", "take"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--mirror-choice applies only with --mirror either"), std::string::npos)
+      << r.err;
+}
+
+TEST(cli_Identify, TakeLevelMirroringReportsItsDecisions) {
+  auto r = runCli({"identify", "--reference", demo("15.c3d"), "--target", demo("ll_qq_02_2.c3d"),
+                   "--mirror", "either", "--mirror-choice", "take", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto v = json::parse(r.out);
+  const auto& d = v.at("mirror_decisions").asArray();
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(d[0].at("reference_file").asString(), demo("15.c3d"));
+  EXPECT_EQ(d[0].at("target_file").asString(), demo("ll_qq_02_2.c3d"));
+  EXPECT_NO_THROW(d[0].at("reflected").asBool());
+  auto plain = runCli({"identify", "--reference", demo("15.c3d"), "--target",
+                       demo("ll_qq_02_2.c3d"), "--mirror", "off", "--json"});
+  ASSERT_EQ(plain.code, 0) << plain.err;
+  EXPECT_EQ(json::parse(plain.out).find("mirror_decisions"), nullptr);
+}

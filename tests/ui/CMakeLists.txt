@@ -1,12 +1,18 @@
 # QtTest GUI tests: one executable per file. They draw the 3D view, so the
 # test command runs ctest under `xvfb-run -a` (packaging/test.sh).
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
+# tst_video writes and reads test videos itself. Components listed, or
+# OpenCV_LIBS pulls highgui which links Qt5 (platform.md).
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 file(GLOB _uitests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(CMAKE_AUTOMOC ON)
 foreach(src IN LISTS _uitests)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE motiondiff_ui Qt6::Test)
+  if(name STREQUAL "tst_video")
+    target_link_libraries(${name} PRIVATE ${OpenCV_LIBS})
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # MD_GUI: the real `motiondiff` binary, for the tests of its command line.
   target_compile_definitions(${name} PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}"

@@ -149,6 +149,80 @@ class TestCursor : public QObject {
     QCOMPARE(c.stepCount(), 120);
   }
 
+  void stepOfFrameWithoutAlignment() {
+    AlignedCursor c;
+    QCOMPARE(c.stepOfFrame(Role::Reference, 10), 0);  // no take
+    c.setTake(Role::Reference, 1000, 100.0);
+    c.setTake(Role::Target, 250, 25.0);
+    // Each take's own time: target frame 101 is 4.04 s, step 404.
+    QCOMPARE(c.stepOfFrame(Role::Target, 101), 404);
+    QCOMPARE(c.stepOfFrame(Role::Reference, 404), 404);
+    for (qint64 f : {0, 1, 57, 249})
+      QCOMPARE(c.frameAt(Role::Target, c.stepOfFrame(Role::Target, f)), f);
+    QCOMPARE(c.stepOfFrame(Role::Target, 5000), c.stepOfFrame(Role::Target, 249));  // clamped
+    QCOMPARE(c.stepOfFrame(Role::Target, -3), 0);
+  }
+
+  void stepOfFrameFollowsThePathInverse() {
+    AlignedCursor c;
+    c.setTake(Role::Reference, 1000, 100.0);
+    c.setTake(Role::Target, 800, 50.0);
+    // Reference 300..304, target 200..204. Reference frame 301 has two
+    // points (1 and 2), target frame 203 two (3 and 4).
+    AlignedCursor::Path path{{0, 0}, {1, 1}, {1, 2}, {2, 3}, {3, 3}, {4, 4}};
+    c.setAlignment(300, 200, path);
+    QCOMPARE(c.stepOfFrame(Role::Reference, 301), c.stepOfPathIndex(1));  // the first of the two
+    QCOMPARE(c.stepOfFrame(Role::Target, 203), c.stepOfPathIndex(3));
+    QCOMPARE(c.stepOfFrame(Role::Reference, 304), c.stepOfPathIndex(5));
+    // Every frame of the pair lands on its first point, with the other
+    // take's frame of that point.
+    for (qint64 p = 0; p < 6; ++p) {
+      qint64 first = p;
+      while (first > 0 && path[first - 1].second == path[p].second) --first;
+      const qint64 s = c.stepOfFrame(Role::Target, 200 + path[p].second);
+      QCOMPARE(s, c.stepOfPathIndex(first));
+      QCOMPARE(c.frameAt(Role::Target, s), 200 + path[p].second);
+      QCOMPARE(c.frameAt(Role::Reference, s), 300 + path[first].first);
+    }
+    // Outside the pair each take's own time, on both sides, both rates.
+    for (qint64 f : {0, 1, 150, 299, 305, 306, 700, 999}) {
+      const qint64 s = c.stepOfFrame(Role::Reference, f);
+      QVERIFY(c.phaseAt(s) != AlignedCursor::Phase::Aligned);
+      QCOMPARE(c.frameAt(Role::Reference, s), f);
+    }
+    for (qint64 f : {0, 100, 199, 205, 500, 799}) {
+      const qint64 s = c.stepOfFrame(Role::Target, f);
+      QVERIFY(c.phaseAt(s) != AlignedCursor::Phase::Aligned);
+      QCOMPARE(c.frameAt(Role::Target, s), f);
+    }
+    QCOMPARE(c.stepOfFrame(Role::Target, 199), c.stepOfPathIndex(0) - 2);  // 1/50 s = 2 steps
+    QCOMPARE(c.stepOfFrame(Role::Reference, 305), c.stepOfPathIndex(5) + 1);
+  }
+
+  void loopWrapsPlayTimeIntoThePair() {
+    AlignedCursor c;
+    c.setTake(Role::Reference, 100, 50.0);
+    c.setTake(Role::Target, 100, 50.0);
+    QVERIFY(!c.loopsFrom(0.0));  // no pair, no loop
+    QCOMPARE(c.loopedPlayTime(0.0, 5.0), 5.0);
+    c.setAlignment(10, 20, {{0, 0}, {1, 1}, {2, 1}, {3, 2}});
+    const double t0 = c.playTime(c.stepOfPathIndex(0));
+    const double t1 = c.pairEndTime();
+    QCOMPARE(t1, c.playTime(c.stepOfPathIndex(3) + 1));  // where the unlooped timeline goes on
+    QVERIFY(t1 > t0);
+    QVERIFY(c.loopsFrom(0.0));
+    QVERIFY(!c.loopsFrom(t1 + 0.01));  // started after the pair: plays on
+    QCOMPARE(c.loopedPlayTime(t1 + 0.01, t1 + 1.0), t1 + 1.0);
+    // Until the end as played, then back to the start, over and over.
+    QCOMPARE(c.loopedPlayTime(0.0, t0 - 0.05), t0 - 0.05);
+    QCOMPARE(c.loopedPlayTime(0.0, t1 - 0.001), t1 - 0.001);
+    QCOMPARE(c.loopedPlayTime(0.0, t1), t0);
+    const double span = t1 - t0;
+    QVERIFY(std::abs(c.loopedPlayTime(0.0, t1 + 0.3 * span) - (t0 + 0.3 * span)) < 1e-9);
+    QVERIFY(std::abs(c.loopedPlayTime(t0, t1 + 7.5 * span) - (t0 + 0.5 * span)) < 1e-9);
+    QCOMPARE(c.stepAtPlayTime(c.loopedPlayTime(0.0, t1 + 1e-6)), c.stepOfPathIndex(0));
+  }
+
   void noSignalWhenUnchanged() {
     AlignedCursor c;
     c.setTake(Role::Reference, 100, 80.0);

@@ -19,6 +19,7 @@
 #include <QStatusBar>
 #include <QTableWidget>
 #include <QTimer>
+#include <QUndoStack>
 
 #include <algorithm>
 
@@ -235,6 +236,55 @@ class TestMatch : public QObject {
     QCOMPARE(w_->sceneView()->displayedFrame(Role::Target),
              m->alignment.target.start + m->alignment.path.front().second);
     QVERIFY(table->item(1, 0)->font().bold());
+  }
+
+  void matchRanksTheTargetSegmentsAsEdited() {
+    auto* doc = w_->document();
+    const auto original = doc->segments(Role::Target);
+    QCOMPARE(original.size(), size_t{14});
+    // The coach deletes all but two target motions and renames one: Match
+    // ranks exactly what the timeline shows, not the file read at load.
+    QVERIFY(doc->replaceSegments(Role::Target, {original[3], original[9]}, "keep two"));
+    QVERIFY(doc->renameSegment(Role::Target, 1, "mine"));
+    QVERIFY(w_->selectReferenceSegment("C-10"));
+    QVERIFY(match());
+    const auto m = w_->lastMatch();
+    QVERIFY(m && !m->searched);
+    QCOMPARE(m->ranking.size(), size_t{2});
+    QStringList labels;
+    for (const auto& r : m->ranking) labels << QString::fromStdString(r.segment.label);
+    QVERIFY2(labels.contains("mine"), qPrintable(labels.join(',')));
+    doc->undoStack()->undo();
+    doc->undoStack()->undo();
+    QCOMPARE(doc->segments(Role::Target).size(), size_t{14});
+  }
+
+  void targetWithoutSegmentsIsSearched() {
+    auto* doc = w_->document();
+    QVERIFY(doc->replaceSegments(Role::Target, {}, "no segments"));
+    QVERIFY(w_->selectReferenceSegment("C-10"));
+    w_->comparePanel()->setCriterion(md::features::Criterion::Distance);
+    w_->comparePanel()->setMarkers(1);
+    w_->comparePanel()->setMirror(Mirror::On);
+    QVERIFY(match());
+    const auto m = w_->lastMatch();
+    QVERIFY(m && m->searched);
+    QCOMPARE(m->ranking.size(), size_t{md::ui::kSearchCount});
+    QCOMPARE(m->ranking.front().segment.label, std::string("found 1"));
+    // ll_qq_02_2.csv (not used here) has her C-10 at 2364..2520.
+    const auto& t = m->alignment.target;
+    QVERIFY2(t.start <= 2520 && 2364 <= t.end,
+             qPrintable(QString("%1..%2").arg(t.start).arg(t.end)));
+    QVERIFY(m->mirrored);
+    QVERIFY(w_->cursor()->isAligned());
+    QVERIFY(w_->statusBar()->currentMessage().contains("searched"));
+    doc->undoStack()->undo();
+    QCOMPARE(doc->segments(Role::Target).size(), size_t{14});
+    // Back to the engine's defaults for the tests after this one.
+    const md::analysis::MatchSettings defaults;
+    w_->comparePanel()->setCriterion(defaults.criterion.criterion);
+    w_->comparePanel()->setMarkers(defaults.criterion.markers);
+    w_->comparePanel()->setMirror(defaults.mirror);
   }
 
   void uiStaysResponsiveDuringAWholeTakeMatch() {

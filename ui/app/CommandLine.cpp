@@ -52,16 +52,32 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption shot(
       QStringLiteral("screenshot"),
       QStringLiteral("Write a PNG of the window once loaded and matched."), QStringLiteral("PATH"));
-  const QCommandLineOption quit(QStringLiteral("quit"),
-                                QStringLiteral("Exit once loading and the screenshot are done."));
+  const QCommandLineOption video(
+      QStringLiteral("export-video"),
+      QStringLiteral("Write an AVI (MJPG) of the 3D view over the aligned part (the whole "
+                     "timeline without a match), once loaded and matched."),
+      QStringLiteral("PATH"));
+  const QCommandLineOption quit(
+      QStringLiteral("quit"),
+      QStringLiteral("Exit once loading, the screenshot and the video are done."));
   const QCommandLineOption frame(QStringLiteral("frame"),
                                  QStringLiteral("Show frame N (1-based) after loading."),
                                  QStringLiteral("N"));
   const QCommandLineOption size(
       QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."), QStringLiteral("WxH"));
+  const QCommandLineOption layout(
+      QStringLiteral("layout"),
+      QStringLiteral("3D layout: side (by side, as recorded; default), overlay (waist frames at "
+                     "one spot) or ghost (overlay, reference see-through)."),
+      QStringLiteral("NAME"));
+  const QCommandLineOption camera(
+      QStringLiteral("camera"),
+      QStringLiteral("Camera preset: front (default), side, top or follow."),
+      QStringLiteral("NAME"));
   p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, criterion, markers, noMatch,
-                shot, quit, frame, size});
-  p.addPositionalArgument(QStringLiteral("REFERENCE"), QStringLiteral("The expert's take."),
+                shot, video, quit, frame, size, layout, camera});
+  p.addPositionalArgument(QStringLiteral("REFERENCE"),
+                          QStringLiteral("The expert's take, or a .motiondiff project alone."),
                           QStringLiteral("[REFERENCE"));
   p.addPositionalArgument(QStringLiteral("TARGET"), QStringLiteral("The novice's take."),
                           QStringLiteral("[TARGET]]"));
@@ -94,6 +110,12 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     if (files.size() > 0) o.reference = files[0];
     if (files.size() > 1) o.target = files[1];
   }
+  // Project: `motiondiff PROJECT.motiondiff` (its takes come from the file).
+  if (files.size() == 1 && files[0].endsWith(QLatin1String(".motiondiff"), Qt::CaseInsensitive))
+    std::swap(o.project, o.reference);
+  if (files.size() == 2 && (files[0].endsWith(QLatin1String(".motiondiff"), Qt::CaseInsensitive) ||
+                            files[1].endsWith(QLatin1String(".motiondiff"), Qt::CaseInsensitive)))
+    return fail(QStringLiteral("a project file comes alone: motiondiff PROJECT.motiondiff"));
   o.referenceSegments = p.value(refSeg);
   o.targetSegments = p.value(tgtSeg);
   o.segment = p.value(segment);
@@ -122,11 +144,24 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
   }
   o.match = !p.isSet(noMatch);
   o.screenshot = p.value(shot);
+  o.exportVideo = p.value(video);
+  if (p.isSet(video) && o.exportVideo.isEmpty())
+    return fail(QStringLiteral("--export-video wants a file path"));
   o.quit = p.isSet(quit);
   if (p.isSet(frame)) {
     bool ok = false;
     o.frame = p.value(frame).toLongLong(&ok);
     if (!ok || o.frame < 1) return fail(QStringLiteral("--frame wants a positive frame number"));
+  }
+  if (p.isSet(layout)) {
+    o.layout = p.value(layout).toLower();
+    if (o.layout != "side" && o.layout != "overlay" && o.layout != "ghost")
+      return fail(QStringLiteral("--layout wants side, overlay or ghost"));
+  }
+  if (p.isSet(camera)) {
+    o.camera = p.value(camera).toLower();
+    if (o.camera != "front" && o.camera != "side" && o.camera != "top" && o.camera != "follow")
+      return fail(QStringLiteral("--camera wants front, side, top or follow"));
   }
   if (p.isSet(size)) {
     const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(p.value(size));

@@ -1,7 +1,9 @@
 // The GUI's command line, parsed apart from running it so it can be tested:
-//   motiondiff [REFERENCE [TARGET]] [--demo] [--reference-segments CSV]
+//   motiondiff [REFERENCE [TARGET] | PROJECT.motiondiff] [--demo] [--reference-segments CSV]
 //              [--target-segments CSV] [--segment LABEL] [--mirror MODE]
-//              [--no-match] [--frame N] [--size WxH] [--screenshot PATH] [--quit]
+//              [--no-match] [--frame N] [--size WxH] [--screenshot PATH]
+//              [--layout side|overlay|ghost] [--camera front|side|top|follow]
+//              [--export-video PATH] [--quit]
 #pragma once
 
 #include <QSize>
@@ -13,6 +15,7 @@ namespace md::ui {
 struct GuiOptions {
   QString reference;          // expert's take
   QString target;             // novice's take
+  QString project;            // a .motiondiff project (instead of REFERENCE TARGET)
   bool demo = false;          // load the bundled demo takes (MOTIONDIFF_DEMO_DIR)
   QString referenceSegments;  // segment files (empty: TAKE.csv beside the take)
   QString targetSegments;
@@ -21,10 +24,13 @@ struct GuiOptions {
   QString criterion;                          // empty: the engine's default (MatchSettings{})
   int markers = 0;                            // 0: the engine's default
   bool match = true;                          // match once both takes are loaded
-  QString screenshot;  // PNG of the whole window, written once loading and matching are done
-  bool quit = false;   // exit once loading (and the screenshot) is done
-  qint64 frame = -1;   // 1-based cursor step to show after loading; -1: first
+  QString screenshot;   // PNG of the whole window, written once loading and matching are done
+  QString exportVideo;  // AVI of the 3D view (aligned part), written after the screenshot
+  bool quit = false;    // exit once loading (and the screenshot, the video) is done
+  qint64 frame = -1;    // 1-based cursor step to show after loading; -1: first
   QSize size{1280, 800};
+  QString layout = QStringLiteral("side");   // 3D layout: side, overlay, ghost
+  QString camera = QStringLiteral("front");  // camera preset: front, side, top, follow
 };
 
 struct ParsedCommandLine {

@@ -6,7 +6,9 @@
 #include "view/SceneView.h"
 #include "window/ComparePanel.h"
 #include "window/MainWindow.h"
+#include "window/VideoExport.h"
 
+#include <QAction>
 #include <QApplication>
 #include <QFileInfo>
 #include <QTimer>
@@ -18,7 +20,7 @@ namespace md::ui {
 
 int runGui(const GuiOptions& o) {
   MainWindow window;
-  const bool unattended = o.quit || !o.screenshot.isEmpty();
+  const bool unattended = o.quit || !o.screenshot.isEmpty() || !o.exportVideo.isEmpty();
   int exitCode = kExitOk;
   if (unattended) {
     // Nobody is there to close a modal box: say it on stderr and remember.
@@ -28,6 +30,8 @@ int runGui(const GuiOptions& o) {
     });
   }
   window.resize(o.size);
+  // Remembered geometry, folder, recent files (deterministic when unattended).
+  if (!unattended) window.restoreSettings();
   window.show();
 
   using Mirror = analysis::MatchSettings::Mirror;
@@ -37,6 +41,15 @@ int runGui(const GuiOptions& o) {
   if (!o.criterion.isEmpty())
     window.comparePanel()->setCriterion(features::parseCriterion(o.criterion.toStdString()));
   if (o.markers > 0) window.comparePanel()->setMarkers(o.markers);
+  // Through the View menu's actions, so the menu shows what the view does.
+  const QString layoutAction = o.layout == "overlay" ? QStringLiteral("layoutOverlay")
+                               : o.layout == "ghost" ? QStringLiteral("layoutGhost")
+                                                     : QStringLiteral("layoutSideBySide");
+  const QString cameraAction =
+      QStringLiteral("camera%1")
+          .arg(o.camera.left(1).toUpper() + o.camera.mid(1));  // cameraFront, cameraSide, ...
+  for (const QString& name : {layoutAction, cameraAction})
+    if (auto* a = window.findChild<QAction*>(name)) a->trigger();
 
   // The screenshot waits for three things: loading finished, the match (if
   // one runs) finished, and the GL view initialised and drawn once (before
@@ -78,6 +91,26 @@ int runGui(const GuiOptions& o) {
         if (exitCode == kExitOk) exitCode = kExitScreenshotFailed;
       }
     }
+    if (!o.exportVideo.isEmpty()) {
+      // Runs on the event loop (one frame per tick); quits when it ends.
+      VideoExporter* exporter = window.videoExporter();
+      QObject::connect(exporter, &VideoExporter::finished, &window,
+                       [&o, &exitCode](bool ok, const QString& message) {
+                         if (ok) {
+                           std::printf("motiondiff: %s\n", qUtf8Printable(message));
+                         } else {
+                           std::fprintf(stderr, "motiondiff: could not export %s: %s\n",
+                                        qUtf8Printable(o.exportVideo), qUtf8Printable(message));
+                           if (exitCode == kExitOk) exitCode = kExitVideoFailed;
+                         }
+                         if (o.quit) QCoreApplication::exit(exitCode);
+                       });
+      QString error;
+      if (exporter->start(o.exportVideo, 25.0, &window, &error)) return;
+      std::fprintf(stderr, "motiondiff: could not export %s: %s\n", qUtf8Printable(o.exportVideo),
+                   qUtf8Printable(error));
+      if (exitCode == kExitOk) exitCode = kExitVideoFailed;
+    }
     if (o.quit) QCoreApplication::exit(exitCode);
   };
   QObject::connect(window.sceneView(), &SceneView::frameRendered, &window, [st, finish] {
@@ -85,8 +118,9 @@ int runGui(const GuiOptions& o) {
     // Queued: never grab from inside paintGL.
     QTimer::singleShot(0, finish);
   });
-  QObject::connect(&window, &MainWindow::matchDone, &window, [st, finish](bool) {
-    st->matched = true;
+  QObject::connect(&window, &MainWindow::matchDone, &window, [&window, st, finish](bool) {
+    // A project may follow its match with the target motion it picked.
+    st->matched = !window.matcher()->isRunning();
     QTimer::singleShot(0, finish);
   });
   QObject::connect(window.loader(), &TakeLoader::idle, &window, [&window, &o, st, finish] {
@@ -95,20 +129,22 @@ int runGui(const GuiOptions& o) {
     st->loaded = true;
     // Matching starts once both takes are in, so a new user sees the
     // comparison at once.
-    if (o.match && window.matchAction()->isEnabled()) {
+    if (o.match && o.project.isEmpty() && window.matchAction()->isEnabled()) {
       if (!o.segment.isEmpty() && !window.selectReferenceSegment(o.segment))
         std::fprintf(stderr, "motiondiff: no reference segment labelled %s; matching %s\n",
                      qUtf8Printable(o.segment), "the selected one");
       window.startMatch();
     } else {
-      st->matched = true;
+      st->matched = !window.matcher()->isRunning();  // a project matches by itself
     }
     QTimer::singleShot(0, finish);
   });
 
   if (!o.reference.isEmpty()) window.openTake(Role::Reference, o.reference, o.referenceSegments);
   if (!o.target.isEmpty()) window.openTake(Role::Target, o.target, o.targetSegments);
-  if (o.reference.isEmpty() && o.target.isEmpty()) st->loaded = st->matched = true;
+  if (!o.project.isEmpty() && !window.openProject(o.project)) st->loaded = st->matched = true;
+  if (o.reference.isEmpty() && o.target.isEmpty() && o.project.isEmpty())
+    st->loaded = st->matched = true;
 
   const int rc = QApplication::exec();
   return rc != 0 ? rc : exitCode;

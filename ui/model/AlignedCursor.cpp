@@ -107,6 +107,40 @@ qint64 AlignedCursor::stepAtPlayTime(double t) const {
   return lo;
 }
 
+qint64 AlignedCursor::stepOfFrame(Role role, qint64 frame) const {
+  const Track& t = tracks_[index(role)];
+  if (t.frames <= 0 || stepCount_ <= 0) return 0;
+  frame = std::clamp<qint64>(frame, 0, t.frames - 1);
+  // Frames of this take as steps. The step rate is the finer of the two, so
+  // rounding back (frameAt) returns the same frame.
+  const auto steps = [&](qint64 frames) {
+    return static_cast<qint64>(std::llround(static_cast<double>(frames) / t.rate_hz * stepRate_));
+  };
+  if (!isAligned()) return clampStep(steps(frame));
+  const int r = index(role);
+  if (frame < start_[r]) return clampStep(before_ - steps(start_[r] - frame));
+  const qint64 last = before_ + static_cast<qint64>(path_.size()) - 1;
+  if (frame > end_[r]) return clampStep(last + steps(frame - end_[r]));
+  // Path coordinates never decrease: binary search for the first point there.
+  const qint64 rel = frame - start_[r];
+  const auto it = std::lower_bound(path_.begin(), path_.end(), rel, [r](const auto& pt, qint64 v) {
+    return (r == 0 ? pt.first : pt.second) < v;
+  });
+  return clampStep(before_ + static_cast<qint64>(it - path_.begin()));
+}
+
+double AlignedCursor::pairEndTime() const {
+  // As the unlooped timeline: the step after the last point comes 1/stepRate later.
+  return isAligned() ? pathTime_.back() + 1.0 / stepRate_ : 0.0;
+}
+
+double AlignedCursor::loopedPlayTime(double start, double t) const {
+  if (!loopsFrom(start)) return t;
+  const double t0 = pathTime_.front(), t1 = pairEndTime();
+  if (t < t1) return t;
+  return t0 + std::fmod(t - t0, t1 - t0);
+}
+
 void AlignedCursor::setStep(qint64 step) {
   const qint64 s = clampStep(step);
   if (s == step_) return;

@@ -68,6 +68,25 @@ class AlignedCursor : public QObject {
   // The last step whose play time is <= t (clamped to the timeline).
   qint64 stepAtPlayTime(double t) const;
 
+  // The inverse of frameAt: the step that shows `frame` of `role`. Inside the
+  // aligned motion it is the first path point with that frame (the target
+  // may wait on one reference frame, or the other way round); outside it, or
+  // without an alignment, the step where that take's own time reaches the
+  // frame. Clamped to the take and the timeline; 0 when the role has no take.
+  qint64 stepOfFrame(Role role, qint64 frame) const;
+  // The aligned motion's last frame per role (alignedStart: its first).
+  qint64 alignedEnd(Role role) const { return end_[index(role)]; }
+
+  // Looping the aligned pair: the play time at which its last point ends.
+  double pairEndTime() const;
+  // Whether playback started at play time `start` loops: with an alignment,
+  // when it starts before the pair ends (started after it, it just runs on).
+  bool loopsFrom(double start) const { return isAligned() && start < pairEndTime(); }
+  // Where looped playback started at `start` is at play time `t`: as played
+  // until the pair's end, then wrapped back to the pair's first point, over
+  // and over. Unchanged when it does not loop.
+  double loopedPlayTime(double start, double t) const;
+
  public slots:
   // Moves the cursor (clamped to the timeline). No signal when unchanged.
   void setStep(qint64 step);

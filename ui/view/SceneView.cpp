@@ -1,19 +1,26 @@
 #include "view/SceneView.h"
 
 #include "Theme.h"
+#include "body/BodyModel.h"
+#include "body/WaistFrame.h"
 #include "io/Take.h"
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QStringList>
 #include <QSurfaceFormat>
 #include <QWheelEvent>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
 
 #include <vtkActor.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkCommand.h>
+#include <vtkCoordinate.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGenericRenderWindowInteractor.h>
 #include <vtkGlyph3DMapper.h>
@@ -29,6 +36,8 @@
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 #include <vtkSphereSource.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
 #include <vtkTubeFilter.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -37,6 +46,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace md::ui {
 
@@ -47,6 +57,17 @@ constexpr double kMarkerRadius_mm = 22.0;  // larger than a real marker: readabl
 constexpr double kBoneRadius_mm = 9.0;     // thinner than the markers, so the joints read
 constexpr double kGridStep_mm = 500.0;
 constexpr double kGridMargin_mm = 1000.0;
+// Side by side, takes recorded on the same floor space would stand inside
+// each other: the target moves this far to the side (a body width and more).
+constexpr double kSideOffset_mm = 1500.0;
+// Overlay floor: a dancer in its waist frame stays within about a metre.
+constexpr double kOverlayFloor_mm = 2000.0;
+constexpr double kGhostOpacity = 0.35;
+// A waist gap at the shown frame: borrow the pose of a frame this close.
+constexpr qint64 kWaistSearch_frames = 30;
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
 
 struct Bounds {
   double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
@@ -73,7 +94,7 @@ struct Bounds {
 
 // The scene is z-up (VTK's camera view-up below); a take stored y-up or
 // x-up is rotated into it, keeping the frame right-handed.
-std::array<double, 3> toZUp(const md::Take& take, Eigen::Index frame, int marker) {
+Vec3 toZUp(const md::Take& take, Eigen::Index frame, int marker) {
   const double* p = take.positions.data() + frame * take.positions.cols() + 3 * marker;
   switch (take.vertical) {
     case md::Axis::Y:
@@ -85,6 +106,8 @@ std::array<double, 3> toZUp(const md::Take& take, Eigen::Index frame, int marker
   }
   return {p[0], p[1], p[2]};
 }
+
+std::array<double, 3> arr(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 
 bool shown(const md::Take& take, Eigen::Index frame, int marker) {
   if (!take.valid(frame, marker)) return false;
@@ -102,8 +125,24 @@ Bounds takeBounds(const md::Take& take) {
   const int markers = markersIn(take);
   for (Eigen::Index f = 0; f < take.positions.rows(); ++f)
     for (int m = 0; m < markers; ++m)
-      if (shown(take, f, m)) b.addPoint(toZUp(take, f, m));
+      if (shown(take, f, m)) b.addPoint(arr(toZUp(take, f, m)));
   return b;
+}
+
+// Scene point = M * (z-up lab point) + t.
+struct Placement {
+  Mat3 M = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+  Vec3 apply(const Vec3& p) const { return M * p + t; }
+};
+
+Bounds transformed(const Bounds& b, const Placement& pl) {
+  Bounds out;
+  if (b.empty()) return out;
+  for (int c = 0; c < 8; ++c)
+    out.addPoint(arr(pl.apply(
+        {(c & 1) ? b.hi[0] : b.lo[0], (c & 2) ? b.hi[1] : b.lo[1], (c & 4) ? b.hi[2] : b.lo[2]})));
+  return out;
 }
 
 void setColor(vtkProperty* p, const QColor& c) { p->SetColor(c.redF(), c.greenF(), c.blueF()); }
@@ -134,10 +173,29 @@ struct SceneView::Impl {
     vtkNew<vtkTubeFilter> tubes;
     vtkNew<vtkPolyDataMapper> boneMapper;
     vtkNew<vtkActor> boneActor;
+    vtkNew<vtkTextActor> legend;
     int boneCount = 0;
     qint64 frame = -1;
     int visible = 0;
     QColor color;
+    double opacity = 1.0;  // < 1: the Ghost
+
+    // Whole-take facts, computed once per take (setTake / setWaist).
+    Bounds labBounds;
+    body::WaistPoints waist;
+    bool waistOk = false;
+    Mat3 T0 = Mat3::Identity();  // core's levelling at the first valid waist frame
+    double pelvisHeight = 0.0;   // mean pelvis z over the take
+    Vec3 centre = Vec3::Zero();  // mean pelvis (or bounds centre): the lab mirror plane passes here
+    std::optional<Vec3> heading;  // mean forward direction in the lab, horizontal unit
+    bool mirrored = false;
+    Vec3 offset = Vec3::Zero();  // side-by-side shift (target only)
+
+    // At the displayed frame.
+    std::vector<Vec3> shownAt;  // per take marker, NaN when not drawn
+    std::optional<Vec3> pelvis;
+    bool inLab = true;      // drawn in lab coordinates
+    bool waistGap = false;  // Overlay wanted, no waist near this frame: hidden
   };
 
   SceneView* q;
@@ -154,6 +212,14 @@ struct SceneView::Impl {
   vtkNew<vtkPlaneSource> floor;
   vtkNew<vtkPolyDataMapper> floorMapper;
   vtkNew<vtkActor> floorActor;
+  vtkNew<vtkTextActor> noteActor;
+  QString noteText;
+
+  Layout layout = Layout::SideBySide;
+  CameraPreset preset = CameraPreset::Front;
+  double overlayHeight = 1000.0;  // where both pelvises stand in Overlay
+  bool sideShifted = false;
+  std::optional<Vec3> followAnchor;  // pelvis midpoint the camera offset refers to
 
   QMetaObject::Connection contextGone;
   bool cameraPending = true;
@@ -180,6 +246,7 @@ struct SceneView::Impl {
     renderer->GradientBackgroundOn();
     renderer->SetBackground(0.075, 0.085, 0.105);
     renderer->SetBackground2(0.20, 0.23, 0.28);
+    renderer->UseDepthPeelingOff();
     vtkNew<vtkLightKit> lights;
     lights->SetKeyLightIntensity(0.9);
     lights->AddLightsToRenderer(renderer);
@@ -187,6 +254,7 @@ struct SceneView::Impl {
     sphere->SetRadius(kMarkerRadius_mm);
     sphere->SetThetaResolution(20);
     sphere->SetPhiResolution(14);
+    int row = 0;
     for (Dancer& d : dancers) {
       d.points->SetDataTypeToDouble();
       d.cloud->SetPoints(d.points);
@@ -204,7 +272,7 @@ struct SceneView::Impl {
       d.actor->GetProperty()->SetSpecularPower(30);
       d.actor->VisibilityOff();
       renderer->AddActor(d.actor);
-      d.colors->SetNumberOfComponents(3);
+      d.colors->SetNumberOfComponents(4);
       d.colors->SetName("colors");
 
       d.bonePoints->SetDataTypeToDouble();
@@ -223,7 +291,27 @@ struct SceneView::Impl {
       d.boneActor->VisibilityOff();
       d.boneActor->PickableOff();
       renderer->AddActor(d.boneActor);
+
+      // The legend is drawn into the view, so screenshots and exported
+      // videos say which colour is which dancer. Reference on the upper row.
+      vtkTextProperty* tp = d.legend->GetTextProperty();
+      tp->SetFontSize(15);
+      tp->BoldOn();
+      tp->ShadowOn();
+      d.legend->SetPosition(12, 30 - 20 * row++);
+      d.legend->PickableOff();
+      renderer->AddActor2D(d.legend);
     }
+
+    noteActor->GetTextProperty()->SetFontSize(14);
+    noteActor->GetTextProperty()->SetColor(0.86, 0.88, 0.92);
+    noteActor->GetTextProperty()->SetVerticalJustificationToTop();
+    noteActor->GetTextProperty()->ShadowOn();
+    noteActor->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+    noteActor->SetPosition(0.012, 0.985);
+    noteActor->PickableOff();
+    noteActor->VisibilityOff();
+    renderer->AddActor2D(noteActor);
 
     floorMapper->SetInputConnection(floor->GetOutputPort());
     floorActor->SetMapper(floorMapper);
@@ -241,6 +329,12 @@ struct SceneView::Impl {
     gridActor->GetProperty()->LightingOff();
     gridActor->PickableOff();
     renderer->AddActor(gridActor);
+    // The reference is drawn last, so that in Ghost it blends over the
+    // target and the floor already in the framebuffer (see applyLook).
+    for (vtkActor* a : {dancers[0].boneActor.Get(), dancers[0].actor.Get()}) {
+      renderer->RemoveActor(a);
+      renderer->AddActor(a);
+    }
     rebuildFloor();
   }
 
@@ -257,41 +351,209 @@ struct SceneView::Impl {
   }
   void onRenderRequest(vtkObject*, unsigned long, void*) { q->update(); }
 
+  Dancer& dancer(Role r) { return dancers[index(r)]; }
+  bool overlaid() const { return layout != Layout::SideBySide; }
+
+  // ---- whole-take facts ---------------------------------------------------
+
+  // Waist points usable on this take: every marker in range, z-up (core's
+  // waist frame assumes it), and some frame where the frame can be built.
+  void bindWaist(Dancer& d) {
+    d.waistOk = false;
+    d.heading.reset();
+    d.T0.setIdentity();
+    d.pelvisHeight = 0.0;
+    const Bounds& b = d.labBounds;
+    d.centre =
+        b.empty() ? Vec3::Zero() : Vec3((b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, 0.0);
+    if (!d.take || d.take->vertical != md::Axis::Z) return;
+    const auto used = d.waist.markers();
+    if (used.empty()) return;
+    for (int m : used)
+      if (m < 0 || m >= markersIn(*d.take)) return;
+    const qint64 frames = d.take->frameCount();
+    // A sample of frames is plenty for means; T0 uses the first valid frame
+    // exactly as core's toWaistFrame does, so Overlay shows core's p''.
+    const qint64 stride = std::max<qint64>(1, frames / 2000);
+    Vec3 forward = Vec3::Zero(), g = Vec3::Zero();
+    int n = 0;
+    bool first = true;
+    for (qint64 f = 0; f < frames; ++f) {
+      if (!first && f % stride != 0) continue;
+      const auto pose = body::waistPose(*d.take, d.waist, f);
+      if (!pose) continue;
+      if (first) {
+        try {
+          d.T0 = body::tiltCorrection(pose->R);
+        } catch (const std::invalid_argument&) {
+          return;  // the waist lies on its side: no usable frame
+        }
+        first = false;
+      }
+      forward += Vec3(pose->R(0, 1), pose->R(1, 1), 0.0);
+      g += pose->G;
+      ++n;
+    }
+    if (n == 0) return;
+    d.waistOk = true;
+    g /= n;
+    d.centre = Vec3(g.x(), g.y(), 0.0);
+    d.pelvisHeight = g.z();
+    if (forward.norm() > 1e-9) d.heading = forward.normalized();
+  }
+
+  // The horizontal "front" the cameras and the side shift use: +y of the
+  // waist frame in Overlay, else the reference's (or the target's) mean
+  // heading, else -y (the camera then stands at -y, as it always did).
+  Vec3 forward() const {
+    if (overlaid() && (dancers[0].waistOk || dancers[1].waistOk)) return Vec3::UnitY();
+    for (const Dancer& d : dancers)
+      if (d.waistOk && d.heading) return *d.heading;
+    return -Vec3::UnitY();
+  }
+  Vec3 right() const { return forward().cross(Vec3::UnitZ()); }
+
+  // Which layout facts follow from the takes: the side shift, the common
+  // overlay height, the floor. Called whenever a take, waist or layout changes.
+  void refreshPlacement() {
+    Dancer& ref = dancer(Role::Reference);
+    Dancer& tgt = dancer(Role::Target);
+    ref.offset.setZero();
+    tgt.offset.setZero();
+    sideShifted = false;
+    if (ref.take && tgt.take && !ref.labBounds.empty() && !tgt.labBounds.empty()) {
+      // "The same space": the floor rectangles overlap by more than half of
+      // the smaller one (two takes of one lab, not partners a metre apart).
+      const Bounds& a = ref.labBounds;
+      const Bounds& b = tgt.labBounds;
+      const double ox = std::min(a.hi[0], b.hi[0]) - std::max(a.lo[0], b.lo[0]);
+      const double oy = std::min(a.hi[1], b.hi[1]) - std::max(a.lo[1], b.lo[1]);
+      const double areaA = (a.hi[0] - a.lo[0]) * (a.hi[1] - a.lo[1]);
+      const double areaB = (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]);
+      const double small = std::max(1.0, std::min(areaA, areaB));
+      if (ox > 0 && oy > 0 && ox * oy > 0.5 * small) {
+        sideShifted = true;
+        // To the reference's left: seen from the front, the target stands
+        // on the screen's right.
+        tgt.offset = -kSideOffset_mm * right();
+      }
+    }
+    double h = 0.0;
+    int n = 0;
+    for (const Dancer& d : dancers)
+      if (d.take && d.waistOk) {
+        h += d.pelvisHeight;
+        ++n;
+      }
+    overlayHeight = n ? h / n : 1000.0;
+    rebuildFloor();
+  }
+
+  // ---- per frame ---------------------------------------------------------
+
+  std::optional<body::WaistPose> poseNear(const Dancer& d, qint64 frame) const {
+    if (auto p = body::waistPose(*d.take, d.waist, frame)) return p;
+    for (qint64 k = 1; k <= kWaistSearch_frames; ++k) {
+      if (frame - k >= 0)
+        if (auto p = body::waistPose(*d.take, d.waist, frame - k)) return p;
+      if (frame + k < d.take->frameCount())
+        if (auto p = body::waistPose(*d.take, d.waist, frame + k)) return p;
+    }
+    return std::nullopt;
+  }
+
+  Placement labPlacement(const Dancer& d) const {
+    Placement pl;
+    if (d.mirrored) {
+      // Reflect through the vertical plane along the take's mean heading
+      // through its mean position: the dancer stays where it danced.
+      const Vec3 n = d.heading ? d.heading->cross(Vec3::UnitZ()) : Vec3::UnitX();
+      pl.M = Mat3::Identity() - 2.0 * n * n.transpose();
+      pl.t = 2.0 * n * n.dot(d.centre);
+    }
+    pl.t += d.offset;
+    return pl;
+  }
+
+  // nullopt: nothing to draw at this frame (Overlay, no waist near it).
+  std::optional<Placement> placement(Dancer& d, qint64 frame, std::optional<Vec3>* pelvis) {
+    d.inLab = !(overlaid() && d.waistOk);
+    d.waistGap = false;
+    if (d.inLab) {
+      const Placement pl = labPlacement(d);
+      if (d.waistOk)
+        if (auto pose = body::waistPose(*d.take, d.waist, frame)) *pelvis = pl.apply(pose->G);
+      return pl;
+    }
+    const auto pose = poseNear(d, frame);
+    if (!pose) {
+      d.waistGap = true;
+      return std::nullopt;
+    }
+    // core's p'' = T0 R^T (p - G), then mirrored about the pelvis' sagittal
+    // plane (x is the dancer's right), then stood at the common spot.
+    Placement pl;
+    pl.M = d.T0 * pose->R.transpose();
+    pl.t = -pl.M * pose->G;
+    if (d.mirrored) {
+      pl.M.row(0) *= -1.0;
+      pl.t.x() = -pl.t.x();
+    }
+    pl.t.z() += overlayHeight;
+    *pelvis = Vec3(0.0, 0.0, overlayHeight);
+    return pl;
+  }
+
   void showFrame(Dancer& d, qint64 frame) {
     d.points->Reset();
     d.colors->Reset();
     d.bonePoints->Reset();
     d.boneLines->Reset();
     d.frame = -1;
-    const bool colored = !d.markerColors.empty();
+    d.pelvis.reset();
+    d.waistGap = false;
+    d.shownAt.assign(d.take ? static_cast<size_t>(markersIn(*d.take)) : 0,
+                     Vec3::Constant(std::numeric_limits<double>::quiet_NaN()));
+    // Always a colour per marker (the dancer's where none is given), and the
+    // Ghost's opacity as its alpha: VTK 9.1's glyph mapper bakes the actor's
+    // opacity into its per-glyph colours when it rebuilds them and applies it
+    // again as the actor's, so a property opacity of 0.35 came out 0.12.
+    const auto alpha = static_cast<unsigned char>(std::lround(255.0 * d.opacity));
     if (d.take && frame >= 0 && frame < d.take->frameCount()) {
       d.frame = frame;
       const int markers = markersIn(*d.take);
-      for (int m = 0; m < markers; ++m)
-        if (shown(*d.take, frame, m)) {
-          const auto p = toZUp(*d.take, frame, m);
+      if (const auto pl = placement(d, frame, &d.pelvis)) {
+        Vec3 sum = Vec3::Zero();
+        for (int m = 0; m < markers; ++m) {
+          if (!shown(*d.take, frame, m)) continue;
+          const Vec3 p = pl->apply(toZUp(*d.take, frame, m));
+          d.shownAt[static_cast<size_t>(m)] = p;
+          sum += p;
           d.points->InsertNextPoint(p.data());
-          if (colored) {
-            QRgb c = m < static_cast<int>(d.markerColors.size()) ? d.markerColors[m] : 0;
-            if (qAlpha(c) == 0) c = d.color.rgb();
-            const unsigned char rgb[3] = {static_cast<unsigned char>(qRed(c)),
-                                          static_cast<unsigned char>(qGreen(c)),
-                                          static_cast<unsigned char>(qBlue(c))};
-            d.colors->InsertNextTypedTuple(rgb);
-          }
+          QRgb c = m < static_cast<int>(d.markerColors.size()) ? d.markerColors[m] : 0;
+          if (qAlpha(c) == 0) c = d.color.rgb();
+          const unsigned char rgba[4] = {static_cast<unsigned char>(qRed(c)),
+                                         static_cast<unsigned char>(qGreen(c)),
+                                         static_cast<unsigned char>(qBlue(c)), alpha};
+          d.colors->InsertNextTypedTuple(rgba);
         }
-      for (const auto& [a, b] : d.links) {
-        if (a < 0 || b < 0 || a >= markers || b >= markers) continue;
-        if (!shown(*d.take, frame, a) || !shown(*d.take, frame, b)) continue;
-        const vtkIdType ids[2] = {d.bonePoints->InsertNextPoint(toZUp(*d.take, frame, a).data()),
-                                  d.bonePoints->InsertNextPoint(toZUp(*d.take, frame, b).data())};
-        d.boneLines->InsertNextCell(2, ids);
+        for (const auto& [a, b] : d.links) {
+          if (a < 0 || b < 0 || a >= markers || b >= markers) continue;
+          if (!shown(*d.take, frame, a) || !shown(*d.take, frame, b)) continue;
+          const vtkIdType ids[2] = {
+              d.bonePoints->InsertNextPoint(d.shownAt[static_cast<size_t>(a)].data()),
+              d.bonePoints->InsertNextPoint(d.shownAt[static_cast<size_t>(b)].data())};
+          d.boneLines->InsertNextCell(2, ids);
+        }
+        // Without a waist the markers' centroid stands in for the pelvis.
+        if (!d.pelvis && d.points->GetNumberOfPoints() > 0)
+          d.pelvis = sum / static_cast<double>(d.points->GetNumberOfPoints());
       }
     }
     d.visible = static_cast<int>(d.points->GetNumberOfPoints());
     d.boneCount = static_cast<int>(d.boneLines->GetNumberOfCells());
-    d.cloud->GetPointData()->SetScalars(colored ? d.colors.Get() : nullptr);
-    d.mapper->SetScalarVisibility(colored);
+    d.cloud->GetPointData()->SetScalars(d.colors.Get());
+    d.mapper->SetScalarVisibility(true);
     d.points->Modified();
     d.colors->Modified();
     d.cloud->Modified();
@@ -302,13 +564,106 @@ struct SceneView::Impl {
     d.boneActor->SetVisibility(d.boneCount > 0);
   }
 
+  std::optional<Vec3> pelvisMidpoint() const {
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (const Dancer& d : dancers)
+      if (d.pelvis) {
+        sum += *d.pelvis;
+        ++n;
+      }
+    if (n == 0) return std::nullopt;
+    return sum / n;
+  }
+
+  // Follow: the camera moves with the pelvis midpoint, keeping its offset
+  // (and whatever orbit the user gave it).
+  void follow() {
+    const auto mid = pelvisMidpoint();
+    if (!mid) return;
+    if (preset == CameraPreset::Follow && followAnchor) {
+      const Vec3 delta = *mid - *followAnchor;
+      vtkCamera* cam = renderer->GetActiveCamera();
+      double p[3], f[3];
+      cam->GetPosition(p);
+      cam->GetFocalPoint(f);
+      cam->SetPosition(p[0] + delta.x(), p[1] + delta.y(), p[2] + delta.z());
+      cam->SetFocalPoint(f[0] + delta.x(), f[1] + delta.y(), f[2] + delta.z());
+    }
+    followAnchor = mid;
+  }
+
+  void applyLook() {
+    const bool ghost = layout == Layout::Ghost;
+    for (Role r : kRoles) {
+      Dancer& d = dancer(r);
+      const bool seeThrough = ghost && r == Role::Reference;
+      const double opacity = seeThrough ? kGhostOpacity : 1.0;
+      // Markers: through their colours' alpha (showFrame); bones: the actor's.
+      d.boneActor->GetProperty()->SetOpacity(opacity);
+      for (vtkActor* a : {d.actor.Get(), d.boneActor.Get()}) {
+        // Blended in the opaque pass, in draw order: VTK 9.1's translucent
+        // pass is order-independent translucency, extra full-screen passes
+        // that made Ghost frames four times as slow under llvmpipe. One
+        // see-through dancer drawn last needs no sorting.
+        a->SetForceOpaque(seeThrough);
+        // Back faces would blend a second time and make the ghost uneven.
+        a->GetProperty()->SetBackfaceCulling(seeThrough);
+      }
+      if (opacity != d.opacity) {
+        d.opacity = opacity;
+        showFrame(d, d.frame);
+      }
+      QString text = roleTitle(r) + QStringLiteral(" (") + roleSubject(r);
+      if (seeThrough) text += QStringLiteral(", see-through");
+      if (d.mirrored) text += QStringLiteral(", mirrored");
+      text += QStringLiteral(")");
+      if (!d.take) text += QStringLiteral(": not loaded");
+      d.legend->SetInput(text.toUtf8().constData());
+      // Half way to white: still reads as the dancer's colour, but never
+      // counts as a lit marker of that colour (tests and screenshots count them).
+      d.legend->GetTextProperty()->SetColor(
+          (1.0 + d.color.redF()) / 2, (1.0 + d.color.greenF()) / 2, (1.0 + d.color.blueF()) / 2);
+    }
+  }
+
+  void refreshNote() {
+    QStringList lines;
+    if (layout == Layout::SideBySide && sideShifted)
+      lines << QStringLiteral("Target shifted %1 m sideways: both takes used the same floor space")
+                   .arg(kSideOffset_mm / 1000.0, 0, 'f', 1);
+    for (Role r : kRoles) {
+      const Dancer& d = dancers[index(r)];
+      if (!d.take) continue;
+      if (overlaid() && !d.waistOk)
+        lines << QStringLiteral(
+                     "%1: no recognised marker set (no waist frame), shown in lab "
+                     "coordinates")
+                     .arg(roleTitle(r));
+      else if (d.waistGap)
+        lines << QStringLiteral("%1: waist markers missing near this frame").arg(roleTitle(r));
+    }
+    const QString text = lines.join(QLatin1Char('\n'));
+    if (text == noteText) return;
+    noteText = text;
+    noteActor->SetInput(text.toUtf8().constData());
+    noteActor->SetVisibility(!text.isEmpty());
+  }
+
   // Floor at the lab's z = 0 (or below the lowest marker, if a take dips under
   // it), a 0.5 m grid with brighter whole metres, covering everywhere either
   // dancer goes in the whole take plus a margin.
   void rebuildFloor() {
     Bounds all;
-    for (const Dancer& d : dancers)
-      if (d.take) all.add(takeBounds(*d.take));
+    for (const Dancer& d : dancers) {
+      if (!d.take) continue;
+      if (overlaid() && d.waistOk) {
+        all.addPoint({-kOverlayFloor_mm, -kOverlayFloor_mm, 0.0});
+        all.addPoint({kOverlayFloor_mm, kOverlayFloor_mm, 0.0});
+      } else {
+        all.add(transformed(d.labBounds, labPlacement(d)));
+      }
+    }
     if (all.empty()) {
       all.addPoint({-2000.0, -2000.0, 0.0});
       all.addPoint({2000.0, 2000.0, 1800.0});
@@ -348,6 +703,8 @@ struct SceneView::Impl {
     floor->Modified();
   }
 
+  // Fits the camera to both dancers at the displayed frames, looking from
+  // the preset's side (Follow: from where the camera looks now).
   void fitCamera() {
     Bounds b;
     for (const Dancer& d : dancers) {
@@ -367,11 +724,40 @@ struct SceneView::Impl {
     b.addPoint({b.lo[0], b.lo[1], grid->GetBounds()[4]});
     const double c[3] = {(b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, (b.lo[2] + b.hi[2]) / 2};
     vtkCamera* cam = renderer->GetActiveCamera();
+    const Vec3 fwd = forward();
+    const Vec3 up = Vec3::UnitZ();
+    Vec3 from = fwd + 0.3 * up;  // from the focal point towards the camera
+    Vec3 viewUp = up;
+    switch (preset) {
+      case CameraPreset::Front:
+        break;  // a coach's eye: in front, slightly from above
+      case CameraPreset::Side:
+        from = fwd.cross(up) + 0.3 * up;  // from the dancer's right
+        break;
+      case CameraPreset::Top:
+        from = up;
+        viewUp = fwd;  // the dancer's front at the top of the screen
+        break;
+      case CameraPreset::Follow: {
+        double p[3], f[3], u[3];
+        cam->GetPosition(p);
+        cam->GetFocalPoint(f);
+        cam->GetViewUp(u);
+        from = Vec3(p[0] - f[0], p[1] - f[1], p[2] - f[2]);
+        viewUp = Vec3(u[0], u[1], u[2]);
+        if (!(from.norm() > 1e-9) || !(viewUp.norm() > 1e-9)) {
+          from = fwd + 0.3 * up;
+          viewUp = up;
+        }
+        break;
+      }
+    }
+    from.normalize();
     cam->SetFocalPoint(c);
-    // A coach's eye: in front, a little to the side, slightly from above.
-    cam->SetPosition(c[0] + 0.5, c[1] - 1.0, c[2] + 0.4);
-    cam->SetViewUp(0, 0, 1);
+    cam->SetPosition(c[0] + from.x(), c[1] + from.y(), c[2] + from.z());
+    cam->SetViewUp(viewUp.data());
     cam->SetViewAngle(30.0);
+    cam->OrthogonalizeViewUp();
     const auto vb = b.vtk();
     renderer->ResetCamera(vb.data());
     // ResetCamera fits the bounding sphere, loose for two people side by
@@ -391,6 +777,7 @@ struct SceneView::Impl {
       renderer->ResetCameraClippingRange();
     }
     renderer->ResetCameraClippingRange();
+    followAnchor = pelvisMidpoint();
   }
 
   void forwardMouse(QMouseEvent* e, unsigned long event, int repeat = 0) {
@@ -438,9 +825,10 @@ struct SceneView::Impl {
 };
 
 SceneView::SceneView(QWidget* parent) : QOpenGLWidget(parent), d(std::make_unique<Impl>(this)) {
-  setMinimumSize(320, 240);
+  setMinimumSize(320, 200);
   setFocusPolicy(Qt::StrongFocus);
   for (Role r : kRoles) setColor(r, dancerColor(r));
+  d->applyLook();
 }
 
 SceneView::~SceneView() {
@@ -469,36 +857,55 @@ void SceneView::setDefaultSurfaceFormat() {
 }
 
 void SceneView::setTake(Role role, TakePtr take) {
-  Impl::Dancer& dn = d->dancers[index(role)];
+  Impl::Dancer& dn = d->dancer(role);
   dn.take = std::move(take);
-  dn.links.clear();  // bones and colours belonged to the old take
+  dn.links.clear();  // bones, colours and waist belonged to the old take
   dn.markerColors.clear();
-  d->showFrame(dn, dn.frame);
-  d->rebuildFloor();
+  dn.waist = {};
+  dn.labBounds = dn.take ? takeBounds(*dn.take) : Bounds{};
+  d->bindWaist(dn);
+  d->refreshPlacement();
+  for (Impl::Dancer& x : d->dancers) d->showFrame(x, x.frame);  // the side shift may change
+  d->applyLook();
+  d->refreshNote();
   d->cameraPending = true;  // fitted at the next paint, once the frames are current
   update();
 }
 
 void SceneView::setColor(Role role, const QColor& color) {
-  Impl::Dancer& dn = d->dancers[index(role)];
+  Impl::Dancer& dn = d->dancer(role);
   dn.color = color;
   md::ui::setColor(dn.actor->GetProperty(), color);
   md::ui::setColor(dn.boneActor->GetProperty(), color);
   d->showFrame(dn, dn.frame);  // markers without their own colour take the new one
+  d->applyLook();
   update();
 }
 
 void SceneView::setBones(Role role, std::vector<std::pair<int, int>> links) {
-  Impl::Dancer& dn = d->dancers[index(role)];
+  Impl::Dancer& dn = d->dancer(role);
   dn.links = std::move(links);
   d->showFrame(dn, dn.frame);
   update();
 }
 
+void SceneView::setWaist(Role role, const md::body::WaistPoints& waist) {
+  Impl::Dancer& dn = d->dancer(role);
+  dn.waist = waist;
+  d->bindWaist(dn);
+  d->refreshPlacement();
+  for (Impl::Dancer& x : d->dancers) d->showFrame(x, x.frame);
+  d->refreshNote();
+  d->cameraPending = true;  // the heading, hence the preset's direction, may change
+  update();
+}
+
+bool SceneView::hasWaist(Role role) const { return d->dancers[index(role)].waistOk; }
+
 int SceneView::boneCount(Role role) const { return d->dancers[index(role)].boneCount; }
 
 void SceneView::setMarkerColors(Role role, std::vector<QRgb> colors) {
-  Impl::Dancer& dn = d->dancers[index(role)];
+  Impl::Dancer& dn = d->dancer(role);
   dn.markerColors = std::move(colors);
   d->showFrame(dn, dn.frame);
   update();
@@ -506,9 +913,54 @@ void SceneView::setMarkerColors(Role role, std::vector<QRgb> colors) {
 
 QColor SceneView::color(Role role) const { return d->dancers[index(role)].color; }
 
+void SceneView::setLayout(Layout layout) {
+  if (layout == d->layout) return;
+  const bool moved = (layout == Layout::SideBySide) != (d->layout == Layout::SideBySide);
+  d->layout = layout;
+  if (moved) {
+    d->refreshPlacement();
+    for (Impl::Dancer& x : d->dancers) d->showFrame(x, x.frame);
+    d->cameraPending = true;  // the dancers are somewhere else now
+  }
+  d->applyLook();
+  d->refreshNote();
+  update();
+}
+
+SceneView::Layout SceneView::layout() const { return d->layout; }
+
+void SceneView::setMirrored(Role role, bool on) {
+  Impl::Dancer& dn = d->dancer(role);
+  if (dn.mirrored == on) return;
+  dn.mirrored = on;
+  d->rebuildFloor();
+  d->showFrame(dn, dn.frame);
+  d->applyLook();
+  update();
+}
+
+bool SceneView::isMirrored(Role role) const { return d->dancers[index(role)].mirrored; }
+
+void SceneView::setCameraPreset(CameraPreset preset) {
+  d->preset = preset;
+  if (preset == CameraPreset::Follow) {
+    // Keep the view the user has; follow from here on.
+    d->followAnchor = d->pelvisMidpoint();
+  } else {
+    d->fitCamera();
+    // Before the first paint the window has no size yet: fit again then.
+    d->cameraPending = !isValid();
+  }
+  update();
+}
+
+SceneView::CameraPreset SceneView::cameraPreset() const { return d->preset; }
+
 void SceneView::showFrames(qint64 reference, qint64 target) {
-  d->showFrame(d->dancers[index(Role::Reference)], reference);
-  d->showFrame(d->dancers[index(Role::Target)], target);
+  d->showFrame(d->dancer(Role::Reference), reference);
+  d->showFrame(d->dancer(Role::Target), target);
+  if (!d->cameraPending) d->follow();
+  d->refreshNote();
   update();
 }
 
@@ -521,6 +973,46 @@ void SceneView::resetCamera() {
   d->cameraPending = false;
   update();
 }
+
+std::optional<SceneView::Point> SceneView::displayedMarker(Role role, int marker) const {
+  const Impl::Dancer& dn = d->dancers[index(role)];
+  if (marker < 0 || marker >= static_cast<int>(dn.shownAt.size())) return std::nullopt;
+  const Vec3& p = dn.shownAt[static_cast<size_t>(marker)];
+  if (!p.allFinite()) return std::nullopt;
+  return arr(p);
+}
+
+std::optional<SceneView::Point> SceneView::displayedPelvis(Role role) const {
+  const auto& p = d->dancers[index(role)].pelvis;
+  if (!p) return std::nullopt;
+  return arr(*p);
+}
+
+QPointF SceneView::toWidget(const Point& p) const {
+  vtkRenderer* r = d->renderer;
+  r->SetWorldPoint(p[0], p[1], p[2], 1.0);
+  r->WorldToDisplay();
+  const double* v = r->GetDisplayPoint();
+  const qreal dpr = devicePixelRatioF();
+  const int* size = d->window->GetSize();
+  return {v[0] / dpr, (size[1] - v[1]) / dpr};
+}
+
+SceneView::Point SceneView::cameraDirection() const {
+  Point out{};
+  d->renderer->GetActiveCamera()->GetDirectionOfProjection(out.data());
+  return out;
+}
+
+SceneView::Point SceneView::cameraViewUp() const {
+  Point out{};
+  d->renderer->GetActiveCamera()->GetViewUp(out.data());
+  return out;
+}
+
+double SceneView::opacity(Role role) const { return d->dancers[index(role)].opacity; }
+
+QString SceneView::note() const { return d->noteText; }
 
 SceneView::Timing SceneView::lastTiming() const { return d->timing; }
 
@@ -560,6 +1052,11 @@ void SceneView::paintGL() {
   state->Reset();
   state->Push();
   state->vtkglDepthFunc(GL_LEQUAL);
+  // Straight alpha, as VTK sets it up itself: Qt leaves its own blending
+  // behind, and Ghost blends in the opaque pass.
+  state->vtkglEnable(GL_BLEND);
+  state->vtkglBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ONE,
+                                GL_ONE_MINUS_SRC_ALPHA);
   d->window->SetReadyForRendering(true);
   const auto r0 = Clock::now();
   d->window->Render();

@@ -116,9 +116,9 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   mirror_->setToolTip(
       tr("Partners dance mirror images: compare the novice as recorded, reflected, or whichever "
          "fits better"));
-  mirror_->setCurrentIndex(2);
-  // The criterion and n: the engine's defaults (MatchSettings{}) preselected.
+  // Mirror, criterion and n: the engine's defaults (MatchSettings{}) preselected.
   const analysis::MatchSettings defaults;
+  mirror_->setCurrentIndex(mirror_->findData(static_cast<int>(defaults.mirror)));
   criterion_ = new QComboBox(setup);
   criterion_->setObjectName(QStringLiteral("criterionCombo"));
   for (auto c : features::kBaseCriteria)

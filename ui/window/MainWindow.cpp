@@ -24,6 +24,7 @@
 #include <QMessageBox>
 #include <QPainter>
 #include <QProgressBar>
+#include <QScrollArea>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStatusBar>
@@ -70,6 +71,10 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
 
   buildUi();
   buildMenus();
+  buildProjectActions();
+  buildViews();
+  buildTimeline();
+  buildPlots();
 
   connect(loader_, &TakeLoader::started, this, [this](Role role, const QString& path) {
     busy_->show();
@@ -216,9 +221,19 @@ void MainWindow::buildUi() {
   auto* dock = new QDockWidget(tr("Comparison"), this);
   dock->setObjectName(QStringLiteral("compareDock"));
   dock->setFeatures(QDockWidget::NoDockWidgetFeatures);
-  dock->setWidget(panel_);
+  // Scrolls rather than forcing the window taller than a laptop screen.
+  auto* scroll = new QScrollArea(dock);
+  scroll->setWidget(panel_);
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  dock->setWidget(scroll);
   dock->setMinimumWidth(350);
   addDockWidget(Qt::RightDockWidgetArea, dock);
+  // The comparison panel runs the full height; the plots dock below the view
+  // only, so together they still fit a 1280 x 800 screen.
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
 
   frameStatus_ = new QLabel(this);
   busy_ = new QProgressBar(this);
@@ -234,7 +249,9 @@ void MainWindow::buildUi() {
 }
 
 void MainWindow::buildMenus() {
-  QMenu* file = menuBar()->addMenu(tr("&File"));
+  // The menus other parts add to (MainWindow*.cpp), kept as members.
+  QMenu* file = fileMenu_ = menuBar()->addMenu(tr("&File"));
+  file->setObjectName(QStringLiteral("fileMenu"));
   QAction* openRef = file->addAction(tr("Open &reference\u2026"), this,
                                      [this] { chooseAndOpen(Role::Reference); });
   openRef->setShortcut(QKeySequence::Open);
@@ -244,11 +261,14 @@ void MainWindow::buildMenus() {
   openTgt->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   openTgt->setStatusTip(tr("Open the novice's take"));
   file->addSeparator();
+  exportMenu_ = file->addMenu(tr("&Export"));
+  exportMenu_->setObjectName(QStringLiteral("exportMenu"));
+  file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
   quit->setMenuRole(QAction::QuitRole);
 
-  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QMenu* edit = editMenu_ = menuBar()->addMenu(tr("&Edit"));
   edit->setObjectName(QStringLiteral("editMenu"));
   QAction* undo = document_->undoStack()->createUndoAction(this, tr("&Undo"));
   undo->setShortcut(QKeySequence::Undo);
@@ -259,7 +279,8 @@ void MainWindow::buildMenus() {
   edit->addAction(undo);
   edit->addAction(redo);
 
-  QMenu* view = menuBar()->addMenu(tr("&View"));
+  QMenu* view = viewMenu_ = menuBar()->addMenu(tr("&View"));
+  view->setObjectName(QStringLiteral("viewMenu"));
   QAction* reset = view->addAction(tr("&Reset camera"), view_, &SceneView::resetCamera);
   reset->setShortcut(QKeySequence(Qt::Key_R));
 
@@ -267,7 +288,8 @@ void MainWindow::buildMenus() {
   analysis->addAction(matchAction_);
   analysis->addAction(cancelAction_);
 
-  QMenu* play = menuBar()->addMenu(tr("&Playback"));
+  QMenu* play = playMenu_ = menuBar()->addMenu(tr("&Playback"));
+  play->setObjectName(QStringLiteral("playbackMenu"));
   playAction_ = play->addAction(tr("&Play / pause"), this, &MainWindow::togglePlay);
   playAction_->setShortcut(QKeySequence(Qt::Key_Space));
   auto stepBy = [this](qint64 n) {
@@ -310,6 +332,7 @@ void MainWindow::onTakeChanged(Role role) {
   view_->setMarkerColors(Role::Target, {});
   view_->setTake(role, take);
   if (prepared) view_->setBones(role, prepared->model.links);
+  if (prepared) view_->setWaist(role, prepared->model.waist);  // Overlay / Ghost layouts
   legend_->setTake(role, take);
   updateActions();
   // The cursor then announces the frames, which the view and legend show.
@@ -400,6 +423,7 @@ void MainWindow::stopPlaying() {
 }
 
 void MainWindow::onPlayTick() {
+  if (playLoopTick()) return;  // looping the aligned pair (MainWindowTimeline.cpp)
   // Real time from the clock, not one step per tick: a slow frame drops
   // steps instead of slowing the dance down.
   // Play time (AlignedCursor): the reference's real time along the path.
@@ -419,6 +443,7 @@ void MainWindow::updateTitle() {
   else
     setWindowTitle(QStringLiteral("MotionDiff \u2014 %1 vs %2")
                        .arg(name(Role::Reference), name(Role::Target)));
+  setWindowTitle(decoratedTitle(windowTitle()));  // Project (MainWindowProject.cpp)
 }
 
 QSlider* MainWindow::slider() const { return slider_; }
@@ -455,6 +480,9 @@ void MainWindow::startMatch() {
   rq.reference = document_->prepared(Role::Reference);
   rq.target = document_->prepared(Role::Target);
   rq.referenceSegment = panel_->referenceSegment();
+  rq.targetSegments = document_->segments(Role::Target);
+  // A project's filter and DTW options, then what the panel shows on top.
+  rq.settings = projectSettings_;
   rq.settings.mirror = panel_->mirror();
   rq.settings.criterion.criterion = panel_->criterion();
   rq.settings.criterion.markers = panel_->markers();
@@ -479,6 +507,7 @@ void MainWindow::showRankedTarget(int row) {
   rq.target = document_->prepared(Role::Target);
   rq.referenceSegment = match_->alignment.reference;
   rq.targetSegment = t.segment;
+  rq.settings = projectSettings_;
   rq.settings.mirror =
       t.mirrored ? analysis::MatchSettings::Mirror::On : analysis::MatchSettings::Mirror::Off;
   rq.settings.criterion.criterion = panel_->criterion();
@@ -504,16 +533,18 @@ void MainWindow::onMatchFinished(const MatchResultPtr& result) {
   AlignedCursor::Path path;
   path.reserve(a.path.size());
   for (auto [i, j] : a.path) path.emplace_back(i, j);
-  const QString what = r->wholeTake
-                           ? tr("Whole takes aligned")
-                           : (picked ? tr("%1 (%2\u2013%3) aligned with target %4 (%5\u2013%6)")
-                                     : tr("%1 (%2\u2013%3) best matches target %4 (%5\u2013%6)"))
-                                 .arg(QString::fromStdString(a.reference.label))
-                                 .arg(a.reference.start)
-                                 .arg(a.reference.end)
-                                 .arg(QString::fromStdString(a.target.label))
-                                 .arg(a.target.start)
-                                 .arg(a.target.end);
+  const QString what =
+      r->wholeTake ? tr("Whole takes aligned")
+                   : (picked        ? tr("%1 (%2\u2013%3) aligned with target %4 (%5\u2013%6)")
+                      : r->searched ? tr("%1 (%2\u2013%3) searched for in the unsegmented target: "
+                                         "%4 at %5\u2013%6")
+                                    : tr("%1 (%2\u2013%3) best matches target %4 (%5\u2013%6)"))
+                         .arg(QString::fromStdString(a.reference.label))
+                         .arg(a.reference.start)
+                         .arg(a.reference.end)
+                         .arg(QString::fromStdString(a.target.label))
+                         .arg(a.target.start)
+                         .arg(a.target.end);
   panel_->setStatus(tr("%1%2. Cost %3, path of %4 points, %5 s.")
                         .arg(what, r->mirrored ? tr(", mirrored") : QString())
                         .arg(a.normalized, 0, 'f', a.normalized >= 100 ? 0 : 2)

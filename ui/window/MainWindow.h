@@ -3,6 +3,7 @@
 // (document, cursor, loader) and wires them; widgets only show and edit them.
 #pragma once
 
+#include "analysis/Project.h"  // Project (MainWindowProject.cpp)
 #include "io/TakeLoader.h"
 #include "model/Role.h"
 #include "work/MatchRunner.h"
@@ -12,9 +13,12 @@
 #include <QMainWindow>
 
 #include <functional>
+#include <optional>
 
 class QComboBox;
+class QDockWidget;
 class QLabel;
+class QMenu;
 class QProgressBar;
 class QSlider;
 class QTimer;
@@ -23,11 +27,16 @@ class QToolButton;
 namespace md::ui {
 
 class AlignedCursor;
+class AlignedTimeline;  // Timelines (MainWindowTimeline.cpp)
 class ComparePanel;
+class CostMatrixView;
+class DifferencePlot;
 class SceneView;
 class TakeDocument;
 class TakeLegend;
 class TimelineSlider;
+class VideoExporter;  // Views (MainWindowViews.cpp)
+class VideoPanel;
 
 class MainWindow : public QMainWindow {
   Q_OBJECT
@@ -60,7 +69,13 @@ class MainWindow : public QMainWindow {
   QSlider* slider() const;
   TimelineSlider* timeline() const { return slider_; }
   MatchRunner* matcher() const { return matcher_; }
+  // Views (MainWindowViews.cpp): the video panels, their docks, the exporter.
+  VideoPanel* videoPanel(Role role) const { return videoPanels_[index(role)]; }
+  QDockWidget* videoDock(Role role) const { return videoDocks_[index(role)]; }
+  VideoExporter* videoExporter() const { return videoExporter_; }
   ComparePanel* comparePanel() const { return panel_; }
+  DifferencePlot* differencePlot() const { return plot_; }
+  CostMatrixView* costMatrixView() const { return costView_; }
   QAction* matchAction() const { return matchAction_; }
   QAction* cancelAction() const { return cancelAction_; }
   QComboBox* speedCombo() const { return speed_; }
@@ -73,7 +88,47 @@ class MainWindow : public QMainWindow {
   double playSpeed() const;
   QString frameStatus() const;  // the status bar's permanent frame/time text
 
+  // Timelines (MainWindowTimeline.cpp)
+  AlignedTimeline* alignedTimeline() const { return alignedTimeline_; }
+  QAction* loopAction() const { return loopAction_; }  // loop the aligned pair
+  QAction* markInAction() const { return markInAction_; }
+  QAction* markOutAction() const { return markOutAction_; }
+
+  // Project (MainWindowProject.cpp)
+  // The answer to "save changes?" (on close, New or Open project while the
+  // document is modified). The default asks with a message box; tests
+  // install their own so nothing waits for a click.
+  enum class SaveAnswer { Save, Discard, Cancel };
+  using SaveQuestion = std::function<SaveAnswer()>;
+  void setSaveQuestion(SaveQuestion question) { saveQuestion_ = std::move(question); }
+  // The role a dropped take or segment file goes to when that is not clear;
+  // nullopt cancels. The default asks with a message box.
+  using RoleQuestion = std::function<std::optional<Role>(const QString& file)>;
+  void setRoleQuestion(RoleQuestion question) { roleQuestion_ = std::move(question); }
+  // Reads, and from then on keeps, the user's settings (QSettings
+  // "MotionDiff"): geometry, last folder, recent files, play speed, last
+  // criterion/markers/mirror. The application calls it; tests that do not
+  // never touch the user's settings.
+  void restoreSettings();
+  // Asks to save changes, reads the project (false, and an error naming the
+  // file, when refused), then loads its takes on the worker; once they are
+  // in, applies segments and notes, selects the pair and matches
+  // (projectOpened). Relative take paths are resolved against the file.
+  bool openProject(const QString& path);
+  bool saveProject(const QString& path);  // false: the error was reported
+  bool newProject();                      // false: the user kept the changes
+  QString projectPath() const { return projectPath_; }
+  bool loadSegments(Role role, const QString& csv);  // one undoable replace
+  bool saveSegments(Role role, const QString& csv);  // written atomically
+  // What dropping these files does: a project opens; one take goes into the
+  // empty role, two become reference and target; a CSV becomes segments.
+  void openFiles(const QStringList& paths);
+  QMenu* recentMenu() const { return recentMenu_; }
+
  signals:
+  // Project (MainWindowProject.cpp): the project's takes are in and its
+  // segments, notes and pair applied; false when a take was refused.
+  void projectOpened(bool ok);
   // A take could not be read: `text` names the file and the reason.
   void loadFailed(md::ui::Role role, const QString& path, const QString& text);
   // A match ended, with a result or not (cancelled, failed, not possible).
@@ -91,6 +146,7 @@ class MainWindow : public QMainWindow {
  private:
   void buildUi();
   void buildMenus();
+  void buildPlots();  // MainWindowPlots.cpp: the plot docks and their exports
   void chooseAndOpen(Role role);
   void onTakeChanged(Role role);
   void onFramesChanged(qint64 reference, qint64 target);
@@ -121,6 +177,8 @@ class MainWindow : public QMainWindow {
   ErrorReporter reporter_;
   MatchRunner* matcher_ = nullptr;
   ComparePanel* panel_ = nullptr;
+  DifferencePlot* plot_ = nullptr;
+  CostMatrixView* costView_ = nullptr;
   QAction* matchAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QComboBox* speed_ = nullptr;
@@ -129,6 +187,59 @@ class MainWindow : public QMainWindow {
   std::vector<RankedTarget> keepRanking_;  // shown again after showRankedTarget
   std::array<QString, 2> notes_;           // load notes per role (no marker set, ...)
   QString lastDir_;
+  QMenu* fileMenu_ = nullptr;    // File
+  QMenu* exportMenu_ = nullptr;  // File > Export
+  QMenu* editMenu_ = nullptr;    // Edit
+  QMenu* viewMenu_ = nullptr;    // View
+  QMenu* playMenu_ = nullptr;    // Playback
+
+  // Timelines (MainWindowTimeline.cpp)
+  void buildTimeline();
+  bool playLoopTick();  // one playback tick when looping the aligned pair
+  AlignedTimeline* alignedTimeline_ = nullptr;
+  QAction* loopAction_ = nullptr;
+  QAction* markInAction_ = nullptr;
+  QAction* markOutAction_ = nullptr;
+
+  // Views (MainWindowViews.cpp)
+  void buildViews();
+  std::array<VideoPanel*, 2> videoPanels_{};
+  std::array<QDockWidget*, 2> videoDocks_{};
+  VideoExporter* videoExporter_ = nullptr;
+
+ protected:
+  // Project (MainWindowProject.cpp)
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+ private:
+  // Project (MainWindowProject.cpp)
+  void buildProjectActions();
+  bool maybeSave();  // asks "save changes?" when modified; false: cancelled
+  bool chooseAndSaveProject();
+  void chooseSegmentFile(Role role, bool save);
+  void rememberFile(const QString& path);  // recent files (when persistent)
+  void rebuildRecentMenu();
+  void storeSettings();
+  void onProjectTakesIdle();
+  void onProjectMatchDone(bool ok);
+  void updateProjectActions();
+  QString decoratedTitle(const QString& title) const;  // project name, "*" when modified
+  SaveQuestion saveQuestion_;
+  RoleQuestion roleQuestion_;
+  QString projectPath_;
+  // The project's settings beyond what the panel shows, kept for saving.
+  analysis::MatchSettings projectSettings_;
+  std::optional<analysis::Project> opening_;  // a project whose takes are loading
+  QString openingPath_;
+  bool openingFailed_ = false;
+  std::optional<Segment> pendingTarget_;  // the pair's picked target motion
+  std::optional<int64_t> pendingStep_;    // the saved cursor step
+  QMenu* recentMenu_ = nullptr;
+  std::array<QAction*, 4> segmentActions_{};  // load ref, load tgt, save ref, save tgt
+  QAction* saveProjectAction_ = nullptr;
+  bool persistent_ = false;
 };
 
 }  // namespace md::ui

@@ -1,5 +1,7 @@
 #include "work/MatchJob.h"
 
+#include "analysis/MotionSearch.h"
+
 #include "features/Attention.h"
 #include "features/LocalCost.h"
 #include "features/SegmentFeatures.h"
@@ -51,19 +53,23 @@ MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
     if (mirroredTake) versions.push_back({&*mirroredTake, true});
 
     const Segment refSeg = whole ? analysis::wholeTake(ref) : *rq.referenceSegment;
+    const bool search = !whole && !rq.targetSegment && rq.targetSegments.empty();
     std::vector<Segment> candidates;
     if (rq.targetSegment && !whole)
       candidates.push_back(*rq.targetSegment);
-    else if (whole || tgt.segments.empty())
+    else if (whole)
       candidates.push_back(analysis::wholeTake(tgt));
     else
-      candidates = tgt.segments;
+      candidates = rq.targetSegments;
 
     auto result = std::make_shared<MatchResult>();
     result->wholeTake = whole;
+    result->searched = search;
     // Whole takes: a step per attention marker and one for the DTW.
     const int perAlign = whole ? std::max(1, settings.criterion.markers) + 1 : 1;
-    const int total = static_cast<int>(candidates.size() * versions.size()) * perAlign + 1;
+    // + 1 for the differences, + 1 for the cost matrix (a search: one step).
+    const int aligns = search ? 1 : static_cast<int>(candidates.size() * versions.size());
+    const int total = aligns * perAlign + 2;
     int done = 0;
     if (progress) progress(done, total);
     auto tick = [&] {
@@ -71,6 +77,28 @@ MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
     };
     double best = std::numeric_limits<double>::infinity();
     const analysis::PreparedTake* bestTake = nullptr;
+    if (search) {
+      analysis::SearchOptions so;
+      so.k = kSearchCount;
+      so.cancel = &cancel;
+      auto found = analysis::searchMotion(ref, refSeg, tgt, settings, so);
+      // Listed like segments, in the search's order and with its cost (the
+      // subsequence cost found them; the spans' own DTW costs favour short
+      // spans), named by that rank since the coach never named these places.
+      int place = 0;
+      for (analysis::Occurrence& o : found) {
+        o.span.label = "found " + std::to_string(++place);
+        o.alignment.target.label = o.span.label;
+        result->ranking.push_back({o.span, o.search_cost, o.mirrored});
+      }
+      if (!found.empty()) {
+        best = found.front().alignment.normalized;
+        result->mirrored = found.front().mirrored;
+        bestTake = result->mirrored ? versions.back().take : versions.front().take;
+        result->alignment = std::move(found.front().alignment);
+      }
+      tick();
+    }
     for (const Segment& cand : candidates) {
       RankedTarget row{cand, std::numeric_limits<double>::infinity(), false};
       for (const Version& v : versions) {
@@ -102,6 +130,18 @@ MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
     if (cancel.load()) throw match::Cancelled();
     result->differences =
         computeDifferences(ref, tgt, *bestTake, result->mirrored, result->alignment);
+    tick();
+    result->reference_rate_hz = ref.take.rate_hz;
+    try {
+      result->cost = analysis::reducedCostMatrix(ref, result->alignment.reference, *bestTake,
+                                                 result->alignment.target, settings,
+                                                 {.max_side = kCostMatrixSide, .cancel = &cancel});
+    } catch (const match::Cancelled&) {
+      throw;
+    } catch (const std::exception&) {
+      // Only a picture: the match itself stands without it.
+      result->cost = {};
+    }
     if (progress) progress(total, total);
     result->elapsed_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

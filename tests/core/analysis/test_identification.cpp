@@ -88,13 +88,15 @@ TEST(Identification, MirroringTheFollowerFindsTheSharedFigures) {
   // B and C dance C-1, C-10 and C-11 as partners: mirror images of each other.
   const auto& takes = demoTakes();
   std::vector<PreparedTake> b = {takes[0]}, c = {takes[1]};
-  auto plain = identify(b, c, with(Criterion::Distance, 8));
   auto s = with(Criterion::Distance, 8);
+  s.mirror = MatchSettings::Mirror::Off;
+  auto plain = identify(b, c, s);
   s.mirror = MatchSettings::Mirror::On;
   auto mirrored = identify(b, c, s);
   EXPECT_EQ(mirrored.score.references, 6);
   EXPECT_GT(mirrored.score.rate, plain.score.rate + 30.0);
   s.mirror = MatchSettings::Mirror::Either;
+  s.mirror_choice = MatchSettings::MirrorChoice::PerSegment;
   auto either = identify(b, c, s);
   EXPECT_GE(either.score.rate, plain.score.rate);
 }
@@ -197,7 +199,9 @@ TEST(Identification, ReproducesTheIndependentBaselineOnTheChaChaPool) {
   // method.md's independent implementation, same decisions: pool of all labelled
   // Cha-cha clips, each against all others. Its table: distance n=1 38.7,
   // velocity n=1 46.8 and n=4 54.8, acceleration n=4 66.1 and n=8 67.7.
+  // The baseline compares the takes as recorded.
   MatchSettings s;
+  s.mirror = MatchSettings::Mirror::Off;
   std::vector<PreparedTake> pool;
   for (const char* f : {"15", "ll_qq_02_2", "ll_qq_03_1", "ll_qq_03_2", "ll_qq_03_3", "ll_qq_03_4",
                         "ll_qq_04_2", "ll_qq_4_1"})
@@ -218,4 +222,24 @@ TEST(Identification, ReproducesTheIndependentBaselineOnTheChaChaPool) {
   EXPECT_NEAR(rate(Criterion::Velocity, 4).rate, 54.8, 0.06);
   EXPECT_NEAR(rate(Criterion::Acceleration, 4).rate, 66.1, 0.06);
   EXPECT_NEAR(rate(Criterion::Acceleration, 8).rate, 67.7, 0.06);
+}
+
+TEST(Identification, DefaultBeatsTheIndependentBaselineOnBothPoolMeasures) {
+  MD_REQUIRE_SHARED_DATA();
+  // The program default (docs/evaluation.md section 6) must stay above the
+  // baseline's best, 67.7 % on the pool and 45.0 % without the C-0 intro clips.
+  const MatchSettings s;
+  std::vector<PreparedTake> pool;
+  for (const char* f : {"15", "ll_qq_02_2", "ll_qq_03_1", "ll_qq_03_2", "ll_qq_03_3", "ll_qq_03_4",
+                        "ll_qq_04_2", "ll_qq_4_1"})
+    pool.push_back(
+        loadPreparedTake(test::sharedData(std::string("choreonet/c3d/") + f + ".c3d"),
+                         test::sharedData(std::string("choreonet/segments/") + f + ".csv"), s));
+  const auto all = identify(pool, pool, s);
+  const auto noIntro = identify(pool, pool, s, SegmentFilter{{"C-0"}});
+  EXPECT_EQ(all.score.slots, 62);
+  EXPECT_EQ(noIntro.score.slots, 20);
+  EXPECT_GT(all.score.rate, 67.7 + 0.06);
+  EXPECT_GT(noIntro.score.rate, 45.0 + 0.06);
+  EXPECT_FALSE(all.mirror_decisions.empty());
 }

@@ -1,0 +1,45 @@
+// The take-level mirroring decision. A dancer does not change side within a
+// take, so whether a target take is the mirror image of a reference take is
+// decided once per (reference take, target take) pair, from all of its
+// segments together, and then holds for every segment of the pair: a wrong
+// figure that happens to fit better reflected cannot compete on its own.
+//
+// Rule: for each reference segment of the pair, its best-match cost among the
+// pair's target segments, as recorded and as reflected; the target take is
+// taken as reflected when the median of the reflected best matches is lower.
+// A take against itself is one dancer on one side: never reflected. The rule
+// uses costs only, no labels.
+#pragma once
+
+#include <cstddef>
+#include <functional>
+#include <vector>
+
+namespace md::analysis {
+
+// costs[r][t]; NaN marks a pair that is not compared (a clip with itself).
+using CostTable = std::vector<std::vector<double>>;
+
+// The rule above for one block: rows of `recorded` and `reflected` are the
+// pair's reference segments, columns its target segments. A block without a
+// finite cost stays as recorded.
+bool reflectedFitsBetter(const CostTable& recorded, const CostTable& reflected);
+
+struct TakePairMirror {
+  size_t reference_take = 0, target_take = 0;  // indices into the take lists
+  bool reflected = false;
+};
+
+// Applies the decision to whole tables: reference row r belongs to take
+// ref_take[r], target column t to take target_take[t]. Returns, per cell, the
+// version its take pair chose; `decisions` (if given) gets one entry per pair
+// that has cells, in order of reference take then target take. Pairs for
+// which `same_take` is true stay as recorded. Throws std::invalid_argument
+// when the shapes disagree.
+CostTable choosePerTakePair(const CostTable& recorded, const CostTable& reflected,
+                            const std::vector<size_t>& ref_take,
+                            const std::vector<size_t>& target_take,
+                            const std::function<bool(size_t, size_t)>& same_take = {},
+                            std::vector<TakePairMirror>* decisions = nullptr);
+
+}  // namespace md::analysis

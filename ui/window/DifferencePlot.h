@@ -1,0 +1,104 @@
+// "Differences over time": each marker's distance (mm) from the expert along
+// the aligned pair of the last match, against the reference's clock, with a
+// vertical line at the shared cursor. By default the five markers that differ
+// most on average plus the mean of all markers; a checkable list picks others.
+// It observes the AlignedCursor itself: the line follows stepChanged (moved,
+// never rebuilt), and a click or drag on the plot moves the cursor to the path
+// point under the mouse. Curves hold one point per path point (NaN left out);
+// paths longer than 2000 points (whole takes) are thinned to each run's
+// minimum and maximum for drawing.
+#pragma once
+
+#include "work/MatchRunner.h"
+
+#include <QList>
+#include <QString>
+#include <QWidget>
+
+#include <vector>
+
+class QChart;
+class QChartView;
+class QGraphicsLineItem;
+class QLabel;
+class QLineSeries;
+class QListWidget;
+class QListWidgetItem;
+class QValueAxis;
+
+namespace md::ui {
+
+class AlignedCursor;
+
+class DifferencePlot : public QWidget {
+  Q_OBJECT
+
+ public:
+  // The "mean of all markers" curve, in shownMarkers() and setShownMarkers().
+  static constexpr int kMean = -1;
+  static constexpr int kDefaultTop = 5;
+
+  DifferencePlot(AlignedCursor* cursor, QWidget* parent = nullptr);
+
+  // Shows `result`'s differences (null clears). Picks the default markers.
+  void setResult(MatchResultPtr result);
+  MatchResultPtr result() const { return result_; }
+
+  // Marker indices (into Differences::names, or kMean) drawn, in list order.
+  QList<int> shownMarkers() const;
+  void setShownMarkers(const QList<int>& markers);
+  // Markers sorted by decreasing mean difference over the path.
+  const std::vector<int>& markersByMean() const { return byMean_; }
+
+  // Reference time (s) of path point p: the reference frame's time, spread
+  // evenly over the points where the reference holds still (as the cursor's
+  // play time), so the curve never doubles back.
+  double timeOfPathIndex(qint64 p) const;
+  // The path point nearest in time to `t_s` (-1 without a result).
+  qint64 pathIndexAtTime(double t_s) const;
+
+  QChart* chart() const { return chart_; }
+  QChartView* chartView() const { return view_; }
+  QListWidget* markerList() const { return list_; }
+  // The line's x in seconds, and whether it is shown (the cursor on our path).
+  bool cursorLineVisible() const;
+  double cursorLineTime() const { return lineTime_; }
+  // Where the plot shows (t_s, mm), in chartView() viewport coordinates.
+  QPoint viewportPosition(double t_s, double mm) const;
+
+  // PNG or SVG by the suffix of `path`, written atomically (QSaveFile).
+  bool exportImage(const QString& path, QString* error = nullptr) const;
+  // The differences of every marker along the path as CSV
+  // (analysis/DifferenceTable.h), written atomically.
+  bool exportTable(const QString& path, QString* error = nullptr) const;
+
+ signals:
+  void shownMarkersChanged();
+
+ protected:
+  bool eventFilter(QObject* watched, QEvent* event) override;
+
+ private:
+  void rebuildSeries();
+  void updateCursorLine();
+  bool cursorOnOurPath() const;
+  QPointF toChart(double t_s, double mm) const;
+  void seekTo(const QPoint& viewportPos);
+  void onItemChanged(QListWidgetItem* item);
+
+  AlignedCursor* cursor_;
+  MatchResultPtr result_;
+  std::vector<double> times_;  // per path point
+  std::vector<int> byMean_;
+  QChart* chart_ = nullptr;
+  QChartView* view_ = nullptr;
+  QValueAxis* axisX_ = nullptr;
+  QValueAxis* axisY_ = nullptr;
+  QGraphicsLineItem* line_ = nullptr;
+  QListWidget* list_ = nullptr;
+  QLabel* empty_ = nullptr;
+  double lineTime_ = 0.0;
+  bool filling_ = false;  // the list is being (re)filled: no rebuild per item
+};
+
+}  // namespace md::ui

@@ -1,0 +1,533 @@
+// Project files, segment files, recent files, drag and drop, "save
+// changes?" and the settings the window remembers (issue #5): the File
+// menu's session part. Reading and writing are core's (analysis/Project.h,
+// segment/SegmentFile.h); this wires them to the window.
+#include "window/MainWindow.h"
+
+#include "analysis/PreparedTake.h"
+#include "io/ProjectIO.h"
+#include "io/ReadError.h"
+#include "model/AlignedCursor.h"
+#include "model/TakeDocument.h"
+#include "segment/SegmentFile.h"
+#include "window/ComparePanel.h"
+
+#include <QAction>
+#include <QCloseEvent>
+#include <QComboBox>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QPushButton>
+#include <QSettings>
+#include <QStatusBar>
+#include <QUndoStack>
+#include <QUrl>
+
+namespace md::ui {
+
+namespace {
+
+QSettings userSettings() {
+  return QSettings(QStringLiteral("MotionDiff"), QStringLiteral("MotionDiff"));
+}
+
+QString projectFilter() { return QObject::tr("MotionDiff project (*.motiondiff);;All files (*)"); }
+QString segmentFilter() { return QObject::tr("Segment file (*.csv);;All files (*)"); }
+
+// The error text of a refused file: the reader's sentence names file and problem.
+QString reason(const std::exception& e) { return QString::fromStdString(e.what()); }
+
+}  // namespace
+
+void MainWindow::buildProjectActions() {
+  saveQuestion_ = [this] {
+    const auto b = QMessageBox::question(
+        this, tr("Save changes?"),
+        tr("The session has unsaved changes (segments, notes or takes). Save them as a "
+           "project?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
+    return b == QMessageBox::Save      ? SaveAnswer::Save
+           : b == QMessageBox::Discard ? SaveAnswer::Discard
+                                       : SaveAnswer::Cancel;
+  };
+  roleQuestion_ = [this](const QString& file) -> std::optional<Role> {
+    QMessageBox box(QMessageBox::Question, tr("Reference or target?"),
+                    tr("Use \u201C%1\u201D for the reference (expert) or the target (novice)?")
+                        .arg(QFileInfo(file).fileName()),
+                    QMessageBox::Cancel, this);
+    QPushButton* ref = box.addButton(tr("Reference"), QMessageBox::AcceptRole);
+    QPushButton* tgt = box.addButton(tr("Target"), QMessageBox::AcceptRole);
+    box.exec();
+    if (box.clickedButton() == ref) return Role::Reference;
+    if (box.clickedButton() == tgt) return Role::Target;
+    return std::nullopt;
+  };
+
+  // The File menu exists (buildMenus); the session items go at its top and
+  // the segment files after the takes.
+  QMenu* file = fileMenu_;
+  QAction* first = file->actions().isEmpty() ? nullptr : file->actions().first();
+  QAction* lastSeparator = nullptr;
+  for (QAction* a : file->actions())
+    if (a->isSeparator()) lastSeparator = a;
+
+  auto add = [this](const QString& text, const QString& name, auto slot) {
+    auto* a = new QAction(text, this);
+    a->setObjectName(name);
+    connect(a, &QAction::triggered, this, slot);
+    return a;
+  };
+  QAction* newAct =
+      add(tr("&New project"), QStringLiteral("newProjectAction"), [this] { newProject(); });
+  newAct->setShortcut(QKeySequence::New);
+  QAction* openAct = add(tr("Open &project\u2026"), QStringLiteral("openProjectAction"), [this] {
+    const QString path =
+        QFileDialog::getOpenFileName(this, tr("Open project"), lastDir_, projectFilter());
+    if (path.isEmpty()) return;
+    lastDir_ = QFileInfo(path).absolutePath();
+    openProject(path);
+  });
+  openAct->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
+  saveProjectAction_ = add(tr("&Save project"), QStringLiteral("saveProjectAction"), [this] {
+    if (projectPath_.isEmpty())
+      chooseAndSaveProject();
+    else
+      saveProject(projectPath_);
+  });
+  saveProjectAction_->setShortcut(QKeySequence::Save);
+  QAction* saveAs = add(tr("Save project &as\u2026"), QStringLiteral("saveProjectAsAction"),
+                        [this] { chooseAndSaveProject(); });
+  saveAs->setShortcut(QKeySequence::SaveAs);
+  recentMenu_ = new QMenu(tr("Open &recent"), this);
+  recentMenu_->setObjectName(QStringLiteral("recentMenu"));
+  // Rebuilt on show: a file may have vanished since.
+  connect(recentMenu_, &QMenu::aboutToShow, this, &MainWindow::rebuildRecentMenu);
+  file->insertActions(first, {newAct, openAct});
+  file->insertMenu(first, recentMenu_);
+  file->insertActions(first, {saveProjectAction_, saveAs});
+  file->insertSeparator(first);
+
+  const char* names[4] = {"loadReferenceSegmentsAction", "loadTargetSegmentsAction",
+                          "saveReferenceSegmentsAction", "saveTargetSegmentsAction"};
+  for (int k = 0; k < 4; ++k) {
+    const Role role = k % 2 == 0 ? Role::Reference : Role::Target;
+    const bool save = k >= 2;
+    const QString text = save ? tr("Save %1 segments\u2026").arg(roleTitle(role).toLower())
+                              : tr("Load %1 segments\u2026").arg(roleTitle(role).toLower());
+    segmentActions_[k] = add(text, QString::fromLatin1(names[k]),
+                             [this, role, save] { chooseSegmentFile(role, save); });
+  }
+  if (lastSeparator) {
+    file->insertSeparator(lastSeparator);
+    file->insertActions(lastSeparator, {segmentActions_.begin(), segmentActions_.end()});
+  } else {
+    file->addSeparator();
+    for (QAction* a : segmentActions_) file->addAction(a);
+  }
+
+  setAcceptDrops(true);
+  connect(document_, &TakeDocument::modifiedChanged, this, [this] { updateTitle(); });
+  connect(document_, &TakeDocument::takeChanged, this, &MainWindow::updateProjectActions);
+  connect(loader_, &TakeLoader::loaded, this,
+          [this](Role, const PreparedPtr& p) { rememberFile(toQString(p->file)); });
+  connect(loader_, &TakeLoader::failed, this, [this] {
+    if (opening_) openingFailed_ = true;
+  });
+  connect(loader_, &TakeLoader::idle, this, &MainWindow::onProjectTakesIdle);
+  connect(this, &MainWindow::matchDone, this, &MainWindow::onProjectMatchDone);
+  updateProjectActions();
+}
+
+void MainWindow::updateProjectActions() {
+  for (int k = 0; k < 4; ++k)
+    segmentActions_[k]->setEnabled(document_->has(k % 2 == 0 ? Role::Reference : Role::Target));
+}
+
+QString MainWindow::decoratedTitle(const QString& title) const {
+  QString t = title;
+  if (!projectPath_.isEmpty()) t += QStringLiteral(" \u2014 ") + QFileInfo(projectPath_).fileName();
+  if (document_->isModified()) t += QLatin1Char('*');
+  return t;
+}
+
+bool MainWindow::maybeSave() {
+  if (!document_->isModified()) return true;
+  switch (saveQuestion_ ? saveQuestion_() : SaveAnswer::Cancel) {
+    case SaveAnswer::Save:
+      return projectPath_.isEmpty() ? chooseAndSaveProject() : saveProject(projectPath_);
+    case SaveAnswer::Discard:
+      return true;
+    case SaveAnswer::Cancel:
+      break;
+  }
+  return false;
+}
+
+bool MainWindow::chooseAndSaveProject() {
+  QString path = QFileDialog::getSaveFileName(
+      this, tr("Save project"),
+      projectPath_.isEmpty() ? lastDir_ + QStringLiteral("/session.motiondiff") : projectPath_,
+      projectFilter());
+  if (path.isEmpty()) return false;
+  if (!isProjectFile(path)) path += QLatin1String(analysis::kProjectExtension);
+  lastDir_ = QFileInfo(path).absolutePath();
+  return saveProject(path);
+}
+
+bool MainWindow::newProject() {
+  if (!maybeSave()) return false;
+  cancelMatch();
+  opening_.reset();
+  pendingTarget_.reset();
+  pendingStep_.reset();
+  for (Role r : kRoles) document_->setTake(r, nullptr);
+  document_->markSaved();
+  projectPath_.clear();
+  projectSettings_ = {};
+  updateTitle();
+  return true;
+}
+
+bool MainWindow::saveProject(const QString& path) {
+  ProjectState st;
+  st.settings = projectSettings_;
+  // What the panel shows is what the coach chose.
+  st.settings.criterion.criterion = panel_->criterion();
+  st.settings.criterion.markers = panel_->markers();
+  st.settings.mirror = panel_->mirror();
+  st.pair.reference = panel_->referenceSegment();
+  // A target motion picked from the ranking (not the best one) is kept.
+  if (match_ && !match_->wholeTake && st.pair.reference && !match_->ranking.empty() &&
+      match_->alignment.reference == *st.pair.reference &&
+      !(match_->alignment.target == match_->ranking.front().segment))
+    st.pair.target = match_->alignment.target;
+  st.view = analysis::ProjectView{cursor_->step(), playSpeed()};
+  try {
+    analysis::writeProject(toPath(path), projectFromDocument(*document_, st));
+  } catch (const std::exception& e) {
+    if (reporter_)
+      reporter_(
+          tr("Could not save the project"),
+          tr("MotionDiff could not save the project \u201C%1\u201D.\n\n%2").arg(path, reason(e)));
+    return false;
+  }
+  projectPath_ = QFileInfo(path).absoluteFilePath();
+  document_->markSaved();
+  rememberFile(projectPath_);
+  updateTitle();
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
+  return true;
+}
+
+bool MainWindow::openProject(const QString& path) {
+  // Read first: a file that cannot be opened should not cost the session.
+  analysis::Project p;
+  try {
+    p = analysis::readProject(toPath(path));
+  } catch (const std::exception& e) {
+    if (reporter_)
+      reporter_(
+          tr("Could not open the project"),
+          tr("MotionDiff could not open the project \u201C%1\u201D.\n\n%2").arg(path, reason(e)));
+    statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
+    return false;
+  }
+  if (!maybeSave()) return false;
+  cancelMatch();
+  pendingTarget_.reset();
+  pendingStep_.reset();
+  projectSettings_ = p.settings;
+  panel_->setCriterion(p.settings.criterion.criterion);
+  panel_->setMarkers(p.settings.criterion.markers);
+  panel_->setMirror(p.settings.mirror);
+  if (p.view) {
+    const int i = speed_->findData(p.view->play_speed);
+    if (i >= 0) speed_->setCurrentIndex(i);
+  }
+  openingPath_ = QFileInfo(path).absoluteFilePath();
+  openingFailed_ = false;
+  opening_ = p;
+  bool loading = false;
+  for (Role r : kRoles) {
+    const analysis::ProjectTake& t = r == Role::Reference ? p.reference : p.target;
+    if (t.file.empty()) {
+      document_->setTake(r, nullptr);
+    } else {
+      loader_->load(r, toQString(t.file));
+      loading = true;
+    }
+  }
+  statusBar()->showMessage(tr("Opening project %1\u2026").arg(QFileInfo(path).fileName()));
+  if (!loading) onProjectTakesIdle();
+  return true;
+}
+
+void MainWindow::onProjectTakesIdle() {
+  if (!opening_) return;
+  const analysis::Project p = std::move(*opening_);
+  opening_.reset();
+  // A take that was refused leaves its role empty, not holding the previous
+  // session's take (which saving would then write into this project).
+  for (Role r : kRoles) {
+    const analysis::ProjectTake& t = r == Role::Reference ? p.reference : p.target;
+    if (document_->has(r) && QFileInfo(document_->path(r)).absoluteFilePath() !=
+                                 QFileInfo(toQString(t.file)).absoluteFilePath())
+      document_->setTake(r, nullptr);
+  }
+  applyProjectToDocument(*document_, p);
+  projectPath_ = openingPath_;
+  rememberFile(projectPath_);
+  updateTitle();
+
+  // The pair: the reference motion (or the whole takes), then the match; a
+  // picked target is shown once the ranking is in (onProjectMatchDone).
+  QComboBox* combo = panel_->segmentCombo();
+  int pick = 0;
+  if (p.pair.reference) {
+    const auto& segs = document_->segments(Role::Reference);
+    for (size_t k = 0; k < segs.size(); ++k)
+      if (segs[k] == *p.pair.reference) pick = static_cast<int>(k) + 1;
+    if (pick == 0 && !selectReferenceSegment(QString::fromStdString(p.pair.reference->label)))
+      pick = -1;
+  }
+  if (pick >= 0 && pick < combo->count()) combo->setCurrentIndex(pick);
+  pendingTarget_ = p.pair.target;
+  if (p.view) pendingStep_ = p.view->step;
+  statusBar()->showMessage(tr("Opened project %1").arg(QFileInfo(projectPath_).fileName()), 6000);
+  emit projectOpened(!openingFailed_);
+  if (matchAction_->isEnabled()) {
+    startMatch();
+  } else if (pendingStep_) {
+    cursor_->setStep(*pendingStep_);
+    pendingStep_.reset();
+  }
+}
+
+void MainWindow::onProjectMatchDone(bool ok) {
+  if (!ok || !match_) {
+    pendingTarget_.reset();
+    pendingStep_.reset();
+    return;
+  }
+  if (pendingTarget_) {
+    const Segment want = *pendingTarget_;
+    pendingTarget_.reset();
+    for (size_t row = 0; row < match_->ranking.size(); ++row)
+      if (match_->ranking[row].segment == want && !(match_->alignment.target == want)) {
+        showRankedTarget(static_cast<int>(row));
+        return;  // the step is applied after that match
+      }
+  }
+  if (pendingStep_) {
+    cursor_->setStep(*pendingStep_);
+    pendingStep_.reset();
+  }
+}
+
+bool MainWindow::loadSegments(Role role, const QString& csv) {
+  if (!document_->has(role)) return false;
+  std::vector<Segment> segs;
+  try {
+    segs = segment::readSegments(toPath(csv), document_->prepared(role)->take.frameCount());
+  } catch (const std::exception& e) {
+    if (reporter_)
+      reporter_(tr("Could not load the segments"),
+                tr("MotionDiff could not load \u201C%1\u201D as the %2 take's segments.\n\n%3")
+                    .arg(csv, roleTitle(role).toLower(), reason(e)));
+    return false;
+  }
+  document_->replaceSegments(
+      role, std::move(segs),
+      tr("Load %1 segments from %2").arg(roleTitle(role).toLower(), QFileInfo(csv).fileName()));
+  rememberFile(csv);
+  return true;
+}
+
+bool MainWindow::saveSegments(Role role, const QString& csv) {
+  if (!document_->has(role)) return false;
+  try {
+    segment::writeSegments(toPath(csv), document_->segments(role));
+  } catch (const std::exception& e) {
+    if (reporter_)
+      reporter_(tr("Could not save the segments"),
+                tr("MotionDiff could not save the %1 take's segments to \u201C%2\u201D.\n\n%3")
+                    .arg(roleTitle(role).toLower(), csv, reason(e)));
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(csv).fileName()), 4000);
+  return true;
+}
+
+void MainWindow::chooseSegmentFile(Role role, bool save) {
+  const QString title =
+      (save ? tr("Save %1 segments") : tr("Load %1 segments")).arg(roleTitle(role).toLower());
+  QString start = lastDir_;
+  if (document_->has(role))
+    start = QFileInfo(document_->path(role)).absolutePath() + QLatin1Char('/') +
+            QFileInfo(document_->path(role)).completeBaseName() + QStringLiteral(".csv");
+  const QString path = save ? QFileDialog::getSaveFileName(this, title, start, segmentFilter())
+                            : QFileDialog::getOpenFileName(this, title, start, segmentFilter());
+  if (path.isEmpty()) return;
+  lastDir_ = QFileInfo(path).absolutePath();
+  if (save)
+    saveSegments(role, path);
+  else
+    loadSegments(role, path);
+}
+
+void MainWindow::openFiles(const QStringList& paths) {
+  QStringList takes, csvs;
+  for (const QString& p : paths) {
+    if (isProjectFile(p)) {
+      openProject(p);  // a project replaces the session: the rest is ignored
+      return;
+    }
+    (isSegmentFile(p) ? csvs : takes) << p;
+  }
+  if (takes.size() >= 2) {
+    openTake(Role::Reference, takes[0]);
+    openTake(Role::Target, takes[1]);
+  } else if (takes.size() == 1) {
+    std::optional<Role> role;
+    if (!document_->has(Role::Reference))
+      role = Role::Reference;
+    else if (!document_->has(Role::Target))
+      role = Role::Target;
+    else if (roleQuestion_)
+      role = roleQuestion_(takes[0]);
+    if (role) openTake(*role, takes[0]);
+  }
+  for (const QString& csv : csvs) {
+    std::optional<Role> role;
+    if (document_->has(Role::Reference) != document_->has(Role::Target))
+      role = document_->has(Role::Reference) ? Role::Reference : Role::Target;
+    else if (document_->hasBoth() && roleQuestion_)
+      role = roleQuestion_(csv);
+    if (!role) {
+      if (!document_->has(Role::Reference) && !document_->has(Role::Target) && reporter_)
+        reporter_(tr("No take for the segments"),
+                  tr("Open a take before loading the segment file \u201C%1\u201D.")
+                      .arg(QFileInfo(csv).fileName()));
+      continue;
+    }
+    loadSegments(*role, csv);
+  }
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event) {
+  const QMimeData* m = event->mimeData();
+  if (m && m->hasUrls())
+    for (const QUrl& u : m->urls())
+      if (u.isLocalFile()) {
+        event->acceptProposedAction();
+        return;
+      }
+}
+
+void MainWindow::dropEvent(QDropEvent* event) {
+  QStringList paths;
+  if (const QMimeData* m = event->mimeData())
+    for (const QUrl& u : m->urls())
+      if (u.isLocalFile()) paths << u.toLocalFile();
+  if (paths.isEmpty()) return;
+  event->acceptProposedAction();
+  openFiles(paths);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (!maybeSave()) {
+    event->ignore();
+    return;
+  }
+  storeSettings();
+  event->accept();
+}
+
+void MainWindow::rememberFile(const QString& path) {
+  if (!persistent_ || path.isEmpty()) return;
+  RecentFiles::add(path);
+  if (!QFileInfo(path).isDir()) {
+    lastDir_ = QFileInfo(path).absolutePath();
+    userSettings().setValue(QStringLiteral("lastDirectory"), lastDir_);
+  }
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+  recentMenu_->clear();
+  const QStringList files = RecentFiles::list();
+  for (const QString& f : files) {
+    QAction* a = recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] {
+      if (isProjectFile(f)) {
+        openProject(f);
+      } else {
+        openFiles({f});
+      }
+    });
+    a->setToolTip(f);
+    a->setData(f);
+    // Greyed: the file moved or was deleted since (it stays until cleared).
+    if (!QFileInfo::exists(f)) {
+      a->setEnabled(false);
+      a->setText(tr("%1 (missing)").arg(QFileInfo(f).fileName()));
+    }
+  }
+  if (files.isEmpty()) recentMenu_->addAction(tr("No recent files"))->setEnabled(false);
+  recentMenu_->addSeparator();
+  recentMenu_->addAction(tr("&Clear recent files"), this, [this] {
+    RecentFiles::clear();
+    rebuildRecentMenu();
+  });
+}
+
+void MainWindow::restoreSettings() {
+  persistent_ = true;
+  QSettings s = userSettings();
+  if (const QByteArray g = s.value(QStringLiteral("window/geometry")).toByteArray(); !g.isEmpty())
+    restoreGeometry(g);
+  if (const QByteArray st = s.value(QStringLiteral("window/state")).toByteArray(); !st.isEmpty())
+    restoreState(st);
+  const QString dir = s.value(QStringLiteral("lastDirectory")).toString();
+  if (!dir.isEmpty() && QFileInfo(dir).isDir()) lastDir_ = dir;
+  const int speed = speed_->findData(s.value(QStringLiteral("playSpeed"), 1.0).toDouble());
+  if (speed >= 0) speed_->setCurrentIndex(speed);
+  s.beginGroup(QStringLiteral("match"));
+  if (const auto c = features::tryParseCriterion(
+          s.value(QStringLiteral("criterion")).toString().toStdString()))
+    panel_->setCriterion(*c);
+  if (const int n = s.value(QStringLiteral("markers"), 0).toInt(); n > 0) panel_->setMarkers(n);
+  const QString mirror = s.value(QStringLiteral("mirror")).toString();
+  using Mirror = analysis::MatchSettings::Mirror;
+  if (mirror == QLatin1String("off")) panel_->setMirror(Mirror::Off);
+  if (mirror == QLatin1String("on")) panel_->setMirror(Mirror::On);
+  if (mirror == QLatin1String("either")) panel_->setMirror(Mirror::Either);
+  s.endGroup();
+  rebuildRecentMenu();
+}
+
+void MainWindow::storeSettings() {
+  if (!persistent_) return;
+  QSettings s = userSettings();
+  s.setValue(QStringLiteral("window/geometry"), saveGeometry());
+  s.setValue(QStringLiteral("window/state"), saveState());
+  s.setValue(QStringLiteral("lastDirectory"), lastDir_);
+  s.setValue(QStringLiteral("playSpeed"), playSpeed());
+  s.beginGroup(QStringLiteral("match"));
+  s.setValue(QStringLiteral("criterion"),
+             QString::fromStdString(std::string(features::criterionName(panel_->criterion()))));
+  s.setValue(QStringLiteral("markers"), panel_->markers());
+  using Mirror = analysis::MatchSettings::Mirror;
+  const Mirror m = panel_->mirror();
+  s.setValue(QStringLiteral("mirror"), m == Mirror::Off  ? QStringLiteral("off")
+                                       : m == Mirror::On ? QStringLiteral("on")
+                                                         : QStringLiteral("either"));
+  s.endGroup();
+}
+
+}  // namespace md::ui

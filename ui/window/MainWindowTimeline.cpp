@@ -1,0 +1,126 @@
+// MainWindow's timelines: the aligned-timeline widget between the 3D view and
+// the transport row, segment marking and notes, and looping the aligned pair.
+// Kept apart from MainWindow.cpp so that this feature's wiring stays in one place.
+#include "model/AlignedCursor.h"
+#include "model/TakeDocument.h"
+#include "window/AlignedTimeline.h"
+#include "window/ComparePanel.h"
+#include "window/MainWindow.h"
+
+#include <QAction>
+#include <QBoxLayout>
+#include <QComboBox>
+#include <QMenu>
+#include <QMenuBar>
+#include <QStatusBar>
+#include <QToolButton>
+
+#include <algorithm>
+#include <memory>
+
+namespace md::ui {
+
+void MainWindow::buildTimeline() {
+  alignedTimeline_ = new AlignedTimeline(document_, cursor_, centralWidget());
+  alignedTimeline_->setObjectName(QStringLiteral("alignedTimeline"));
+  // Below the 3D view, above the transport row (the layout's last item).
+  if (auto* col = qobject_cast<QBoxLayout*>(centralWidget()->layout()))
+    col->insertWidget(std::max(0, col->count() - 1), alignedTimeline_);
+
+  loopAction_ = new QAction(tr("&Loop aligned pair"), this);
+  loopAction_->setObjectName(QStringLiteral("loopAction"));
+  loopAction_->setCheckable(true);
+  loopAction_->setShortcut(QKeySequence(Qt::Key_L));
+  loopAction_->setToolTip(tr("Loop the aligned pair (L)"));
+  loopAction_->setStatusTip(tr("Playing past the aligned pair's end jumps back to its start"));
+
+  markInAction_ = new QAction(tr("Mark &in"), this);
+  markInAction_->setObjectName(QStringLiteral("markInAction"));
+  markInAction_->setShortcut(QKeySequence(Qt::Key_I));
+  markInAction_->setToolTip(tr("Mark a segment's start at the cursor, on the active track (I)"));
+  connect(markInAction_, &QAction::triggered, alignedTimeline_, &AlignedTimeline::markIn);
+  markOutAction_ = new QAction(tr("Mark &out"), this);
+  markOutAction_->setObjectName(QStringLiteral("markOutAction"));
+  markOutAction_->setShortcut(QKeySequence(Qt::Key_O));
+  markOutAction_->setToolTip(tr("Mark the segment's end at the cursor and name it (O)"));
+  connect(markOutAction_, &QAction::triggered, alignedTimeline_, &AlignedTimeline::markOut);
+  auto* noteAction = new QAction(tr("Add &note at cursor\u2026"), this);
+  noteAction->setObjectName(QStringLiteral("addNoteAction"));
+  noteAction->setShortcut(QKeySequence(Qt::Key_N));
+  connect(noteAction, &QAction::triggered, this, [this] {
+    const Role r = alignedTimeline_->activeRole();
+    alignedTimeline_->addNote(r, cursor_->frame(r));
+  });
+
+  // Menus: Playback gets Loop, Edit the segment marks.
+  QMenu* playMenu = playMenu_;
+  QMenu* editMenu = editMenu_;
+  playMenu->addSeparator();
+  playMenu->addAction(loopAction_);
+  editMenu->addSeparator();
+  editMenu->addAction(markInAction_);
+  editMenu->addAction(markOutAction_);
+  editMenu->addAction(noteAction);
+
+  // Buttons: Loop beside Play, the marks at the row's end.
+  if (auto* row = qobject_cast<QBoxLayout*>(playButton_->parentWidget()->layout())) {
+    auto button = [this](QAction* a, const QString& text) {
+      auto* b = new QToolButton(playButton_->parentWidget());
+      b->setDefaultAction(a);
+      b->setText(text);
+      b->setAutoRaise(true);
+      return b;
+    };
+    row->insertWidget(row->indexOf(playButton_) + 1, button(loopAction_, tr("Loop")));
+    row->addWidget(button(markInAction_, tr("In")));
+    row->addWidget(button(markOutAction_, tr("Out")));
+  }
+
+  // "Set as reference motion": by index, as labels repeat in a take.
+  connect(alignedTimeline_, &AlignedTimeline::referenceSegmentPicked, this, [this](int i) {
+    const auto& segs = document_->segments(Role::Reference);
+    if (i < 0 || i >= static_cast<int>(segs.size())) return;
+    // The panel lists "Whole takes" first, then the document's segments.
+    panel_->segmentCombo()->setCurrentIndex(i + 1);
+    if (panel_->referenceSegment() != segs[static_cast<size_t>(i)])
+      selectReferenceSegment(QString::fromStdString(segs[static_cast<size_t>(i)].label));
+    statusBar()->showMessage(
+        tr("Reference motion: %1").arg(QString::fromStdString(segs[static_cast<size_t>(i)].label)),
+        4000);
+  });
+  connect(alignedTimeline_, &AlignedTimeline::message, this,
+          [this](const QString& text) { statusBar()->showMessage(text, 5000); });
+
+  // A note near the cursor (±2 frames) shows in the status bar while it is there.
+  auto showNote = [this, shown = std::make_shared<QString>()] {
+    QStringList parts;
+    for (Role r : kRoles) {
+      const qint64 f = cursor_->frame(r);
+      const int i = f >= 0 ? alignedTimeline_->noteNear(r, f, 2) : -1;
+      if (i >= 0)
+        parts << tr("%1 note: %2")
+                     .arg(roleTitle(r),
+                          QString::fromStdString(document_->notes(r)[static_cast<size_t>(i)].text));
+    }
+    const QString text = parts.join(QStringLiteral("  \u00B7  "));
+    if (!text.isEmpty()) {
+      if (statusBar()->currentMessage() != text) statusBar()->showMessage(text);
+    } else if (!shown->isEmpty() && statusBar()->currentMessage() == *shown) {
+      statusBar()->clearMessage();
+    }
+    *shown = text;
+  };
+  connect(cursor_, &AlignedCursor::framesChanged, this, showNote);
+  connect(document_, &TakeDocument::notesChanged, this, showNote);
+}
+
+bool MainWindow::playLoopTick() {
+  if (!loopAction_ || !loopAction_->isChecked() || !cursor_->loopsFrom(playStartTime_))
+    return false;
+  // Same clock as onPlayTick; the play time wraps inside the pair (AlignedCursor).
+  const double t = playStartTime_ + playClock_.nsecsElapsed() * 1e-9 * playSpeed();
+  cursor_->setStep(cursor_->stepAtPlayTime(cursor_->loopedPlayTime(playStartTime_, t)));
+  return true;
+}
+
+}  // namespace md::ui
