@@ -84,7 +84,7 @@ DifferencePlot::DifferencePlot(AlignedCursor* cursor, QWidget* parent)
   axisX_->setTitleText(tr("reference time (s)"));
   axisX_->setLabelFormat(QStringLiteral("%.1f"));
   axisY_ = new QValueAxis;
-  axisY_->setTitleText(tr("difference (mm)"));
+  axisY_->setTitleText(tr("mm"));  // short: the dock is low; its title says what
   axisY_->setLabelFormat(QStringLiteral("%.0f"));
   chart_->addAxis(axisX_, Qt::AlignBottom);
   chart_->addAxis(axisY_, Qt::AlignLeft);
