@@ -7,6 +7,7 @@
 #include "MatchArgs.h"
 
 #include "analysis/Alignment.h"
+#include "analysis/MotionSearch.h"
 #include "analysis/PreparedTake.h"
 #include "analysis/Project.h"
 #include "features/Criterion.h"
@@ -104,10 +105,21 @@ Outcome alignPair(const analysis::PreparedTake& ref, const analysis::PreparedTak
   if (reflected) versions.emplace_back(&*reflected, true);
 
   const Segment refSeg = whole ? analysis::wholeTake(ref) : *pair.reference;
+  if (!whole && !pair.target && tgt.segments.empty()) {
+    // As the GUI: a target without segments is searched for the motion.
+    analysis::SearchOptions so;
+    so.k = 1;
+    auto found = analysis::searchMotion(ref, refSeg, tgt, settings, so);
+    if (found.empty()) throw std::runtime_error("the reference motion does not fit in the target");
+    Outcome o;
+    o.alignment = std::move(found.front().alignment);
+    o.mirrored = found.front().mirrored;
+    return o;
+  }
   std::vector<Segment> candidates;
   if (pair.target)
     candidates.push_back(*pair.target);
-  else if (whole || tgt.segments.empty())
+  else if (whole)
     candidates.push_back(analysis::wholeTake(tgt));
   else
     candidates = tgt.segments;

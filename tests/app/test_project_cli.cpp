@@ -121,6 +121,20 @@ TEST(cli_Project, ProjectSegmentsReplaceTheTakesFile) {
   EXPECT_EQ(v.at("target").at("start_frame").asInt(), 1000);
 }
 
+TEST(cli_Project, ATargetWithoutSegmentsIsSearchedAsInTheGui) {
+  auto p = demoProject();
+  p.settings.criterion.markers = 1;
+  p.target.segments = std::vector<md::Segment>{};  // no segments: search the take
+  const auto r = runCli({"project", save(p, "cli-project-search").string(), "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const auto v = json::parse(r.out);
+  // ll_qq_02_2.csv (not read here) has her C-10 at 2364..2520.
+  const int64_t s = v.at("target").at("start_frame").asInt();
+  const int64_t e = v.at("target").at("end_frame").asInt();
+  EXPECT_TRUE(s <= 2520 && 2364 <= e) << s << ".." << e;
+  EXPECT_LT(e - s, 400) << "the whole take was aligned instead of searched";
+}
+
 TEST(cli_Project, BadProjectsAreRefusedNamingTheFile) {
   EXPECT_EQ(runCli({"project"}).code, 1);
   const fs::path dir = md::test::tempDir("cli-project-bad");

@@ -40,6 +40,28 @@ class TestDocument : public QObject {
   Q_OBJECT
 
  private slots:
+  void editsAreWhatReplacingTheTakeWouldLose() {
+    TakeDocument doc;
+    QVERIFY(!doc.hasEdits(Role::Reference));
+    doc.setTake(Role::Reference, preparedTake("a", 100, {{"x", 10, 20, {}}}));
+    QVERIFY(!doc.hasEdits(Role::Reference));  // as loaded
+    QVERIFY(doc.renameSegment(Role::Reference, 0, "y"));
+    QVERIFY(doc.hasEdits(Role::Reference));
+    doc.undoStack()->undo();
+    QVERIFY(!doc.hasEdits(Role::Reference));  // back to the file's segments
+    QVERIFY(doc.addNote(Role::Reference, 5, "n") >= 0);
+    QVERIFY(doc.hasEdits(Role::Reference));
+    QVERIFY(!doc.hasEdits(Role::Target));
+    // A take without frames keeps no segment and no note (and does not crash).
+    doc.setTake(Role::Target, preparedTake("empty", 0, {}));
+    QCOMPARE(doc.addSegment(Role::Target, {"z", 0, 3, {}}), -1);
+    QCOMPARE(doc.addNote(Role::Target, 0, "n"), -1);
+    // Modified without an edit, until saved.
+    doc.markSaved();
+    doc.markModified();
+    QVERIFY(doc.isModified());
+  }
+
   void setTakeStartsFromThePreparedSegments() {
     TakeDocument doc;
     QVERIFY(!doc.has(Role::Reference));

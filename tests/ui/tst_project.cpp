@@ -296,6 +296,57 @@ class TestProject : public QObject {
     QVERIFY(reported_.isEmpty());
   }
 
+  void replacingAnEditedTakeAsksFirst() {
+    auto w = window();
+    QVERIFY(loadDemo(*w));
+    w->document()->markSaved();
+    // Unedited: a dropped take replaces it without a question.
+    roleAnswer_ = Role::Reference;
+    drop(*w, {md::test::demoPath("ll_qq_02_2.c3d")});
+    QVERIFY(waitIdle(*w));
+    QCOMPARE(asked_, 0);
+    QCOMPARE(QFileInfo(w->document()->path(Role::Reference)).fileName(),
+             QStringLiteral("ll_qq_02_2.c3d"));
+    // Edited (a note): asked; Cancel keeps the take and the note.
+    QVERIFY(w->document()->addNote(Role::Reference, 40, "keep me") >= 0);
+    QVERIFY(w->document()->hasEdits(Role::Reference));
+    answer_ = Answer::Cancel;
+    drop(*w, {md::test::demoPath("15.c3d")});
+    QVERIFY(waitIdle(*w));
+    QCOMPARE(asked_, 1);
+    QCOMPARE(QFileInfo(w->document()->path(Role::Reference)).fileName(),
+             QStringLiteral("ll_qq_02_2.c3d"));
+    QCOMPARE(w->document()->notes(Role::Reference).size(), size_t{1});
+    // Discard: replaced.
+    answer_ = Answer::Discard;
+    drop(*w, {md::test::demoPath("15.c3d")});
+    QVERIFY(waitIdle(*w));
+    QCOMPARE(asked_, 2);
+    QCOMPARE(QFileInfo(w->document()->path(Role::Reference)).fileName(), QStringLiteral("15.c3d"));
+  }
+
+  void aProjectWithAMissingTakeIsNotSavedOverSilently() {
+    md::analysis::Project p;
+    p.reference.file = md::ui::toPath(md::test::demoPath("15.c3d"));
+    p.target.file = md::ui::toPath(path("gone.c3d"));  // never written
+    p.target.notes = {{5, "a note on the lost take"}};
+    const QString file = path("missing.motiondiff");
+    md::analysis::writeProject(md::ui::toPath(file), p);
+    auto w = window();
+    bool ok = true;
+    QVERIFY(open(*w, file, &ok));
+    QVERIFY(!ok);
+    QVERIFY(!reported_.isEmpty());
+    QVERIFY(reported_.join('\n').contains("gone.c3d"));
+    // Still unsaved and without a file: Save asks for a name, so the project
+    // on disk keeps the target it could not load.
+    QVERIFY(w->document()->isModified());
+    QVERIFY(w->projectPath().isEmpty());
+    QVERIFY(w->windowTitle().contains('*'));
+    const auto back = md::analysis::readProject(md::ui::toPath(file));
+    QCOMPARE(back.target.notes.size(), size_t{1});
+  }
+
   void segmentFilesLoadAndSave() {
     auto w = window();
     QVERIFY(loadDemo(*w));

@@ -124,6 +124,7 @@ int TakeDocument::addSegment(Role role, Segment segment) {
   undo_->push(new SegmentsCommand(this, role, segments(role), after, text));
   // Where it landed after clamping and sorting.
   const std::vector<Segment> one = normalised(role, {std::move(segment)});
+  if (one.empty()) return -1;  // a take without frames keeps no segment
   const auto& now = segments(role);
   const auto it = std::find(now.begin(), now.end(), one.front());
   return it == now.end() ? -1 : static_cast<int>(it - now.begin());
@@ -184,6 +185,7 @@ int TakeDocument::addNote(Role role, int64_t frame, const std::string& text) {
   undo_->push(
       new NotesCommand(this, role, notes(role), after, tr("Add %1 note").arg(roleWord(role))));
   const std::vector<Note> one = normalised(role, {Note{frame, text}});
+  if (one.empty()) return -1;
   const auto& now = notes(role);
   const auto it = std::find(now.begin(), now.end(), one.front());
   return it == now.end() ? -1 : static_cast<int>(it - now.begin());
@@ -216,6 +218,11 @@ bool TakeDocument::replaceNotes(Role role, std::vector<Note> notes, const QStrin
   if (after == this->notes(role)) return false;
   undo_->push(new NotesCommand(this, role, this->notes(role), std::move(after), what));
   return true;
+}
+
+bool TakeDocument::hasEdits(Role role) const {
+  if (!has(role)) return false;
+  return !notes(role).empty() || segments(role) != normalised(role, prepared(role)->segments);
 }
 
 bool TakeDocument::isModified() const { return takesChanged_ || !undo_->isClean(); }

@@ -57,10 +57,17 @@ class TakeDocument : public QObject {
   bool removeNote(Role role, int i);
   bool replaceNotes(Role role, std::vector<Note> notes, const QString& what);
 
+  // The coach changed this take's segments or added notes since it was loaded
+  // (what replacing the take would throw away).
+  bool hasEdits(Role role) const;
+
   QUndoStack* undoStack() const { return undo_; }
   // Unsaved changes: an edit since the last markSaved(), or a take replaced.
   bool isModified() const;
   void markSaved();
+  // Unsaved although nothing was edited (a project opened with a take missing:
+  // saving it as it is would drop that take).
+  void markModified() { setTakesChanged(true); }
 
   // What the undo commands call: set without pushing a command.
   void applySegments(Role role, std::vector<Segment> segments);

@@ -316,7 +316,7 @@ void MainWindow::chooseAndOpen(Role role) {
   const QString path = QFileDialog::getOpenFileName(
       this, tr("Open %1 take (%2)").arg(roleTitle(role).toLower(), roleSubject(role)), lastDir_,
       tr("Motion capture (*.c3d *.C3D *.trc *.bvh);;All files (*)"));
-  if (path.isEmpty()) return;
+  if (path.isEmpty() || !mayReplace(role)) return;
   lastDir_ = QFileInfo(path).absolutePath();
   openTake(role, path);
 }
@@ -334,6 +334,9 @@ void MainWindow::onTakeChanged(Role role) {
   if (prepared) view_->setBones(role, prepared->model.links);
   if (prepared) view_->setWaist(role, prepared->model.waist);  // Overlay / Ghost layouts
   legend_->setTake(role, take);
+  // A new take starts at its own first motion, not at the old pick's frames
+  // (its segments follow in segmentsChanged).
+  if (role == Role::Reference) panel_->setReferenceSegments({});
   updateActions();
   // The cursor then announces the frames, which the view and legend show.
   cursor_->setTake(role, take ? take->frameCount() : 0, take ? take->rate_hz : 0.0);

@@ -218,6 +218,8 @@ class MainWindow : public QMainWindow {
   void buildProjectActions();
   bool maybeSave();  // asks "save changes?" when modified; false: cancelled
   bool chooseAndSaveProject();
+  // Before a take replaces `role`'s: asks to save when the coach edited it.
+  bool mayReplace(Role role);
   void chooseSegmentFile(Role role, bool save);
   void rememberFile(const QString& path);  // recent files (when persistent)
   void rebuildRecentMenu();

@@ -169,6 +169,8 @@ bool MainWindow::maybeSave() {
   return false;
 }
 
+bool MainWindow::mayReplace(Role role) { return !document_->hasEdits(role) || maybeSave(); }
+
 bool MainWindow::chooseAndSaveProject() {
   QString path = QFileDialog::getSaveFileName(
       this, tr("Save project"),
@@ -282,6 +284,12 @@ void MainWindow::onProjectTakesIdle() {
   }
   applyProjectToDocument(*document_, p);
   projectPath_ = openingPath_;
+  if (openingFailed_) {
+    // Saving over the project now would write the refused take's role empty:
+    // keep the file as it is and ask for a name on the next save.
+    projectPath_.clear();
+    document_->markModified();
+  }
   rememberFile(projectPath_);
   updateTitle();
 
@@ -391,6 +399,7 @@ void MainWindow::openFiles(const QStringList& paths) {
     (isSegmentFile(p) ? csvs : takes) << p;
   }
   if (takes.size() >= 2) {
+    if (!mayReplace(Role::Reference) || !mayReplace(Role::Target)) return;
     openTake(Role::Reference, takes[0]);
     openTake(Role::Target, takes[1]);
   } else if (takes.size() == 1) {
@@ -401,7 +410,7 @@ void MainWindow::openFiles(const QStringList& paths) {
       role = Role::Target;
     else if (roleQuestion_)
       role = roleQuestion_(takes[0]);
-    if (role) openTake(*role, takes[0]);
+    if (role && mayReplace(*role)) openTake(*role, takes[0]);
   }
   for (const QString& csv : csvs) {
     std::optional<Role> role;

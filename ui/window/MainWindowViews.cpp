@@ -171,8 +171,11 @@ void MainWindow::buildViews() {
     exportVideo->setEnabled(false);
     statusBar()->showMessage(tr("Exporting %1\u2026").arg(QFileInfo(path).fileName()));
   });
-  // A new take changes the timeline under the export: stop it.
+  // A new take or a new match changes the timeline under the export: stop it.
   connect(document_, &TakeDocument::takeChanged, videoExporter_, [this] {
+    if (videoExporter_->isRunning()) videoExporter_->cancel();
+  });
+  connect(cursor_, &AlignedCursor::alignmentChanged, videoExporter_, [this] {
     if (videoExporter_->isRunning()) videoExporter_->cancel();
   });
   connect(videoExporter_, &VideoExporter::finished, this,

@@ -19,8 +19,10 @@ namespace {
 void expectIdentical(const Take& a, const Take& b) {
   ASSERT_EQ(a.frameCount(), b.frameCount());
   ASSERT_EQ(a.markerCount(), b.markerCount());
-  EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(),
-                           sizeof(double) * static_cast<size_t>(a.positions.size())));
+  if (a.positions.size() > 0) {  // an empty take has no data pointer to compare
+    EXPECT_EQ(0, std::memcmp(a.positions.data(), b.positions.data(),
+                             sizeof(double) * static_cast<size_t>(a.positions.size())));
+  }
   EXPECT_TRUE((a.valid == b.valid).all());
   EXPECT_EQ(a.labels, b.labels);
   EXPECT_EQ(a.warnings, b.warnings);
