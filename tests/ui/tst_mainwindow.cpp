@@ -10,11 +10,13 @@
 #include "window/TakeLegend.h"
 
 #include <QFile>
+#include <QMenu>
 #include <QMessageBox>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QThread>
 #include <QTimer>
+#include <QToolBar>
 
 using md::ui::MainWindow;
 using md::ui::Role;
@@ -240,6 +242,19 @@ class TestMainWindow : public QObject {
     w.slider()->setValue(300);  // 3 s
     QCOMPARE(w.sceneView()->displayedFrame(Role::Reference), 300);
     QCOMPARE(w.sceneView()->displayedFrame(Role::Target), 150);
+  }
+
+  void toolbarOpensBothTakes() {
+    auto* bar = w_->findChild<QToolBar*>(QStringLiteral("analysisToolBar"));
+    QVERIFY(bar);
+    const auto actions = bar->actions();
+    QVERIFY(actions.size() >= 3);
+    QCOMPARE(actions[0]->objectName(), QStringLiteral("openReferenceAction"));
+    QCOMPARE(actions[1]->objectName(), QStringLiteral("openTargetAction"));
+    // The same actions as File > Open reference / Open target (one shortcut each).
+    QCOMPARE(actions[0]->shortcut(), QKeySequence(QKeySequence::Open));
+    auto* file = w_->findChild<QMenu*>(QStringLiteral("fileMenu"));
+    QVERIFY(file && file->actions().contains(actions[0]) && file->actions().contains(actions[1]));
   }
 
   void cleanupTestCase() { w_.reset(); }

@@ -260,6 +260,19 @@ void MainWindow::buildMenus() {
       file->addAction(tr("Open &target\u2026"), this, [this] { chooseAndOpen(Role::Target); });
   openTgt->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_O));
   openTgt->setStatusTip(tr("Open the novice's take"));
+  // Also on the toolbar, first: opening the two takes is where a session starts.
+  if (auto* bar = findChild<QToolBar*>(QStringLiteral("analysisToolBar"))) {
+    openRef->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+    openRef->setIconText(tr("Expert…"));
+    openRef->setObjectName(QStringLiteral("openReferenceAction"));
+    openTgt->setIcon(style()->standardIcon(QStyle::SP_DialogOpenButton));
+    openTgt->setIconText(tr("Novice…"));
+    openTgt->setObjectName(QStringLiteral("openTargetAction"));
+    QAction* first = bar->actions().isEmpty() ? nullptr : bar->actions().first();
+    bar->insertAction(first, openRef);
+    bar->insertAction(first, openTgt);
+    bar->insertSeparator(first);
+  }
   file->addSeparator();
   exportMenu_ = file->addMenu(tr("&Export"));
   exportMenu_->setObjectName(QStringLiteral("exportMenu"));
