@@ -1,8 +1,9 @@
 #include "analysis/Alignment.h"
 
+#include "analysis/detail/LocalCosts.h"
+
 #include "features/Attention.h"
 #include "features/LocalCost.h"
-#include "features/SegmentCost.h"
 #include "features/SegmentFeatures.h"
 #include "match/Cancelled.h"
 #include "match/Dtw.h"
@@ -48,38 +49,15 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   if (control.cancel) dtw.cancel = control.cancel;
 
   match::DtwPathResult res;
-  if (opts.criterion == Criterion::Combined) {
-    const features::CriterionScales scales = features::estimateScales({R}, opts);
-    match::CostMatrix local = features::segmentCost(R, T, opts, &scales);
-    poll();
-    res = match::dtwPath(match::CostRef(local), dtw);
-  } else {
-    // Accumulated with the roles swapped: every criterion's per-cell cost is
-    // symmetric, and T against R gives an M x N column-major matrix whose memory
-    // is the N x M row-major matrix the DTW reads, so a whole take's matrix
-    // (hundreds of MB) is never copied. One marker at a time, polling cancel.
-    const std::vector<int> idx = features::selectAttention(R, opts.criterion, opts);
-    const bool joints = features::usesJoints(opts.criterion);
-    const auto& names = joints ? R.joint_names : R.marker_names;
-    features::CostAccumulator acc(T, R, opts.criterion);
-    for (int k : idx) {
-      const std::string& name = names.at(static_cast<size_t>(k));
-      const int kt = joints ? T.jointIndex(name) : T.markerIndex(name);
-      if (kt < 0) throw std::invalid_argument(target.file.string() + " has no " + name);
-      acc.add(kt);
-      poll();
-      if (control.step) control.step();
-    }
-    Eigen::MatrixXd variance;
-    const Eigen::MatrixXd* cost = &acc.sum();
-    if (features::isVariance(opts.criterion)) {
-      acc.cost(variance);
-      cost = &variance;
-    }
-    poll();
-    const Eigen::Map<const match::CostMatrix> local(cost->data(), R.frames, T.frames);
-    res = match::dtwPath(match::CostRef(local), dtw);
-  }
+  detail::withLocalCosts(
+      R, T, opts, target.file.string(), poll,
+      [&] {
+        if (control.step) control.step();
+      },
+      [&](const double* data) {
+        const Eigen::Map<const match::CostMatrix> local(data, R.frames, T.frames);
+        res = match::dtwPath(match::CostRef(local), dtw);
+      });
 
   Alignment a;
   a.criterion = opts.criterion;

@@ -1,8 +1,7 @@
 #include "analysis/MotionSearch.h"
 
-#include "features/Attention.h"
-#include "features/LocalCost.h"
-#include "features/SegmentCost.h"
+#include "analysis/detail/LocalCosts.h"
+
 #include "features/SegmentFeatures.h"
 #include "match/Cancelled.h"
 #include "match/SubsequenceDtw.h"
@@ -18,7 +17,6 @@ namespace {
 std::vector<Occurrence> searchOne(const PreparedTake& reference, const Segment& referenceRange,
                                   const PreparedTake& target, const MatchSettings& settings,
                                   const SearchOptions& options) {
-  using features::Criterion;
   const Segment whole = wholeTake(target);
   requireInside(reference, referenceRange);
   if (whole.end < 0) throw std::invalid_argument(target.file.string() + " has no frames");
@@ -38,35 +36,11 @@ std::vector<Occurrence> searchOne(const PreparedTake& reference, const Segment& 
   so.dtw.cancel = options.cancel;
   const auto& opts = settings.criterion;
   std::vector<match::SubsequenceMatch> found;
-  if (opts.criterion == Criterion::Combined) {
-    const features::CriterionScales scales = features::estimateScales({R}, opts);
-    const match::CostMatrix local = features::segmentCost(R, T, opts, &scales);
-    poll();
-    found = match::subsequenceDtw(match::CostView::matrix(local), so);
-  } else {
-    // As in align(): accumulated target-major, so the M x N column-major sum is
-    // the N x M row-major matrix the DTW reads, never copied.
-    const std::vector<int> idx = features::selectAttention(R, opts.criterion, opts);
-    const bool joints = features::usesJoints(opts.criterion);
-    const auto& names = joints ? R.joint_names : R.marker_names;
-    features::CostAccumulator acc(T, R, opts.criterion);
-    for (int k : idx) {
-      const std::string& name = names.at(static_cast<size_t>(k));
-      const int kt = joints ? T.jointIndex(name) : T.markerIndex(name);
-      if (kt < 0) throw std::invalid_argument(target.file.string() + " has no " + name);
-      acc.add(kt);
-      poll();
-    }
-    Eigen::MatrixXd variance;
-    const Eigen::MatrixXd* cost = &acc.sum();
-    if (features::isVariance(opts.criterion)) {
-      acc.cost(variance);
-      cost = &variance;
-    }
-    poll();
-    found =
-        match::subsequenceDtw(match::CostView::raw(cost->data(), R.frames, T.frames, T.frames), so);
-  }
+  detail::withLocalCosts(
+      R, T, opts, target.file.string(), poll, [] {},
+      [&](const double* data) {
+        found = match::subsequenceDtw(match::CostView::raw(data, R.frames, T.frames, T.frames), so);
+      });
 
   std::vector<Occurrence> out;
   out.reserve(found.size());
