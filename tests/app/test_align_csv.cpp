@@ -19,9 +19,7 @@ namespace json = md::json;
 
 namespace {
 
-std::string demo(const std::string& f) {
-  return (md::test::sourceDir() / "resources/demo" / f).string();
-}
+std::string demo(const std::string& f) { return md::test::demoFile(f).string(); }
 
 std::vector<std::vector<std::string>> readCsv(const std::filesystem::path& p) {
   std::ifstream in(p);

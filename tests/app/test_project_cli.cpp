@@ -18,7 +18,7 @@ namespace json = md::json;
 
 namespace {
 
-fs::path demo(const std::string& f) { return md::test::sourceDir() / "resources/demo" / f; }
+fs::path demo(const std::string& f) { return md::test::demoFile(f); }
 
 // The demo's partners dance mirror images: compare reflected, by distance
 // (as `motiondiff --demo` does).

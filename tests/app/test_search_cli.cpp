@@ -10,9 +10,7 @@ using md::test::runCli;
 namespace json = md::json;
 
 namespace {
-std::string demo(const std::string& f) {
-  return (md::test::sourceDir() / "resources/demo" / f).string();
-}
+std::string demo(const std::string& f) { return md::test::demoFile(f).string(); }
 }  // namespace
 
 TEST(cli_Search, FindsThePartnersFigureInHerUnsegmentedTake) {

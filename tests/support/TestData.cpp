@@ -18,6 +18,9 @@ std::filesystem::path sharedData(const std::string& rel) {
 bool haveSharedData() { return std::filesystem::is_directory(sharedData("c3d-org")); }
 
 std::filesystem::path sourceDir() { return std::filesystem::path(MD_SOURCE_DIR); }
+std::filesystem::path demoFile(const std::string& name) {
+  return sourceDir() / "resources/demo" / name;
+}
 
 std::filesystem::path tempDir(const std::string& tag) {
   static std::atomic<int> counter{0};

@@ -11,6 +11,8 @@ std::filesystem::path testData(const std::string& rel);
 std::filesystem::path sharedData(const std::string& rel = {});
 bool haveSharedData();
 std::filesystem::path sourceDir();
+// A bundled demo file (resources/demo: the two Cha-cha takes and their segments).
+std::filesystem::path demoFile(const std::string& name);
 // A fresh empty directory under the system temp dir, unique per call.
 std::filesystem::path tempDir(const std::string& tag);
 

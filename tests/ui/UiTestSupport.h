@@ -3,12 +3,15 @@
 #pragma once
 
 #include "io/Take.h"
+#include "model/TakeDocument.h"
 #include "view/SceneView.h"
+#include "window/MainWindow.h"
 
 #include <QApplication>
 #include <QColor>
 #include <QDir>
 #include <QImage>
+#include <QSignalSpy>
 #include <QTemporaryDir>
 #include <QtTest>
 
@@ -89,6 +92,16 @@ inline int countHue(const QImage& image, const QColor& ref, QRect region = {}, i
 
 inline QString demoPath(const char* file) {
   return QDir(QStringLiteral(MOTIONDIFF_DEMO_DIR)).filePath(QString::fromLatin1(file));
+}
+
+// Loads the two demo takes (expert 15.c3d, novice ll_qq_02_2.c3d) into `w`
+// on its worker and waits until both are in; false when loading timed out or
+// a take was refused (the window's error reporter has the message).
+inline bool loadDemoTakes(md::ui::MainWindow& w) {
+  QSignalSpy idle(w.loader(), &md::ui::TakeLoader::idle);
+  w.openTake(md::ui::Role::Reference, demoPath("15.c3d"));
+  w.openTake(md::ui::Role::Target, demoPath("ll_qq_02_2.c3d"));
+  return (w.loader()->pending() == 0 || idle.wait(120000)) && w.document()->hasBoth();
 }
 
 }  // namespace md::test

@@ -69,6 +69,20 @@ class TestGuiCli : public QObject {
     QVERIFY(!parseCommandLine({"motiondiff", "--no-match"}).options.match);
     QCOMPARE(parseCommandLine({"motiondiff", "--mirror", "sideways"}).action,
              ParsedCommandLine::Action::Error);
+    // A word option refused names the words it takes; accepted, lower-cased.
+    const std::pair<const char*, const char*> bad[] = {
+        {"--mirror", "--mirror wants off, on or either"},
+        {"--layout", "--layout wants side, overlay or ghost"},
+        {"--camera", "--camera wants front, side, top or follow"}};
+    for (const auto& [opt, text] : bad) {
+      const auto r = parseCommandLine({"motiondiff", opt, "nonsense"});
+      QCOMPARE(r.action, ParsedCommandLine::Action::Error);
+      QVERIFY2(r.message.startsWith(text), qPrintable(r.message.left(80)));
+    }
+    const auto ok = parseCommandLine({"motiondiff", "--layout", "Ghost", "--camera", "TOP"});
+    QCOMPARE(ok.action, ParsedCommandLine::Action::Run);
+    QCOMPARE(ok.options.layout, QString("ghost"));
+    QCOMPARE(ok.options.camera, QString("top"));
   }
 
   void demoPointsAtTheBundledTakes() {

@@ -67,11 +67,7 @@ class TestPlots : public QObject {
     QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
     QVERIFY(w_->differencePlot() && w_->costMatrixView());
     QVERIFY(!w_->differencePlot()->result());
-    QSignalSpy idle(w_->loader(), &TakeLoader::idle);
-    w_->openTake(Role::Reference, md::test::demoPath("15.c3d"));
-    w_->openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"));
-    QVERIFY(idle.wait(120000));
-    QVERIFY2(reported_.isEmpty(), qPrintable(reported_.join('\n')));
+    QVERIFY2(md::test::loadDemoTakes(*w_), qPrintable(reported_.join('\n')));
     QVERIFY(w_->selectReferenceSegment("C-10"));
     QSignalSpy done(w_.get(), &MainWindow::matchDone);
     w_->startMatch();

@@ -61,12 +61,6 @@ class TestProject : public QObject {
     return idle.wait(120000);
   }
 
-  static bool loadDemo(MainWindow& w) {
-    w.openTake(Role::Reference, md::test::demoPath("15.c3d"));
-    w.openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"));
-    return waitIdle(w) && w.document()->hasBoth();
-  }
-
   static bool match(MainWindow& w) {
     QSignalSpy done(&w, &MainWindow::matchDone);
     w.startMatch();
@@ -116,7 +110,7 @@ class TestProject : public QObject {
 
   void savedSessionReopensAsItWas() {
     auto w = window();
-    QVERIFY(loadDemo(*w));
+    QVERIFY(md::test::loadDemoTakes(*w));
     auto* doc = w->document();
     // Edits through the document: add, rename, delete; notes on both takes.
     QVERIFY(doc->addSegment(Role::Reference, {"mine", 100, 250, {}}) >= 0);
@@ -189,7 +183,7 @@ class TestProject : public QObject {
 
   void closeAsksOnlyWhenModified() {
     auto w = window();
-    QVERIFY(loadDemo(*w));  // new takes: unsaved
+    QVERIFY(md::test::loadDemoTakes(*w));  // new takes: unsaved
     answer_ = Answer::Cancel;
     QVERIFY(!w->close());
     QCOMPARE(asked_, 1);
@@ -213,7 +207,7 @@ class TestProject : public QObject {
 
     // New project asks too, and Cancel keeps the session.
     auto u = window();
-    QVERIFY(loadDemo(*u));
+    QVERIFY(md::test::loadDemoTakes(*u));
     answer_ = Answer::Cancel;
     QVERIFY(!u->newProject());
     QVERIFY(u->document()->hasBoth());
@@ -298,7 +292,7 @@ class TestProject : public QObject {
 
   void replacingAnEditedTakeAsksFirst() {
     auto w = window();
-    QVERIFY(loadDemo(*w));
+    QVERIFY(md::test::loadDemoTakes(*w));
     w->document()->markSaved();
     // Unedited: a dropped take replaces it without a question.
     roleAnswer_ = Role::Reference;
@@ -349,7 +343,7 @@ class TestProject : public QObject {
 
   void segmentFilesLoadAndSave() {
     auto w = window();
-    QVERIFY(loadDemo(*w));
+    QVERIFY(md::test::loadDemoTakes(*w));
     const QString out = path("ref-segments.csv");
     QVERIFY(w->document()->addSegment(Role::Reference, {"extra", 5, 50, {}}) >= 0);
     QVERIFY(w->saveSegments(Role::Reference, out));
@@ -387,7 +381,7 @@ class TestProject : public QObject {
     md::ui::RecentFiles::clear();
     auto w = window();
     w->restoreSettings();  // persistent from here on (in the temporary scope)
-    QVERIFY(loadDemo(*w));
+    QVERIFY(md::test::loadDemoTakes(*w));
     QStringList recent = md::ui::RecentFiles::list();
     QCOMPARE(recent.size(), 2);
     QVERIFY(recent.contains(QFileInfo(md::test::demoPath("15.c3d")).absoluteFilePath()));

@@ -110,11 +110,7 @@ class TestTimeline : public QObject {
     w_->resize(1280, 800);
     w_->show();
     QVERIFY(QTest::qWaitForWindowExposed(w_.get()));
-    QSignalSpy idle(w_->loader(), &TakeLoader::idle);
-    w_->openTake(Role::Reference, md::test::demoPath("15.c3d"));
-    w_->openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"));
-    QVERIFY(idle.wait(120000));
-    QVERIFY2(reported.isEmpty(), qPrintable(reported.join('\n')));
+    QVERIFY2(md::test::loadDemoTakes(*w_), qPrintable(reported.join('\n')));
     w_->setErrorReporter({});
     tl_ = w_->alignedTimeline();
     c_ = w_->cursor();

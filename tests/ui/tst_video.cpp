@@ -215,11 +215,7 @@ class TestVideo : public QObject {
     QVERIFY(!exporter->start(tmp_.filePath("none.avi"), 25.0, nullptr, &error));
     QVERIFY2(error.contains(QStringLiteral("no take")), qPrintable(error));
 
-    QSignalSpy idle(w.loader(), &md::ui::TakeLoader::idle);
-    w.openTake(Role::Reference, md::test::demoPath("15.c3d"));
-    w.openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"));
-    QVERIFY(idle.wait(120000));
-    QVERIFY2(reported.isEmpty(), qPrintable(reported.join('\n')));
+    QVERIFY2(md::test::loadDemoTakes(w), qPrintable(reported.join('\n')));
     QVERIFY(w.findChild<QAction*>(QStringLiteral("exportVideoAction"))->isEnabled());
     // Opening a video shows its dock, following the cursor like the 3D view.
     QVERIFY(!w.videoDock(Role::Reference)->isVisible());

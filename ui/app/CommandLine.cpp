@@ -89,6 +89,16 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     return r;
   };
   if (!p.parse(arguments)) return fail(p.errorText());
+  // An option whose value is one of a few words: lower-cased into `out`, or
+  // the message listing them (empty when fine or not given).
+  auto choice = [&p](const QCommandLineOption& opt, const QStringList& words, QString& out) {
+    if (!p.isSet(opt)) return QString();
+    out = p.value(opt).toLower();
+    if (words.contains(out)) return QString();
+    QStringList listed = words;
+    const QString last = listed.takeLast();
+    return QStringLiteral("--%1 wants %2 or %3").arg(opt.names().first(), listed.join(", "), last);
+  };
   if (p.isSet(help)) {
     r.action = ParsedCommandLine::Action::Help;
     r.message = p.helpText();
@@ -126,11 +136,7 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     o.mirror = QStringLiteral("on");
     o.criterion = QStringLiteral("distance");
   }
-  if (p.isSet(mirror)) {
-    o.mirror = p.value(mirror).toLower();
-    if (o.mirror != "off" && o.mirror != "on" && o.mirror != "either")
-      return fail(QStringLiteral("--mirror wants off, on or either"));
-  }
+  if (QString e = choice(mirror, {"off", "on", "either"}, o.mirror); !e.isEmpty()) return fail(e);
   if (p.isSet(criterion)) {
     o.criterion = p.value(criterion).toLower();
     if (!features::tryParseCriterion(o.criterion.toStdString()))
@@ -153,16 +159,10 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     o.frame = p.value(frame).toLongLong(&ok);
     if (!ok || o.frame < 1) return fail(QStringLiteral("--frame wants a positive frame number"));
   }
-  if (p.isSet(layout)) {
-    o.layout = p.value(layout).toLower();
-    if (o.layout != "side" && o.layout != "overlay" && o.layout != "ghost")
-      return fail(QStringLiteral("--layout wants side, overlay or ghost"));
-  }
-  if (p.isSet(camera)) {
-    o.camera = p.value(camera).toLower();
-    if (o.camera != "front" && o.camera != "side" && o.camera != "top" && o.camera != "follow")
-      return fail(QStringLiteral("--camera wants front, side, top or follow"));
-  }
+  if (QString e = choice(layout, {"side", "overlay", "ghost"}, o.layout); !e.isEmpty())
+    return fail(e);
+  if (QString e = choice(camera, {"front", "side", "top", "follow"}, o.camera); !e.isEmpty())
+    return fail(e);
   if (p.isSet(size)) {
     const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(p.value(size));
     if (!m.hasMatch()) return fail(QStringLiteral("--size wants WIDTHxHEIGHT, e.g. 1280x800"));
