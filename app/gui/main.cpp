@@ -1,7 +1,7 @@
 // motiondiff: the desktop face of MotionDiff. Everything lives in ui/; this
 // only sets up Qt in the order VTK needs and hands over.
-#include "app/CommandLine.h"
-#include "app/GuiSession.h"
+#include "startup/CommandLine.h"
+#include "startup/GuiSession.h"
 #include "view/SceneView.h"
 
 #include <QApplication>

@@ -1,24 +1,26 @@
 # QtTest GUI tests: one executable per file. They draw the 3D view, so the
 # test command runs ctest under `xvfb-run -a` (packaging/test.sh).
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
-# tst_video writes and reads test videos itself. Components listed, or
+# test_video writes and reads test videos itself. Components listed, or
 # OpenCV_LIBS pulls highgui which links Qt5 (platform.md).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 file(GLOB _uitests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 set(CMAKE_AUTOMOC ON)
 foreach(src IN LISTS _uitests)
+  # test_x.cpp -> executable ui_test_x (core's stage tests are test_<stage>), ctest ui.test_x.
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE motiondiff_ui Qt6::Test)
-  if(name STREQUAL "tst_video")
-    target_link_libraries(${name} PRIVATE ${OpenCV_LIBS})
+  set(exe ui_${name})
+  add_executable(${exe} ${src})
+  target_link_libraries(${exe} PRIVATE motiondiff_ui Qt6::Test)
+  if(name STREQUAL "test_video")
+    target_link_libraries(${exe} PRIVATE ${OpenCV_LIBS})
   endif()
-  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   # MD_GUI: the real `motiondiff` binary, for the tests of its command line.
-  target_compile_definitions(${name} PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}"
+  target_compile_definitions(${exe} PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}"
     MD_TEST_DATA="${MD_TEST_DATA}" MD_GUI="$<TARGET_FILE:motiondiff>")
-  add_dependencies(${name} motiondiff)
-  add_test(NAME ui.${name} COMMAND ${name})
+  add_dependencies(${exe} motiondiff)
+  add_test(NAME ui.${name} COMMAND ${exe})
   # Alone on the machine: the GUI tests measure latency and render times.
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)
 endforeach()

@@ -5,7 +5,7 @@
 #include "io/Take.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include <QApplication>
 #include <QColor>

@@ -9,7 +9,7 @@
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "Theme.h"
 #include "UiTestSupport.h"
@@ -508,4 +508,4 @@ class TestViews : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestViews)
-#include "tst_views.moc"
+#include "test_views.moc"

@@ -1,4 +1,4 @@
-#include "window/VideoPanel.h"
+#include "widgets/VideoPanel.h"
 
 #include "io/Take.h"
 #include "model/AlignedCursor.h"

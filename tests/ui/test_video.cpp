@@ -5,14 +5,14 @@
 // with one frame per 1/25 s of the reference's time, atomically, and can be
 // cancelled; `motiondiff --export-video` does the same unattended.
 #include "analysis/PreparedTake.h"
-#include "app/CommandLine.h"
+#include "startup/CommandLine.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
-#include "window/ComparePanel.h"
-#include "window/MainWindow.h"
-#include "window/VideoExport.h"
-#include "window/VideoPanel.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/MainWindow.h"
+#include "widgets/VideoExport.h"
+#include "widgets/VideoPanel.h"
 
 #include "Theme.h"
 #include "UiTestSupport.h"
@@ -314,4 +314,4 @@ class TestVideo : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestVideo)
-#include "tst_video.moc"
+#include "test_video.moc"

@@ -2,7 +2,7 @@
 // changes?" and the settings the window remembers (issue #5): the File
 // menu's session part. Reading and writing are core's (analysis/Project.h,
 // segment/SegmentFile.h); this wires them to the window.
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "analysis/PreparedTake.h"
 #include "io/ProjectIO.h"
@@ -10,7 +10,7 @@
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
-#include "window/ComparePanel.h"
+#include "widgets/ComparePanel.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -498,9 +498,9 @@ void MainWindow::rebuildRecentMenu() {
 void MainWindow::restoreSettings() {
   persistent_ = true;
   QSettings s = userSettings();
-  if (const QByteArray g = s.value(QStringLiteral("window/geometry")).toByteArray(); !g.isEmpty())
+  if (const QByteArray g = s.value(QStringLiteral("widgets/geometry")).toByteArray(); !g.isEmpty())
     restoreGeometry(g);
-  if (const QByteArray st = s.value(QStringLiteral("window/state")).toByteArray(); !st.isEmpty())
+  if (const QByteArray st = s.value(QStringLiteral("widgets/state")).toByteArray(); !st.isEmpty())
     restoreState(st);
   const QString dir = s.value(QStringLiteral("lastDirectory")).toString();
   if (!dir.isEmpty() && QFileInfo(dir).isDir()) lastDir_ = dir;
@@ -523,8 +523,8 @@ void MainWindow::restoreSettings() {
 void MainWindow::storeSettings() {
   if (!persistent_) return;
   QSettings s = userSettings();
-  s.setValue(QStringLiteral("window/geometry"), saveGeometry());
-  s.setValue(QStringLiteral("window/state"), saveState());
+  s.setValue(QStringLiteral("widgets/geometry"), saveGeometry());
+  s.setValue(QStringLiteral("widgets/state"), saveState());
   s.setValue(QStringLiteral("lastDirectory"), lastDir_);
   s.setValue(QStringLiteral("playSpeed"), playSpeed());
   s.beginGroup(QStringLiteral("match"));

@@ -3,14 +3,14 @@
 // in each take's own time outside it), segments are marked, renamed, deleted
 // and resized as undoable edits, notes show as pins and in the status bar,
 // and playback loops the aligned pair.
-#include "window/AlignedTimeline.h"
+#include "widgets/AlignedTimeline.h"
 
 #include "UiTestSupport.h"
 #include "analysis/PreparedTake.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
-#include "window/ComparePanel.h"
-#include "window/MainWindow.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/MainWindow.h"
 
 #include <QBoxLayout>
 #include <QMenu>
@@ -425,4 +425,4 @@ class TestTimeline : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestTimeline)
-#include "tst_timeline.moc"
+#include "test_timeline.moc"

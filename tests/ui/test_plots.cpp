@@ -2,14 +2,14 @@
 // differences-over-time plot (top markers + mean, the cursor line, click to
 // seek), the cost-matrix heat map (path drawn over high and low costs, click
 // to seek), their exports (CSV, PNG, SVG) and the File > Export menu.
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "UiTestSupport.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
-#include "window/ComparePanel.h"
-#include "window/CostMatrixView.h"
-#include "window/DifferencePlot.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/CostMatrixView.h"
+#include "widgets/DifferencePlot.h"
 
 #include <QChart>
 #include <QChartView>
@@ -229,7 +229,7 @@ class TestPlots : public QObject {
              qPrintable(QStringLiteral("clicked point %1, cursor at %2").arg(target).arg(p)));
     QCOMPARE(view->markedPathIndex(), p);
     if (qEnvironmentVariableIsSet("MD_KEEP_TEST_OUTPUT"))
-      w_->saveScreenshot(QDir::temp().filePath(QStringLiteral("tst_plots-window.png")));
+      w_->saveScreenshot(QDir::temp().filePath(QStringLiteral("test_plots-window.png")));
     QCOMPARE(view->nearestPathIndex(at), p);
 
     // The highest-cost cell well away from the path, against a path pixel.
@@ -388,4 +388,4 @@ class TestPlots : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestPlots)
-#include "tst_plots.moc"
+#include "test_plots.moc"

@@ -3,9 +3,9 @@
 // Kept apart from MainWindow.cpp so that this feature's wiring stays in one place.
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
-#include "window/AlignedTimeline.h"
-#include "window/ComparePanel.h"
-#include "window/MainWindow.h"
+#include "widgets/AlignedTimeline.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/MainWindow.h"
 
 #include <QAction>
 #include <QBoxLayout>

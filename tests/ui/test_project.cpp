@@ -4,17 +4,17 @@
 // unsaved; a broken project names the file; takes, segment files and
 // projects can be dropped on the window; recent files and remembered
 // settings live in a temporary QSettings scope, never the user's.
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "UiTestSupport.h"
 #include "analysis/PreparedTake.h"
 #include "analysis/Project.h"
-#include "app/CommandLine.h"
+#include "startup/CommandLine.h"
 #include "io/ProjectIO.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
-#include "window/ComparePanel.h"
+#include "widgets/ComparePanel.h"
 
 #include <QComboBox>
 #include <QFile>
@@ -516,4 +516,4 @@ class TestProject : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestProject)
-#include "tst_project.moc"
+#include "test_project.moc"

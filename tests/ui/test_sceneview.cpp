@@ -174,4 +174,4 @@ class TestSceneView : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestSceneView)
-#include "tst_sceneview.moc"
+#include "test_sceneview.moc"

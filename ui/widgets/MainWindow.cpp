@@ -1,4 +1,4 @@
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "Theme.h"
 #include "analysis/PreparedTake.h"
@@ -6,9 +6,9 @@
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
-#include "window/ComparePanel.h"
-#include "window/TakeLegend.h"
-#include "window/TimelineSlider.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/TakeLegend.h"
+#include "widgets/TimelineSlider.h"
 
 #include <QAction>
 #include <QApplication>

@@ -1,7 +1,7 @@
 // The `motiondiff` binary's command line: --demo --screenshot --quit writes
 // a PNG showing both dancers, refused files give exit code 2 and a message,
 // and the binary loads no Qt5.
-#include "app/CommandLine.h"
+#include "startup/CommandLine.h"
 
 #include "Theme.h"
 #include "UiTestSupport.h"
@@ -181,4 +181,4 @@ class TestGuiCli : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestGuiCli)
-#include "tst_gui_cli.moc"
+#include "test_gui_cli.moc"

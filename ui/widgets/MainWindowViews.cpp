@@ -4,9 +4,9 @@
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
-#include "window/MainWindow.h"
-#include "window/VideoExport.h"
-#include "window/VideoPanel.h"
+#include "widgets/MainWindow.h"
+#include "widgets/VideoExport.h"
+#include "widgets/VideoPanel.h"
 
 #include <QAction>
 #include <QActionGroup>

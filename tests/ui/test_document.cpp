@@ -213,4 +213,4 @@ class TestDocument : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestDocument)
-#include "tst_document.moc"
+#include "test_document.moc"

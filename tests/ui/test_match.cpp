@@ -1,15 +1,15 @@
 // Matching in the main window with the demo takes: bones drawn, the match
 // runs on a worker (the UI thread keeps ticking), the cursor follows the
 // warping path, differences are listed, and Cancel stops a long match fast.
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "Theme.h"
 #include "UiTestSupport.h"
 #include "analysis/PreparedTake.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
-#include "window/ComparePanel.h"
-#include "window/TimelineSlider.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/TimelineSlider.h"
 
 #include <QComboBox>
 #include <QElapsedTimer>
@@ -378,4 +378,4 @@ class TestMatch : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestMatch)
-#include "tst_match.moc"
+#include "test_match.moc"

@@ -1,12 +1,12 @@
-#include "app/GuiSession.h"
+#include "startup/GuiSession.h"
 
 #include "features/Criterion.h"
 
 #include "model/AlignedCursor.h"
 #include "view/SceneView.h"
-#include "window/ComparePanel.h"
-#include "window/MainWindow.h"
-#include "window/VideoExport.h"
+#include "widgets/ComparePanel.h"
+#include "widgets/MainWindow.h"
+#include "widgets/VideoExport.h"
 
 #include <QAction>
 #include <QApplication>

@@ -1,4 +1,4 @@
-#include "window/CostMatrixView.h"
+#include "widgets/CostMatrixView.h"
 
 #include "model/AlignedCursor.h"
 

@@ -4,7 +4,7 @@
 // SceneView::setDefaultSurfaceFormat).
 #pragma once
 
-#include "app/CommandLine.h"
+#include "startup/CommandLine.h"
 
 namespace md::ui {
 

@@ -1,4 +1,4 @@
-#include "window/ComparePanel.h"
+#include "widgets/ComparePanel.h"
 
 #include "Theme.h"
 

@@ -1,4 +1,4 @@
-#include "window/DifferencePlot.h"
+#include "widgets/DifferencePlot.h"
 
 #include "analysis/DifferenceTable.h"
 #include "model/AlignedCursor.h"

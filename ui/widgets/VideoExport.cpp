@@ -1,4 +1,4 @@
-#include "window/VideoExport.h"
+#include "widgets/VideoExport.h"
 
 #include "model/AlignedCursor.h"
 #include "view/SceneView.h"

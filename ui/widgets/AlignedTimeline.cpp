@@ -1,4 +1,4 @@
-#include "window/AlignedTimeline.h"
+#include "widgets/AlignedTimeline.h"
 
 #include "Theme.h"
 #include "io/Take.h"

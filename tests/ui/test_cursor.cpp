@@ -234,4 +234,4 @@ class TestCursor : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestCursor)
-#include "tst_cursor.moc"
+#include "test_cursor.moc"

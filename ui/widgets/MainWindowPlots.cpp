@@ -2,11 +2,11 @@
 // their File > Export items, kept out of MainWindow.cpp. Both widgets observe
 // the cursor themselves; the window only feeds them each finished match and
 // clears them when a take changes.
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "model/TakeDocument.h"
-#include "window/CostMatrixView.h"
-#include "window/DifferencePlot.h"
+#include "widgets/CostMatrixView.h"
+#include "widgets/DifferencePlot.h"
 
 #include <QAction>
 #include <QDir>

@@ -1,4 +1,4 @@
-#include "window/TimelineSlider.h"
+#include "widgets/TimelineSlider.h"
 
 #include <QPainter>
 #include <QStyle>

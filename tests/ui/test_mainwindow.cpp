@@ -1,13 +1,13 @@
 // MainWindow with the real reader and the demo takes: loading on a worker,
 // slider -> cursor -> view, both dancers drawn, and the error path.
-#include "window/MainWindow.h"
+#include "widgets/MainWindow.h"
 
 #include "Theme.h"
 #include "UiTestSupport.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
-#include "window/TakeLegend.h"
+#include "widgets/TakeLegend.h"
 
 #include <QFile>
 #include <QMenu>
@@ -261,4 +261,4 @@ class TestMainWindow : public QObject {
 };
 
 MD_UI_TEST_MAIN(TestMainWindow)
-#include "tst_mainwindow.moc"
+#include "test_mainwindow.moc"

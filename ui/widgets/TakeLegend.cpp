@@ -1,4 +1,4 @@
-#include "window/TakeLegend.h"
+#include "widgets/TakeLegend.h"
 
 #include "Theme.h"
 #include "io/Take.h"
