@@ -16,6 +16,13 @@ class ArgError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// A known option with a value it cannot take: reported with the valid values,
+// without the whole usage text.
+class ValueError : public ArgError {
+ public:
+  using ArgError::ArgError;
+};
+
 class Args {
  public:
   // valued: options that take a value; flags: options without one.

@@ -1,7 +1,10 @@
 #include "MatchArgs.h"
 
+#include "analysis/SettingNames.h"
+#include "analysis/ValidateSettings.h"
 #include "features/Criterion.h"
 #include "match/StepPattern.h"
+#include "segment/SegmentFile.h"
 
 #include <unistd.h>
 
@@ -13,25 +16,20 @@
 namespace md::cli {
 
 std::string mirrorName(analysis::MatchSettings::Mirror m) {
-  using M = analysis::MatchSettings::Mirror;
-  return m == M::Off ? "off" : m == M::On ? "on" : "either";
-}
-
-std::string mirrorChoiceName(analysis::MatchSettings::MirrorChoice c) {
-  return c == analysis::MatchSettings::MirrorChoice::PerSegment ? "segment" : "take";
+  return std::string(analysis::nameOf(m));
 }
 
 std::string weightsText(const std::vector<features::CombinedTerm>& terms) {
   std::ostringstream o;
   for (size_t k = 0; k < terms.size(); ++k)
-    o << (k ? "," : "") << features::criterionName(terms[k].criterion) << "=" << terms[k].weight;
+    o << (k ? "," : "") << analysis::nameOf(terms[k].criterion) << "=" << terms[k].weight;
   return o.str();
 }
 
 std::vector<std::string> matchValuedOptions() {
   return {"criterion",   "markers", "marker-list",   "cutoff",      "filter-order",
           "band",        "step",    "skip-label",    "spike-speed", "max-gap",
-          "waist-frame", "mirror",  "mirror-choice", "weights"};
+          "waist-frame", "mirror",  "mirror-choice", "weights",     "whole-band"};
 }
 
 std::vector<std::string> matchFlagOptions() {
@@ -39,12 +37,13 @@ std::vector<std::string> matchFlagOptions() {
 }
 
 std::string matchOptionsUsage() {
+  using analysis::nameOf;
+  using analysis::wordList;
   const analysis::MatchSettings d;
   std::ostringstream o;
   o << "matching options (defaults in brackets):\n"
-    << "  --criterion NAME     distance, distance-variance, velocity, acceleration, angle,\n"
-    << "                       angle-variance or combined ["
-    << features::criterionName(d.criterion.criterion) << "]\n"
+    << "  --criterion NAME     " << wordList<features::Criterion>() << "\n"
+    << "                       [" << nameOf(d.criterion.criterion) << "]\n"
     << "  --markers N          attention markers (joints for angle criteria) ["
     << d.criterion.markers << "]\n"
     << "  --marker-list A,B    explicit attention markers by name (instead of --markers)\n"
@@ -55,16 +54,18 @@ std::string matchOptionsUsage() {
     << "  --spike-speed MM_S   faster samples become gaps [" << d.clean.spikes.max_speed_mm_s
     << "]\n"
     << "  --max-gap S          longest gap filled by spline [" << d.clean.gaps.max_gap_s << "]\n"
-    << "  --band PERCENT       DTW band half-width, % of the longer side (0 = none) ["
-    << d.dtw.band_percent << "]\n"
-    << "  --step NAME          symmetric2, symmetric1 or asymmetric [symmetric2]\n"
+    << "  --band PERCENT       DTW band half-width for motions, % of the longer one\n"
+    << "                       (0 = none) [" << d.dtw.band_percent << "]\n"
+    << "  --whole-band PERCENT the band when whole takes are aligned (0 = none) ["
+    << d.whole_take_band_percent << "]\n"
+    << "  --step NAME          " << wordList<match::StepPattern>() << " [" << nameOf(d.dtw.step)
+    << "]\n"
     << "  --mirror MODE        off, on (reflect targets left<->right) or either (a target\n"
     << "                       matches as recorded or reflected, whichever is closer) ["
-    << mirrorName(d.mirror) << "]\n"
+    << nameOf(d.mirror) << "]\n"
     << "  --mirror-choice C    with --mirror either, where the cheaper version is chosen:\n"
     << "                       segment (per segment pair) or take (once per pair of takes,\n"
-    << "                       from all their segments) [" << mirrorChoiceName(d.mirror_choice)
-    << "]\n"
+    << "                       from all their segments) [" << nameOf(d.mirror_choice) << "]\n"
     << "  --weights C=W,...    terms of the combined criterion, e.g. distance=1,velocity=0.5\n"
     << "                       (each divided by its scale from the reference segments)\n"
     << "                       [" << weightsText(d.criterion.combined) << "]\n"
@@ -99,11 +100,11 @@ std::vector<features::CombinedTerm> parseWeights(const std::string& text) {
     if (eq == std::string::npos)
       throw ArgError("--weights: '" + item + "' is not CRITERION=WEIGHT");
     const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
-    const auto c = features::tryParseCriterion(name);
+    const auto c = analysis::tryParseWord<features::Criterion>(name);
     if (!c || *c == features::Criterion::Combined)
-      throw ArgError("--weights: unknown criterion '" + name +
-                     "' (distance, distance-variance, velocity, acceleration, angle, "
-                     "angle-variance)");
+      throw ValueError("--weights: unknown criterion '" + name +
+                       "' (distance, distance-variance, velocity, acceleration, angle, "
+                       "angle-variance)");
     double w = 0;
     size_t used = 0;
     try {
@@ -125,53 +126,41 @@ std::vector<features::CombinedTerm> parseWeights(const std::string& text) {
 }
 
 analysis::MatchSettings matchSettings(const Args& a) {
+  using analysis::parseWord;
   analysis::MatchSettings s;
   try {
-    if (auto c = a.value("criterion")) s.criterion.criterion = features::parseCriterion(*c);
-    if (auto st = a.value("step")) s.dtw.step = match::parseStepPattern(*st);
+    if (auto c = a.value("criterion"))
+      s.criterion.criterion = parseWord<features::Criterion>(*c, "--criterion");
+    if (auto st = a.value("step")) s.dtw.step = parseWord<match::StepPattern>(*st, "--step");
+    if (auto m = a.value("mirror"))
+      s.mirror = parseWord<analysis::MatchSettings::Mirror>(*m, "--mirror");
+    if (auto c = a.value("mirror-choice")) {
+      s.mirror_choice = parseWord<analysis::MatchSettings::MirrorChoice>(*c, "--mirror-choice");
+      if (s.mirror != analysis::MatchSettings::Mirror::Either)
+        throw ArgError("--mirror-choice applies only with --mirror either");
+    }
   } catch (const std::invalid_argument& e) {
-    throw ArgError(e.what());
+    throw ValueError(e.what());
   }
   s.criterion.markers = a.integer("markers", s.criterion.markers);
-  if (s.criterion.markers < 1) throw ArgError("--markers must be at least 1");
   if (auto l = a.value("marker-list")) s.criterion.attention = splitList(*l);
   s.clean.filter.cutoff_hz = a.number("cutoff", s.clean.filter.cutoff_hz);
   s.clean.filter.order = a.integer("filter-order", s.clean.filter.order);
-  if (s.clean.filter.order < 1 || s.clean.filter.order > 12)
-    throw ArgError("--filter-order must be 1..12");
-  if (!(s.clean.filter.cutoff_hz > 0)) throw ArgError("--cutoff must be positive");
   s.clean.filter.winter_correction = a.flag("winter");
   if (a.flag("no-filter")) s.clean.filter.enabled = false;
   s.clean.spikes.max_speed_mm_s = a.number("spike-speed", s.clean.spikes.max_speed_mm_s);
   s.clean.gaps.max_gap_s = a.number("max-gap", s.clean.gaps.max_gap_s);
   s.dtw.band_percent = a.number("band", s.dtw.band_percent);
-  if (s.dtw.band_percent < 0 || s.dtw.band_percent > 100)
-    throw ArgError("--band must be between 0 and 100");
-  if (auto m = a.value("mirror")) {
-    if (*m == "off")
-      s.mirror = analysis::MatchSettings::Mirror::Off;
-    else if (*m == "on")
-      s.mirror = analysis::MatchSettings::Mirror::On;
-    else if (*m == "either")
-      s.mirror = analysis::MatchSettings::Mirror::Either;
-    else
-      throw ArgError("--mirror takes off, on or either, not '" + *m + "'");
-  }
-  if (auto c = a.value("mirror-choice")) {
-    if (*c == "segment")
-      s.mirror_choice = analysis::MatchSettings::MirrorChoice::PerSegment;
-    else if (*c == "take")
-      s.mirror_choice = analysis::MatchSettings::MirrorChoice::PerTakePair;
-    else
-      throw ArgError("--mirror-choice takes segment or take, not '" + *c + "'");
-    if (s.mirror != analysis::MatchSettings::Mirror::Either)
-      throw ArgError("--mirror-choice applies only with --mirror either");
-  }
+  s.whole_take_band_percent = a.number("whole-band", s.whole_take_band_percent);
   if (auto w = a.value("weights")) s.criterion.combined = parseWeights(*w);
   s.features.normalise_size = a.flag("normalize-size");
   if (a.flag("no-level")) s.features.waist.level = false;
-  if (auto f = a.value("waist-frame"))
-    s.features.waist.reference_frame = a.integer("waist-frame", -1);
+  if (a.value("waist-frame")) s.features.waist.reference_frame = a.integer("waist-frame", -1);
+  try {
+    analysis::validate(s);
+  } catch (const analysis::SettingError& e) {
+    throw ValueError(e.what());
+  }
   return s;
 }
 
@@ -193,12 +182,14 @@ std::vector<TakeArg> takeArgs(const Args& a, const std::string& name) {
       out.back().segments = val;
     }
   }
-  for (auto& t : out) {
-    if (!t.segments.empty()) continue;
-    auto sibling = std::filesystem::path(t.file).replace_extension(".csv");
-    if (std::filesystem::is_regular_file(sibling)) t.segments = sibling.string();
-  }
+  for (auto& t : out)
+    if (t.segments.empty()) t.segments = takeArg(t.file).segments;
   return out;
+}
+
+TakeArg takeArg(const std::string& file) {
+  const auto sibling = segment::siblingSegmentFile(file);
+  return {file, sibling ? sibling->string() : std::string()};
 }
 
 analysis::RunControl terminalProgress(const std::string& what) {

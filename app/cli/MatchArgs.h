@@ -13,8 +13,8 @@
 
 namespace md::cli {
 
+// The name of a mirror mode (analysis/SettingNames.h).
 std::string mirrorName(analysis::MatchSettings::Mirror m);
-std::string mirrorChoiceName(analysis::MatchSettings::MirrorChoice c);
 // "distance=1,velocity=0.5" for the combined criterion's terms, and back.
 // Throws ArgError naming --weights for an unknown criterion, a missing or
 // negative weight, a repeated criterion or no positive weight.
@@ -27,16 +27,20 @@ std::vector<std::string> matchFlagOptions();
 // Usage lines for the shared options.
 std::string matchOptionsUsage();
 
+// The options on top of MatchSettings{}, checked by analysis::validate (its
+// message names the setting; a bad value is a ValueError listing valid ones).
 analysis::MatchSettings matchSettings(const Args& args);
 analysis::SegmentFilter segmentFilter(const Args& args);
 
 // Takes given as `--NAME FILE [--NAME-segments CSV]`, repeatable; a take given
-// without a segment file uses FILE's sibling with the extension .csv if present.
+// without a segment file uses its sibling (segment::siblingSegmentFile).
 struct TakeArg {
   std::string file;
   std::string segments;  // empty: none
 };
 std::vector<TakeArg> takeArgs(const Args& args, const std::string& name);
+// A take file given alone: its sibling segment file, if any.
+TakeArg takeArg(const std::string& file);
 
 // Prints progress to stderr as a percentage when stderr is a terminal.
 analysis::RunControl terminalProgress(const std::string& what);

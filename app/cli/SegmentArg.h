@@ -1,6 +1,7 @@
 // A motion named on the command line: `S..E` (0-based stored frames, end
 // inclusive, as in the segment files), a label of the take's segment file
-// (its first segment with that label), or nothing (the whole take).
+// (its first segment with that label; LABEL#2 the second), or nothing (the
+// whole take).
 #pragma once
 
 #include "analysis/PreparedTake.h"

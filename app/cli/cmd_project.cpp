@@ -4,15 +4,16 @@
 // motion, or the one the coach picked, or the whole takes) and prints the
 // cost, the markers that differ most and the coach's notes.
 #include "Command.h"
+#include "ComparisonOutput.h"
 #include "MatchArgs.h"
 
-#include "analysis/Alignment.h"
-#include "analysis/MotionSearch.h"
+#include "analysis/Comparison.h"
 #include "analysis/PreparedTake.h"
 #include "analysis/Project.h"
-#include "features/Criterion.h"
+#include "analysis/SettingNames.h"
 #include "io/Json.h"
 #include "io/ReadError.h"
+#include "segment/SegmentFile.h"
 
 #include <algorithm>
 #include <cmath>
@@ -25,11 +26,6 @@ namespace md::cli {
 namespace {
 
 namespace fs = std::filesystem;
-using Mirror = analysis::MatchSettings::Mirror;
-
-// The GUI's whole-take band (MainWindow): a full matrix of two whole takes is
-// too slow to wait for, and the report must match what the coach saw.
-constexpr double kWholeTakeBandPercent = 10.0;
 
 std::string usage() {
   return "usage: motiondiff-cli project FILE.motiondiff [--top N] [--json]\n"
@@ -49,31 +45,12 @@ std::string usage() {
          "exit status: 0 ok, 1 bad arguments, 2 the project or a take was refused\n";
 }
 
-std::string unitOf(features::Criterion c) {
-  switch (features::baseQuantity(c)) {
-    case features::Criterion::Distance:
-      return "mm";
-    case features::Criterion::Velocity:
-      return "mm/s";
-    case features::Criterion::Acceleration:
-      return "mm/s^2";
-    case features::Criterion::Angle:
-      return "deg";
-    default:
-      return "";
-  }
-}
-
 analysis::PreparedTake loadRole(const fs::path& project, const analysis::ProjectTake& t,
                                 const char* role, const analysis::MatchSettings& settings) {
   if (t.file.empty()) throw ReadError(project, std::string("the project has no ") + role + " take");
   // No segments in the project: the take's own segment file, as the GUI does.
   std::optional<fs::path> csv;
-  if (!t.segments) {
-    fs::path sibling = t.file;
-    sibling.replace_extension(".csv");
-    if (fs::is_regular_file(sibling)) csv = sibling;
-  }
+  if (!t.segments) csv = segment::siblingSegmentFile(t.file);
   analysis::PreparedTake p = analysis::loadPreparedTake(t.file, csv, settings);
   if (t.segments) {
     for (const Segment& s : *t.segments)
@@ -85,73 +62,6 @@ analysis::PreparedTake loadRole(const fs::path& project, const analysis::Project
     p.segments = *t.segments;
   }
   return p;
-}
-
-struct Outcome {
-  analysis::Alignment alignment;
-  bool mirrored = false;
-  bool picked = false;  // the project names the target motion
-  size_t candidates = 1;
-};
-
-Outcome alignPair(const analysis::PreparedTake& ref, const analysis::PreparedTake& tgt,
-                  const analysis::ProjectPair& pair, analysis::MatchSettings settings) {
-  const bool whole = !pair.reference;
-  if (whole && settings.dtw.band_percent == 0) settings.dtw.band_percent = kWholeTakeBandPercent;
-  std::optional<analysis::PreparedTake> reflected;
-  if (settings.mirror != Mirror::Off) reflected = analysis::mirroredCopy(tgt);
-  std::vector<std::pair<const analysis::PreparedTake*, bool>> versions;
-  if (settings.mirror != Mirror::On) versions.emplace_back(&tgt, false);
-  if (reflected) versions.emplace_back(&*reflected, true);
-
-  const Segment refSeg = whole ? analysis::wholeTake(ref) : *pair.reference;
-  if (!whole && !pair.target && tgt.segments.empty()) {
-    // As the GUI: a target without segments is searched for the motion.
-    analysis::SearchOptions so;
-    so.k = 1;
-    auto found = analysis::searchMotion(ref, refSeg, tgt, settings, so);
-    if (found.empty()) throw std::runtime_error("the reference motion does not fit in the target");
-    Outcome o;
-    o.alignment = std::move(found.front().alignment);
-    o.mirrored = found.front().mirrored;
-    return o;
-  }
-  std::vector<Segment> candidates;
-  if (pair.target)
-    candidates.push_back(*pair.target);
-  else if (whole)
-    candidates.push_back(analysis::wholeTake(tgt));
-  else
-    candidates = tgt.segments;
-
-  Outcome o;
-  o.picked = pair.target.has_value();
-  o.candidates = candidates.size();
-  if (candidates.size() * versions.size() == 1) {
-    o.alignment = analysis::align(ref, refSeg, *versions[0].first, candidates[0], settings);
-    o.mirrored = versions[0].second;
-    return o;
-  }
-  // Rank without the per-marker matrices, then align the winner once in full.
-  double best = std::numeric_limits<double>::infinity();
-  const Segment* bestSeg = nullptr;
-  const analysis::PreparedTake* bestTake = nullptr;
-  bool bestMirrored = false;
-  for (const Segment& c : candidates)
-    for (const auto& [take, mirrored] : versions) {
-      const double cost =
-          analysis::align(ref, refSeg, *take, c, settings, {nullptr, false, {}}).normalized;
-      if (cost < best) {
-        best = cost;
-        bestSeg = &c;
-        bestTake = take;
-        bestMirrored = mirrored;
-      }
-    }
-  if (!bestTake) throw std::runtime_error("no target motion could be aligned with the reference");
-  o.alignment = analysis::align(ref, refSeg, *bestTake, *bestSeg, settings);
-  o.mirrored = bestMirrored;
-  return o;
 }
 
 struct NoteRow {
@@ -180,17 +90,6 @@ std::vector<NoteRow> noteRows(const std::vector<Note>& notes, const analysis::Al
   return rows;
 }
 
-std::string fixed(double v, int digits) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
-}
-
-std::string range(const Segment& s) {
-  return (s.label.empty() ? std::string() : s.label + " ") + std::to_string(s.start) + ".." +
-         std::to_string(s.end);
-}
-
 int run(const std::vector<std::string>& argv) {
   Args a(argv, {"top"}, {"json"});
   if (a.positional().size() != 1) throw ArgError("give one project file");
@@ -204,36 +103,23 @@ int run(const std::vector<std::string>& argv) {
   if (ref.model.markers.empty() || tgt.model.markers.empty())
     throw std::runtime_error(file.string() +
                              ": both takes need a recognised marker set to be matched");
-  Outcome o;
+  // As the GUI opens a project: the pair compared by the one core call, with
+  // the project's settings (its whole-take band, its mirroring rule).
+  analysis::ComparisonRequest rq = analysis::requestFor(ref, tgt, settings, project.pair.reference);
+  rq.target_motion = project.pair.target;
+  rq.cost_matrix_side = 0;
+  analysis::Comparison c;
   try {
-    o = alignPair(ref, tgt, project.pair, settings);
+    c = analysis::compare(rq);
   } catch (const std::invalid_argument& e) {
     // A pair outside its take: the project is what is wrong.
     throw ReadError(file, e.what());
   }
-  const analysis::Alignment& al = o.alignment;
-
-  struct MarkerMean {
-    std::string name;
-    double mean;
-  };
-  std::vector<MarkerMean> means;
-  for (size_t k = 0; k < al.markers.size(); ++k) {
-    double s = 0;
-    size_t n = 0;
-    for (double d : al.per_marker[k]) {
-      if (!std::isfinite(d)) continue;
-      s += d;
-      ++n;
-    }
-    means.push_back({al.markers[k], n ? s / n : 0.0});
-  }
-  std::stable_sort(means.begin(), means.end(),
-                   [](const MarkerMean& x, const MarkerMean& y) { return x.mean > y.mean; });
-  if (means.size() > static_cast<size_t>(top)) means.resize(static_cast<size_t>(top));
+  const analysis::Alignment& al = c.alignment;
+  const bool picked = project.pair.target.has_value();
+  const auto means = analysis::topDifferences(c, static_cast<size_t>(top));
   const auto refNotes = noteRows(project.reference.notes, al, true);
   const auto tgtNotes = noteRows(project.target.notes, al, false);
-  const std::string unit = unitOf(al.criterion);
 
   if (a.flag("json")) {
     auto segJson = [](const fs::path& f, const Segment& s) {
@@ -241,11 +127,18 @@ int run(const std::vector<std::string>& argv) {
           {"file", f.string()}, {"label", s.label}, {"start_frame", s.start}, {"end_frame", s.end}};
     };
     json::Object target = segJson(tgt.file, al.target);
-    target.emplace_back("mirrored", o.mirrored);
-    target.emplace_back("picked", o.picked);
+    target.emplace_back("mirrored", c.mirrored);
+    target.emplace_back("picked", picked);
     json::Array markers;
-    for (const auto& m : means)
-      markers.push_back(json::Object{{"marker", m.name}, {"mean", m.mean}, {"unit", unit}});
+    for (const auto& m : means) {
+      const auto k = static_cast<size_t>(m.marker);
+      markers.push_back(json::Object{{"marker", analysis::markerTitle(c.differences, m.marker)},
+                                     {"label", c.differences.labels[k]},
+                                     {"compared_with", c.differences.compared_with[k]},
+                                     {"mean", m.mean_mm},
+                                     {"max", m.max_mm},
+                                     {"unit", "mm"}});
+    }
     auto notesJson = [](const std::vector<NoteRow>& rows, double rate) {
       json::Array out;
       for (const auto& r : rows)
@@ -258,9 +151,10 @@ int run(const std::vector<std::string>& argv) {
     };
     json::Value out =
         json::Object{{"project", file.string()},
-                     {"criterion", std::string(features::criterionName(al.criterion))},
+                     {"criterion", std::string(analysis::nameOf(al.criterion))},
                      {"markers", settings.criterion.markers},
-                     {"mirror", mirrorName(settings.mirror)},
+                     {"mirror", std::string(analysis::nameOf(settings.mirror))},
+                     {"summary", analysis::summaryLine(c)},
                      {"reference", segJson(ref.file, al.reference)},
                      {"target", std::move(target)},
                      {"cost", al.cost},
@@ -275,21 +169,24 @@ int run(const std::vector<std::string>& argv) {
 
   std::ostringstream os;
   os << "project   " << file.string() << "\n"
-     << "criterion " << features::criterionName(al.criterion) << ", " << settings.criterion.markers
-     << " attention markers, mirror " << mirrorName(settings.mirror) << "\n"
-     << "reference " << ref.file.string() << "  " << range(al.reference) << " ("
+     << "criterion " << analysis::nameOf(al.criterion) << ", " << settings.criterion.markers
+     << " attention markers, mirror " << analysis::nameOf(settings.mirror) << "\n"
+     << "reference " << ref.file.string() << "  " << rangeText(al.reference) << " ("
      << al.reference.length() << " frames)\n"
-     << "target    " << tgt.file.string() << "  " << range(al.target) << " (" << al.target.length()
-     << " frames)" << (o.mirrored ? ", mirrored" : "")
-     << (o.picked           ? ", as picked"
-         : o.candidates > 1 ? ", the closest of " + std::to_string(o.candidates) + " target motions"
-                            : "")
+     << "target    " << tgt.file.string() << "  " << rangeText(al.target) << " ("
+     << al.target.length() << " frames)" << (c.mirrored ? ", mirrored" : "")
+     << (picked ? ", as picked"
+         : c.ranking.size() > 1
+             ? ", the closest of " + std::to_string(c.ranking.size()) + " target motions"
+             : "")
      << "\n"
      << "cost      " << fixed(al.cost, 3) << ", normalised " << fixed(al.normalized, 4) << "\n"
      << "path      " << al.path.size() << " points\n"
-     << "\nmarkers that differ most (mean along the path" << (unit.empty() ? "" : ", " + unit)
-     << "):\n";
-  for (const auto& m : means) os << "  " << m.name << "  " << fixed(m.mean, 1) << "\n";
+     << analysis::summaryLine(c) << "\n"
+     << "\nmarkers that differ most (mean " << differenceHeading(c) << "):\n";
+  for (const auto& m : means)
+    os << "  " << analysis::markerTitle(c.differences, m.marker) << "  " << fixed(m.mean_mm, 1)
+       << "\n";
   auto printNotes = [&os](const char* role, const std::vector<NoteRow>& rows, double rate,
                           const char* other) {
     os << "\n" << role << " notes:" << (rows.empty() ? " none" : "") << "\n";

@@ -35,7 +35,7 @@ int run(const std::vector<std::string>& argv) {
   std::string spec;
   for (const auto& [opt, val] : a.sequence()) {
     if (opt.empty()) {
-      takes.push_back({val, {}});
+      takes.push_back(takes.empty() ? takeArg(val) : TakeArg{val, {}});
     } else if (opt == "segment") {
       if (takes.size() != 1) throw ArgError("--segment must follow the reference take");
       spec = val;
@@ -45,8 +45,6 @@ int run(const std::vector<std::string>& argv) {
   if (spec.empty()) throw ArgError("--segment S..E|LABEL: which reference motion to look for");
   const int count = a.integer("count", 3);
   if (count < 1) throw ArgError("--count must be at least 1");
-  auto sibling = std::filesystem::path(takes[0].file).replace_extension(".csv");
-  if (std::filesystem::is_regular_file(sibling)) takes[0].segments = sibling.string();
   const auto settings = matchSettings(a);
   const auto loaded = loadTakes(takes, settings, false);
   const Segment ref = resolveSegment(loaded[0], spec);

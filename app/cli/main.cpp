@@ -49,6 +49,10 @@ int main(int argc, char** argv) {
     }
     try {
       return c.run(rest);
+    } catch (const md::cli::ValueError& e) {
+      std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n(motiondiff-cli " << c.name
+                << " --help lists every option)\n";
+      return md::cli::kBadArguments;
     } catch (const md::cli::ArgError& e) {
       std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n\n" << c.usage;
       return md::cli::kBadArguments;

@@ -31,6 +31,11 @@ struct MatchSettings {
   MirrorChoice mirror_choice = MirrorChoice::PerTakePair;
   // Takes at other rates are resampled to this one; 0: the first reference's rate.
   double common_rate_hz = 0.0;
+  // Aligning two whole takes (no reference motion chosen): the DTW band's
+  // half-width in percent (match/Band.h). Whole takes are long and their
+  // tempo differs little, so a band keeps time and memory in proportion to
+  // its area; 0: no band (N x M cells). dtw.band_percent applies to motions.
+  double whole_take_band_percent = 10.0;
 };
 
 }  // namespace md::analysis

@@ -1,9 +1,16 @@
 #include "analysis/MirrorDecision.h"
 
+#include "analysis/detail/Parallel.h"
+#include "features/SegmentCost.h"
+#include "features/SegmentFeatures.h"
+#include "match/Cancelled.h"
+#include "match/Dtw.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <stdexcept>
 #include <utility>
 
@@ -37,11 +44,23 @@ void checkShape(const CostTable& a, const CostTable& b) {
     if (a[r].size() != b[r].size()) throw std::invalid_argument("cost tables differ in columns");
 }
 
+struct Medians {
+  double recorded, reflected;
+  size_t motions;
+  bool reflect() const {
+    return std::isfinite(recorded) && std::isfinite(reflected) && reflected < recorded;
+  }
+};
+
+Medians medians(const CostTable& recorded, const CostTable& reflected,
+                const std::vector<size_t>& rows, const std::vector<size_t>& cols) {
+  const auto rec = bestMatches(recorded, rows, cols);
+  return {median(rec), median(bestMatches(reflected, rows, cols)), rec.size()};
+}
+
 bool decide(const CostTable& recorded, const CostTable& reflected, const std::vector<size_t>& rows,
             const std::vector<size_t>& cols) {
-  const double rec = median(bestMatches(recorded, rows, cols));
-  const double refl = median(bestMatches(reflected, rows, cols));
-  return std::isfinite(rec) && std::isfinite(refl) && refl < rec;
+  return medians(recorded, reflected, rows, cols).reflect();
 }
 
 std::vector<size_t> iota(size_t n) {
@@ -85,6 +104,54 @@ CostTable choosePerTakePair(const CostTable& recorded, const CostTable& reflecte
           for (size_t t : cols) out[r][t] = reflected[r][t];
     }
   return out;
+}
+
+bool sameTakeFile(const std::filesystem::path& a, const std::filesystem::path& b) {
+  std::error_code ea, eb;
+  const auto ca = std::filesystem::weakly_canonical(a, ea);
+  const auto cb = std::filesystem::weakly_canonical(b, eb);
+  return (ea ? a : ca) == (eb ? b : cb);
+}
+
+TakePairDecision decideTakePair(const PreparedTake& reference,
+                                const std::vector<Segment>& reference_segments,
+                                const PreparedTake& target, const PreparedTake& reflected_target,
+                                const std::vector<Segment>& target_segments,
+                                const MatchSettings& settings, const std::atomic<bool>* cancel) {
+  using features::SegmentFeatures;
+  auto featuresOf = [&](const PreparedTake& t, const std::vector<Segment>& segs) {
+    std::vector<SegmentFeatures> out(segs.size());
+    detail::parallelFor(segs.size(), 0, [&](size_t k) {
+      out[k] =
+          features::computeFeatures(t.take, t.model, segs[k].start, segs[k].end, settings.features);
+    });
+    return out;
+  };
+  const auto R = featuresOf(reference, reference_segments);
+  const auto T = featuresOf(target, target_segments);
+  const auto M = featuresOf(reflected_target, target_segments);
+  std::unique_ptr<features::CriterionScales> scales;
+  if (settings.criterion.criterion == features::Criterion::Combined)
+    scales = std::make_unique<features::CriterionScales>(
+        features::estimateScales(R, settings.criterion));
+  match::DtwOptions dtw = settings.dtw;
+  dtw.cancel = cancel;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  CostTable recorded(R.size(), std::vector<double>(T.size(), nan)), reflected = recorded;
+  detail::parallelFor(R.size(), 0, [&](size_t r) {
+    for (size_t t = 0; t < T.size(); ++t) {
+      if (cancel && cancel->load()) throw match::Cancelled();
+      auto cost = [&](const SegmentFeatures& f) {
+        const match::CostMatrix local =
+            features::segmentCost(R[r], f, settings.criterion, scales.get());
+        return match::dtwCost(match::CostRef(local), dtw).normalized;
+      };
+      recorded[r][t] = cost(T[t]);
+      reflected[r][t] = cost(M[t]);
+    }
+  });
+  const Medians m = medians(recorded, reflected, iota(R.size()), iota(T.size()));
+  return {m.reflect(), m.recorded, m.reflected, m.motions};
 }
 
 }  // namespace md::analysis

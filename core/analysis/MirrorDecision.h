@@ -11,7 +11,13 @@
 // uses costs only, no labels.
 #pragma once
 
+#include "analysis/MatchSettings.h"
+#include "analysis/PreparedTake.h"
+#include "segment/Segment.h"
+
+#include <atomic>
 #include <cstddef>
+#include <filesystem>
 #include <functional>
 #include <vector>
 
@@ -41,5 +47,25 @@ CostTable choosePerTakePair(const CostTable& recorded, const CostTable& reflecte
                             const std::vector<size_t>& target_take,
                             const std::function<bool(size_t, size_t)>& same_take = {},
                             std::vector<TakePairMirror>* decisions = nullptr);
+
+// The same take, whatever path it was given by (a take is never compared
+// reflected against itself).
+bool sameTakeFile(const std::filesystem::path& a, const std::filesystem::path& b);
+
+// The rule for one pair of prepared takes, from their segments as given, with
+// the costs identify() computes (normalised DTW of every reference segment
+// against every target segment, as recorded and reflected). `reflected_target`
+// is mirroredCopy(target). Throws match::Cancelled when `cancel` is raised.
+struct TakePairDecision {
+  bool reflected = false;
+  double median_recorded = 0, median_reflected = 0;  // of the best matches
+  std::size_t motions = 0;                           // reference segments that had one
+};
+TakePairDecision decideTakePair(const PreparedTake& reference,
+                                const std::vector<Segment>& reference_segments,
+                                const PreparedTake& target, const PreparedTake& reflected_target,
+                                const std::vector<Segment>& target_segments,
+                                const MatchSettings& settings,
+                                const std::atomic<bool>* cancel = nullptr);
 
 }  // namespace md::analysis

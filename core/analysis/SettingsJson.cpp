@@ -1,5 +1,7 @@
 #include "analysis/SettingsJson.h"
 
+#include "analysis/SettingNames.h"
+#include "analysis/ValidateSettings.h"
 #include "match/StepPattern.h"
 
 #include <cmath>
@@ -12,14 +14,6 @@ namespace md::analysis {
 namespace {
 
 using Mirror = MatchSettings::Mirror;
-
-std::string mirrorName(Mirror m) {
-  return m == Mirror::Off ? "off" : m == Mirror::On ? "on" : "either";
-}
-
-std::string mirrorChoiceName(MatchSettings::MirrorChoice c) {
-  return c == MatchSettings::MirrorChoice::PerSegment ? "segment" : "take";
-}
 
 std::string splineEndName(signal::SplineEnd e) {
   return e == signal::SplineEnd::Natural ? "natural" : "not-a-knot";
@@ -84,12 +78,12 @@ class ObjectReader {
   std::string path_;
 };
 
-features::Criterion criterionFrom(const std::string& name, const std::string& where) {
-  try {
-    return features::parseCriterion(name);
-  } catch (const std::invalid_argument& e) {
-    ObjectReader::fail(where, e.what());
-  }
+// One of the vocabulary's words (SettingNames.h), the message naming the key.
+template <class E>
+E wordAt(const ObjectReader& r, const std::string& k, const std::string& text) {
+  if (auto v = tryParseWord<E>(text)) return *v;
+  ObjectReader::fail(r.key(k), "unknown " + std::string(kindName(E{})) + " '" + text +
+                                   "' (valid: " + wordList<E>() + ")");
 }
 
 void check(bool ok, const std::string& where, const std::string& what) {
@@ -127,20 +121,23 @@ json::Value settingsToJson(const MatchSettings& s) {
   Array attention, combined;
   for (const auto& a : s.criterion.attention) attention.push_back(a);
   for (const auto& t : s.criterion.combined)
-    combined.push_back(Object{{"criterion", std::string(features::criterionName(t.criterion))},
-                              {"weight", t.weight}});
-  Object criterion{{"criterion", std::string(features::criterionName(s.criterion.criterion))},
+    combined.push_back(
+        Object{{"criterion", std::string(nameOf(t.criterion))}, {"weight", t.weight}});
+  Object criterion{{"criterion", std::string(nameOf(s.criterion.criterion))},
                    {"markers", s.criterion.markers},
                    {"attention", std::move(attention)},
                    {"combined", std::move(combined)}};
-  Object dtw{{"step", std::string(match::toString(s.dtw.step))},
+  Object dtw{{"step", std::string(nameOf(s.dtw.step))},
              {"band_percent", s.dtw.band_percent},
              {"path_memory_limit", static_cast<int64_t>(s.dtw.path_memory_limit)}};
-  return Object{
-      {"clean", std::move(clean)},         {"features", std::move(features)},
-      {"criterion", std::move(criterion)}, {"dtw", std::move(dtw)},
-      {"mirror", mirrorName(s.mirror)},    {"mirror_choice", mirrorChoiceName(s.mirror_choice)},
-      {"common_rate_hz", s.common_rate_hz}};
+  return Object{{"clean", std::move(clean)},
+                {"features", std::move(features)},
+                {"criterion", std::move(criterion)},
+                {"dtw", std::move(dtw)},
+                {"mirror", std::string(nameOf(s.mirror))},
+                {"mirror_choice", std::string(nameOf(s.mirror_choice))},
+                {"common_rate_hz", s.common_rate_hz},
+                {"whole_take_band_percent", s.whole_take_band_percent}};
 }
 
 MatchSettings settingsFromJson(const json::Value& value) {
@@ -152,12 +149,10 @@ MatchSettings settingsFromJson(const json::Value& value) {
     if (auto o = clean->object("spikes")) {
       o->get("enabled", c.spikes.enabled);
       o->get("max_speed_mm_s", c.spikes.max_speed_mm_s);
-      check(c.spikes.max_speed_mm_s > 0, o->key("max_speed_mm_s"), "must be positive");
     }
     if (auto o = clean->object("gaps")) {
       o->get("enabled", c.gaps.enabled);
       o->get("max_gap_s", c.gaps.max_gap_s);
-      check(c.gaps.max_gap_s >= 0, o->key("max_gap_s"), "must not be negative");
       if (const std::string* e = o->string("spline_end")) {
         if (*e == "not-a-knot")
           c.gaps.spline_end = signal::SplineEnd::NotAKnot;
@@ -168,16 +163,13 @@ MatchSettings settingsFromJson(const json::Value& value) {
                              "unknown spline end '" + *e + "' (valid: not-a-knot, natural)");
       }
       o->getInt("spline_support", c.gaps.spline_support);
-      check(c.gaps.spline_support >= 1, o->key("spline_support"), "must be at least 1");
       o->get("rigid_body", c.gaps.rigid_body);
       o->get("rigid_from_s", c.gaps.rigid_from_s);
     }
     if (auto o = clean->object("filter")) {
       o->get("enabled", c.filter.enabled);
       o->getInt("order", c.filter.order);
-      check(c.filter.order >= 1 && c.filter.order <= 12, o->key("order"), "must be 1..12");
       o->get("cutoff_hz", c.filter.cutoff_hz);
-      check(c.filter.cutoff_hz > 0, o->key("cutoff_hz"), "must be positive");
       o->get("winter_correction", c.filter.winter_correction);
       o->getInt("min_run_samples", c.filter.min_run_samples);
     }
@@ -193,7 +185,6 @@ MatchSettings settingsFromJson(const json::Value& value) {
         check(up->size() == 3 && (*up)[0].isNumber() && (*up)[1].isNumber() && (*up)[2].isNumber(),
               w->key("up"), "expected three numbers");
         f.waist.up = {(*up)[0].asNumber(), (*up)[1].asNumber(), (*up)[2].asNumber()};
-        check(f.waist.up.norm() > 0, w->key("up"), "must not be zero");
       }
     }
     feat->get("bridge_gaps", f.bridge_gaps);
@@ -205,9 +196,8 @@ MatchSettings settingsFromJson(const json::Value& value) {
   if (auto crit = root.object("criterion")) {
     auto& c = s.criterion;
     if (const std::string* name = crit->string("criterion"))
-      c.criterion = criterionFrom(*name, crit->key("criterion"));
+      c.criterion = wordAt<features::Criterion>(*crit, "criterion", *name);
     crit->getInt("markers", c.markers);
-    check(c.markers >= 1, crit->key("markers"), "must be at least 1");
     if (const json::Array* a = crit->array("attention")) {
       c.attention.clear();
       for (const auto& x : *a) {
@@ -223,7 +213,7 @@ MatchSettings settingsFromJson(const json::Value& value) {
         features::CombinedTerm t;
         const std::string* name = term.string("criterion");
         check(name != nullptr, term.key("criterion"), "missing");
-        t.criterion = criterionFrom(*name, term.key("criterion"));
+        t.criterion = wordAt<features::Criterion>(term, "criterion", *name);
         term.get("weight", t.weight);
         c.combined.push_back(t);
       }
@@ -231,45 +221,25 @@ MatchSettings settingsFromJson(const json::Value& value) {
   }
 
   if (auto dtw = root.object("dtw")) {
-    if (const std::string* step = dtw->string("step")) {
-      try {
-        s.dtw.step = match::parseStepPattern(*step);
-      } catch (const std::invalid_argument&) {
-        ObjectReader::fail(dtw->key("step"), "unknown step pattern '" + *step +
-                                                 "' (valid: symmetric2, symmetric1, asymmetric)");
-      }
-    }
+    if (const std::string* step = dtw->string("step"))
+      s.dtw.step = wordAt<match::StepPattern>(*dtw, "step", *step);
     dtw->get("band_percent", s.dtw.band_percent);
-    check(s.dtw.band_percent >= 0 && s.dtw.band_percent <= 100, dtw->key("band_percent"),
-          "must be between 0 and 100");
     int64_t limit = static_cast<int64_t>(s.dtw.path_memory_limit);
     dtw->getInt("path_memory_limit", limit);
     check(limit > 0, dtw->key("path_memory_limit"), "must be positive");
     s.dtw.path_memory_limit = static_cast<std::size_t>(limit);
   }
 
-  if (const std::string* m = root.string("mirror")) {
-    if (*m == "off")
-      s.mirror = Mirror::Off;
-    else if (*m == "on")
-      s.mirror = Mirror::On;
-    else if (*m == "either")
-      s.mirror = Mirror::Either;
-    else
-      ObjectReader::fail(root.key("mirror"),
-                         "unknown mirror mode '" + *m + "' (valid: off, on, either)");
-  }
-  if (const std::string* c = root.string("mirror_choice")) {
-    if (*c == "segment")
-      s.mirror_choice = MatchSettings::MirrorChoice::PerSegment;
-    else if (*c == "take")
-      s.mirror_choice = MatchSettings::MirrorChoice::PerTakePair;
-    else
-      ObjectReader::fail(root.key("mirror_choice"),
-                         "unknown mirror choice '" + *c + "' (valid: segment, take)");
-  }
+  if (const std::string* m = root.string("mirror")) s.mirror = wordAt<Mirror>(root, "mirror", *m);
+  if (const std::string* c = root.string("mirror_choice"))
+    s.mirror_choice = wordAt<MatchSettings::MirrorChoice>(root, "mirror_choice", *c);
   root.get("common_rate_hz", s.common_rate_hz);
-  check(s.common_rate_hz >= 0, root.key("common_rate_hz"), "must not be negative");
+  root.get("whole_take_band_percent", s.whole_take_band_percent);
+  try {
+    validate(s);
+  } catch (const SettingError& e) {
+    ObjectReader::fail("settings." + e.key(), e.problem());
+  }
   return s;
 }
 

@@ -152,4 +152,17 @@ Segment parseRange(const std::string& text) {
   return s;
 }
 
+std::filesystem::path siblingSegmentPath(const std::filesystem::path& take) {
+  return std::filesystem::path(take).replace_extension(".csv");
+}
+
+std::optional<std::filesystem::path> siblingSegmentFile(const std::filesystem::path& take) {
+  // A take that is itself a CSV export has no sibling segment file.
+  if (take.extension() == ".csv") return std::nullopt;
+  auto p = siblingSegmentPath(take);
+  std::error_code ec;
+  if (std::filesystem::is_regular_file(p, ec)) return p;
+  return std::nullopt;
+}
+
 }  // namespace md::segment

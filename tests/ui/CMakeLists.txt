@@ -16,10 +16,12 @@ foreach(src IN LISTS _uitests)
     target_link_libraries(${exe} PRIVATE ${OpenCV_LIBS})
   endif()
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  # MD_GUI: the real `motiondiff` binary, for the tests of its command line.
+  # MD_GUI / MD_CLI: the real binaries, for the tests of their command lines
+  # and of the GUI agreeing with the CLI.
   target_compile_definitions(${exe} PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}"
-    MD_TEST_DATA="${MD_TEST_DATA}" MD_GUI="$<TARGET_FILE:motiondiff>")
-  add_dependencies(${exe} motiondiff)
+    MD_TEST_DATA="${MD_TEST_DATA}" MD_GUI="$<TARGET_FILE:motiondiff>"
+    MD_CLI="$<TARGET_FILE:motiondiff-cli>")
+  add_dependencies(${exe} motiondiff motiondiff-cli)
   add_test(NAME ui.${name} COMMAND ${exe})
   # Alone on the machine: the GUI tests measure latency and render times.
   set_tests_properties(ui.${name} PROPERTIES TIMEOUT 300 LABELS gui RUN_SERIAL TRUE)

@@ -216,7 +216,7 @@ class TestMatch : public QObject {
 
   void clickingARankedMotionAlignsWithIt() {
     const auto before = w_->lastMatch();
-    QVERIFY(before && !before->wholeTake);
+    QVERIFY(before && !before->wholeTakes());
     const auto second = before->ranking[1];
     auto* table = w_->comparePanel()->rankingTable();
     QSignalSpy done(w_.get(), &MainWindow::matchDone);
@@ -245,7 +245,7 @@ class TestMatch : public QObject {
     QVERIFY(w_->selectReferenceSegment("C-10"));
     QVERIFY(match());
     const auto m = w_->lastMatch();
-    QVERIFY(m && !m->searched);
+    QVERIFY(m && !m->searched());
     QCOMPARE(m->ranking.size(), size_t{2});
     QStringList labels;
     for (const auto& r : m->ranking) labels << QString::fromStdString(r.segment.label);
@@ -264,7 +264,7 @@ class TestMatch : public QObject {
     w_->comparePanel()->setMirror(Mirror::On);
     QVERIFY(match());
     const auto m = w_->lastMatch();
-    QVERIFY(m && m->searched);
+    QVERIFY(m && m->searched());
     QCOMPARE(m->ranking.size(), size_t{md::ui::kSearchCount});
     QCOMPARE(m->ranking.front().segment.label, std::string("found 1"));
     // ll_qq_02_2.csv (not used here) has her C-10 at 2364..2520.
@@ -302,7 +302,7 @@ class TestMatch : public QObject {
     QVERIFY(match());
     disconnect(stopProbe);
     const auto m = w_->lastMatch();
-    QVERIFY(m->wholeTake);
+    QVERIFY(m->wholeTakes());
     // The machine may be shared (these run on 2 cores other builds also use):
     // the GUI thread's own latency with nothing to do, over as long, is the
     // floor the match is measured against.

@@ -209,7 +209,7 @@ class TestPlots : public QObject {
     auto* view = w_->costMatrixView();
     QVERIFY(view->isVisible());
     const auto m = w_->lastMatch();
-    const auto& c = m->cost;
+    const auto& c = m->cost_matrix;
     QVERIFY(!c.empty());
     QCOMPARE(c.ref_frames, m->alignment.reference.length());
     QCOMPARE(c.tgt_frames, m->alignment.target.length());
@@ -230,7 +230,7 @@ class TestPlots : public QObject {
     QCOMPARE(view->markedPathIndex(), p);
     if (qEnvironmentVariableIsSet("MD_KEEP_TEST_OUTPUT"))
       w_->saveScreenshot(QDir::temp().filePath(QStringLiteral("test_plots-window.png")));
-    QCOMPARE(view->nearestPathIndex(at), p);
+    QCOMPARE(view->nearestPathIndex(QPointF(at.toPoint())), p);  // where the click landed
 
     // The highest-cost cell well away from the path, against a path pixel.
     seek(0);
@@ -326,8 +326,8 @@ class TestPlots : public QObject {
     QVERIFY(done.wait(180000));
     QVERIFY(done.first().at(0).toBool());
     const auto m = w_->lastMatch();
-    QVERIFY(m->wholeTake);
-    const auto& c = m->cost;
+    QVERIFY(m->wholeTakes());
+    const auto& c = m->cost_matrix;
     QCOMPARE(c.ref_frames, m->alignment.reference.length());
     QVERIFY(c.ref_frames > md::ui::kCostMatrixSide && c.tgt_frames > md::ui::kCostMatrixSide);
     QCOMPARE(c.rows, md::ui::kCostMatrixSide);  // 5128 x 4385 frames in 512 x 512 blocks

@@ -9,11 +9,11 @@
 #include "UiTestSupport.h"
 #include "analysis/PreparedTake.h"
 #include "analysis/Project.h"
-#include "startup/CommandLine.h"
 #include "io/ProjectIO.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
+#include "startup/CommandLine.h"
 #include "widgets/ComparePanel.h"
 
 #include <QComboBox>

@@ -5,9 +5,9 @@
 // with one frame per 1/25 s of the reference's time, atomically, and can be
 // cancelled; `motiondiff --export-video` does the same unattended.
 #include "analysis/PreparedTake.h"
-#include "startup/CommandLine.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
+#include "startup/CommandLine.h"
 #include "view/SceneView.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/MainWindow.h"

@@ -37,12 +37,11 @@ analysis::PreparedTake unprepared(Take take, const std::filesystem::path& file) 
   return p;
 }
 
-LoadResult work(const TakeLoader::ReadFunction& read, const QString& path,
-                const QString& segments) {
+LoadResult work(const TakeLoader::ReadFunction& read, const QString& path, const QString& segments,
+                const analysis::MatchSettings& settings) {
   const std::filesystem::path file = toPath(path);
   std::optional<std::filesystem::path> seg;
   if (!segments.isEmpty()) seg = toPath(segments);
-  const analysis::MatchSettings settings;  // the program's cleaning defaults
   LoadResult r;
   try {
     analysis::PreparedTake p;
@@ -103,11 +102,9 @@ void TakeLoader::load(Role role, const QString& path, const QString& segments) {
   emit started(role, path);
 
   QString seg = segments;
-  if (seg.isEmpty()) {
-    const QFileInfo fi(path);
-    const QString sibling = fi.dir().filePath(fi.completeBaseName() + QStringLiteral(".csv"));
-    if (QFileInfo(sibling).isFile()) seg = sibling;
-  }
+  if (seg.isEmpty())
+    if (const auto sibling = segment::siblingSegmentFile(toPath(path)))
+      seg = QString::fromStdU16String(sibling->u16string());
   // The worker gets copies only (the reader and the paths), never `this`.
   auto* watcher = new QFutureWatcher<LoadResult>(this);
   connect(watcher, &QFutureWatcherBase::finished, this, [this, watcher, role, gen, path] {
@@ -122,8 +119,8 @@ void TakeLoader::load(Role role, const QString& path, const QString& segments) {
     }
     if (pending_ == 0) emit idle();
   });
-  watcher->setFuture(
-      QtConcurrent::run([read = read_, path, seg] { return work(read, path, seg); }));
+  watcher->setFuture(QtConcurrent::run(
+      [read = read_, path, seg, settings = settings_] { return work(read, path, seg, settings); }));
 }
 
 }  // namespace md::ui

@@ -4,6 +4,7 @@
 // thread as a signal, so no widget is ever touched off the main thread.
 #pragma once
 
+#include "analysis/MatchSettings.h"
 #include "model/Role.h"
 
 #include <QObject>
@@ -34,6 +35,12 @@ class TakeLoader : public QObject {
 
   int pending() const { return pending_; }
 
+  // How later loads prepare their takes (cleaning, common rate): the
+  // session's settings, e.g. a project's, so the GUI prepares a take as
+  // `motiondiff-cli` does with the same settings. Default: MatchSettings{}.
+  void setSettings(const analysis::MatchSettings& settings) { settings_ = settings; }
+  const analysis::MatchSettings& settings() const { return settings_; }
+
  signals:
   void started(md::ui::Role role, const QString& path);
   // `note` is non-empty when the take loaded with a limitation the user should
@@ -46,7 +53,8 @@ class TakeLoader : public QObject {
   void idle();
 
  private:
-  ReadFunction read_;                    // empty: loadPreparedTake
+  ReadFunction read_;  // empty: loadPreparedTake
+  analysis::MatchSettings settings_;
   std::array<quint64, 2> generation_{};  // per role: the newest request
   int pending_ = 0;
 };

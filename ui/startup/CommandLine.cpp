@@ -1,5 +1,6 @@
 #include "startup/CommandLine.h"
 
+#include "analysis/SettingNames.h"
 #include "features/Criterion.h"
 
 #include <QCommandLineParser>
@@ -89,15 +90,15 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     return r;
   };
   if (!p.parse(arguments)) return fail(p.errorText());
-  // An option whose value is one of a few words: lower-cased into `out`, or
-  // the message listing them (empty when fine or not given).
-  auto choice = [&p](const QCommandLineOption& opt, const QStringList& words, QString& out) {
+  // An option whose value is a word of core's vocabulary (SettingNames.h):
+  // lower-cased into `out`, or the message listing the words (empty when fine
+  // or not given).
+  auto choice = [&p]<class E>(const QCommandLineOption& opt, E, QString& out) {
     if (!p.isSet(opt)) return QString();
     out = p.value(opt).toLower();
-    if (words.contains(out)) return QString();
-    QStringList listed = words;
-    const QString last = listed.takeLast();
-    return QStringLiteral("--%1 wants %2 or %3").arg(opt.names().first(), listed.join(", "), last);
+    if (analysis::tryParseWord<E>(out.toStdString())) return QString();
+    return QStringLiteral("--%1 wants %2")
+        .arg(opt.names().first(), QString::fromStdString(analysis::wordList<E>()));
   };
   if (p.isSet(help)) {
     r.action = ParsedCommandLine::Action::Help;
@@ -136,12 +137,10 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     o.mirror = QStringLiteral("on");
     o.criterion = QStringLiteral("distance");
   }
-  if (QString e = choice(mirror, {"off", "on", "either"}, o.mirror); !e.isEmpty()) return fail(e);
-  if (p.isSet(criterion)) {
-    o.criterion = p.value(criterion).toLower();
-    if (!features::tryParseCriterion(o.criterion.toStdString()))
-      return fail(QStringLiteral("unknown --criterion '%1'").arg(o.criterion));
-  }
+  if (QString e = choice(mirror, analysis::MatchSettings::Mirror{}, o.mirror); !e.isEmpty())
+    return fail(e);
+  if (QString e = choice(criterion, features::Criterion{}, o.criterion); !e.isEmpty())
+    return fail(e);
   if (p.isSet(markers)) {
     bool ok = false;
     o.markers = p.value(markers).toInt(&ok);
@@ -159,10 +158,8 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     o.frame = p.value(frame).toLongLong(&ok);
     if (!ok || o.frame < 1) return fail(QStringLiteral("--frame wants a positive frame number"));
   }
-  if (QString e = choice(layout, {"side", "overlay", "ghost"}, o.layout); !e.isEmpty())
-    return fail(e);
-  if (QString e = choice(camera, {"front", "side", "top", "follow"}, o.camera); !e.isEmpty())
-    return fail(e);
+  if (QString e = choice(layout, analysis::ViewLayout{}, o.layout); !e.isEmpty()) return fail(e);
+  if (QString e = choice(camera, analysis::CameraPreset{}, o.camera); !e.isEmpty()) return fail(e);
   if (p.isSet(size)) {
     const auto m = QRegularExpression(QStringLiteral("^(\\d+)x(\\d+)$")).match(p.value(size));
     if (!m.hasMatch()) return fail(QStringLiteral("--size wants WIDTHxHEIGHT, e.g. 1280x800"));

@@ -1,5 +1,7 @@
 #include "startup/GuiSession.h"
 
+#include "analysis/Comparison.h"
+#include "analysis/SettingNames.h"
 #include "features/Criterion.h"
 
 #include "model/AlignedCursor.h"
@@ -34,13 +36,14 @@ int runGui(const GuiOptions& o) {
   if (!unattended) window.restoreSettings();
   window.show();
 
-  using Mirror = analysis::MatchSettings::Mirror;
-  window.comparePanel()->setMirror(o.mirror == "off"  ? Mirror::Off
-                                   : o.mirror == "on" ? Mirror::On
-                                                      : Mirror::Either);
-  if (!o.criterion.isEmpty())
-    window.comparePanel()->setCriterion(features::parseCriterion(o.criterion.toStdString()));
-  if (o.markers > 0) window.comparePanel()->setMarkers(o.markers);
+  // The command line's words were checked by parseCommandLine (core's vocabulary).
+  Session* session = window.session();
+  if (const auto m =
+          analysis::tryParseWord<analysis::MatchSettings::Mirror>(o.mirror.toStdString()))
+    session->setMirror(*m);
+  if (const auto c = analysis::tryParseWord<features::Criterion>(o.criterion.toStdString()))
+    session->setCriterion(*c);
+  if (o.markers > 0) session->setMarkers(o.markers);
   // Through the View menu's actions, so the menu shows what the view does.
   const QString layoutAction = o.layout == "overlay" ? QStringLiteral("layoutOverlay")
                                : o.layout == "ghost" ? QStringLiteral("layoutGhost")
@@ -73,15 +76,10 @@ int runGui(const GuiOptions& o) {
       QString error;
       if (window.saveScreenshot(o.screenshot, &error)) {
         const auto t = window.sceneView()->lastTiming();
+        // The summary line `motiondiff-cli compare` prints (core's), then the time.
         if (const auto m = window.lastMatch())
-          std::printf(
-              "motiondiff: matched %s %lld..%lld with %s %lld..%lld%s, cost %.2f, %.2f s\n",
-              m->alignment.reference.label.c_str(),
-              static_cast<long long>(m->alignment.reference.start),
-              static_cast<long long>(m->alignment.reference.end), m->alignment.target.label.c_str(),
-              static_cast<long long>(m->alignment.target.start),
-              static_cast<long long>(m->alignment.target.end), m->mirrored ? " (mirrored)" : "",
-              m->alignment.normalized, m->elapsed_ms / 1000.0);
+          std::printf("motiondiff: %s\nmotiondiff: matched in %.2f s\n",
+                      analysis::summaryLine(*m).c_str(), m->elapsed_ms / 1000.0);
         std::printf("motiondiff: wrote %s (render %.1f ms, paint %.1f ms)\n",
                     qUtf8Printable(QFileInfo(o.screenshot).absoluteFilePath()), t.render_ms,
                     t.paint_ms);

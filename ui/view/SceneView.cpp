@@ -4,6 +4,7 @@
 #include "body/BodyModel.h"
 #include "body/WaistFrame.h"
 #include "io/Take.h"
+#include "view/ScenePlacement.h"
 
 #include <QMouseEvent>
 #include <QOpenGLContext>
@@ -66,84 +67,7 @@ constexpr double kGhostOpacity = 0.35;
 // A waist gap at the shown frame: borrow the pose of a frame this close.
 constexpr qint64 kWaistSearch_frames = 30;
 
-using Vec3 = Eigen::Vector3d;
-using Mat3 = Eigen::Matrix3d;
-
-struct Bounds {
-  double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
-                  std::numeric_limits<double>::infinity()};
-  double hi[3] = {-std::numeric_limits<double>::infinity(),
-                  -std::numeric_limits<double>::infinity(),
-                  -std::numeric_limits<double>::infinity()};
-  bool empty() const { return !(lo[0] <= hi[0]); }
-  void addPoint(const std::array<double, 3>& p) {
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], p[i]);
-      hi[i] = std::max(hi[i], p[i]);
-    }
-  }
-  void add(const Bounds& b) {
-    if (b.empty()) return;
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], b.lo[i]);
-      hi[i] = std::max(hi[i], b.hi[i]);
-    }
-  }
-  std::array<double, 6> vtk() const { return {lo[0], hi[0], lo[1], hi[1], lo[2], hi[2]}; }
-};
-
-// The scene is z-up (VTK's camera view-up below); a take stored y-up or
-// x-up is rotated into it, keeping the frame right-handed.
-Vec3 toZUp(const md::Take& take, Eigen::Index frame, int marker) {
-  const double* p = take.positions.data() + frame * take.positions.cols() + 3 * marker;
-  switch (take.vertical) {
-    case md::Axis::Y:
-      return {p[0], -p[2], p[1]};
-    case md::Axis::X:
-      return {p[1], p[2], p[0]};
-    case md::Axis::Z:
-      break;
-  }
-  return {p[0], p[1], p[2]};
-}
-
-std::array<double, 3> arr(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
-
-bool shown(const md::Take& take, Eigen::Index frame, int marker) {
-  if (!take.valid(frame, marker)) return false;
-  const double* p = take.positions.data() + frame * take.positions.cols() + 3 * marker;
-  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-}
-
-int markersIn(const md::Take& take) {
-  return static_cast<int>(std::min<Eigen::Index>(take.valid.cols(), take.positions.cols() / 3));
-}
-
-// Where a take's markers go over the whole take (for the floor grid).
-Bounds takeBounds(const md::Take& take) {
-  Bounds b;
-  const int markers = markersIn(take);
-  for (Eigen::Index f = 0; f < take.positions.rows(); ++f)
-    for (int m = 0; m < markers; ++m)
-      if (shown(take, f, m)) b.addPoint(arr(toZUp(take, f, m)));
-  return b;
-}
-
-// Scene point = M * (z-up lab point) + t.
-struct Placement {
-  Mat3 M = Mat3::Identity();
-  Vec3 t = Vec3::Zero();
-  Vec3 apply(const Vec3& p) const { return M * p + t; }
-};
-
-Bounds transformed(const Bounds& b, const Placement& pl) {
-  Bounds out;
-  if (b.empty()) return out;
-  for (int c = 0; c < 8; ++c)
-    out.addPoint(arr(pl.apply(
-        {(c & 1) ? b.hi[0] : b.lo[0], (c & 2) ? b.hi[1] : b.lo[1], (c & 4) ? b.hi[2] : b.lo[2]})));
-  return out;
-}
+using namespace placement;
 
 void setColor(vtkProperty* p, const QColor& c) { p->SetColor(c.redF(), c.greenF(), c.blueF()); }
 
@@ -359,47 +283,13 @@ struct SceneView::Impl {
   // Waist points usable on this take: every marker in range, z-up (core's
   // waist frame assumes it), and some frame where the frame can be built.
   void bindWaist(Dancer& d) {
-    d.waistOk = false;
-    d.heading.reset();
-    d.T0.setIdentity();
-    d.pelvisHeight = 0.0;
-    const Bounds& b = d.labBounds;
-    d.centre =
-        b.empty() ? Vec3::Zero() : Vec3((b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, 0.0);
-    if (!d.take || d.take->vertical != md::Axis::Z) return;
-    const auto used = d.waist.markers();
-    if (used.empty()) return;
-    for (int m : used)
-      if (m < 0 || m >= markersIn(*d.take)) return;
-    const qint64 frames = d.take->frameCount();
-    // A sample of frames is plenty for means; T0 uses the first valid frame
-    // exactly as core's toWaistFrame does, so Overlay shows core's p''.
-    const qint64 stride = std::max<qint64>(1, frames / 2000);
-    Vec3 forward = Vec3::Zero(), g = Vec3::Zero();
-    int n = 0;
-    bool first = true;
-    for (qint64 f = 0; f < frames; ++f) {
-      if (!first && f % stride != 0) continue;
-      const auto pose = body::waistPose(*d.take, d.waist, f);
-      if (!pose) continue;
-      if (first) {
-        try {
-          d.T0 = body::tiltCorrection(pose->R);
-        } catch (const std::invalid_argument&) {
-          return;  // the waist lies on its side: no usable frame
-        }
-        first = false;
-      }
-      forward += Vec3(pose->R(0, 1), pose->R(1, 1), 0.0);
-      g += pose->G;
-      ++n;
-    }
-    if (n == 0) return;
-    d.waistOk = true;
-    g /= n;
-    d.centre = Vec3(g.x(), g.y(), 0.0);
-    d.pelvisHeight = g.z();
-    if (forward.norm() > 1e-9) d.heading = forward.normalized();
+    DancerGeometry g;
+    if (d.take) g = dancerGeometry(*d.take, d.waist, d.labBounds);
+    d.waistOk = g.waistOk;
+    d.T0 = g.T0;
+    d.pelvisHeight = g.pelvisHeight;
+    d.centre = g.centre;
+    d.heading = g.heading;
   }
 
   // The horizontal "front" the cameras and the side shift use: +y of the
@@ -421,22 +311,11 @@ struct SceneView::Impl {
     ref.offset.setZero();
     tgt.offset.setZero();
     sideShifted = false;
-    if (ref.take && tgt.take && !ref.labBounds.empty() && !tgt.labBounds.empty()) {
-      // "The same space": the floor rectangles overlap by more than half of
-      // the smaller one (two takes of one lab, not partners a metre apart).
-      const Bounds& a = ref.labBounds;
-      const Bounds& b = tgt.labBounds;
-      const double ox = std::min(a.hi[0], b.hi[0]) - std::max(a.lo[0], b.lo[0]);
-      const double oy = std::min(a.hi[1], b.hi[1]) - std::max(a.lo[1], b.lo[1]);
-      const double areaA = (a.hi[0] - a.lo[0]) * (a.hi[1] - a.lo[1]);
-      const double areaB = (b.hi[0] - b.lo[0]) * (b.hi[1] - b.lo[1]);
-      const double small = std::max(1.0, std::min(areaA, areaB));
-      if (ox > 0 && oy > 0 && ox * oy > 0.5 * small) {
-        sideShifted = true;
-        // To the reference's left: seen from the front, the target stands
-        // on the screen's right.
-        tgt.offset = -kSideOffset_mm * right();
-      }
+    if (ref.take && tgt.take && shareFloor(ref.labBounds, tgt.labBounds)) {
+      sideShifted = true;
+      // To the reference's left: seen from the front, the target stands
+      // on the screen's right.
+      tgt.offset = -kSideOffset_mm * right();
     }
     double h = 0.0;
     int n = 0;
@@ -463,16 +342,10 @@ struct SceneView::Impl {
   }
 
   Placement labPlacement(const Dancer& d) const {
-    Placement pl;
-    if (d.mirrored) {
-      // Reflect through the vertical plane along the take's mean heading
-      // through its mean position: the dancer stays where it danced.
-      const Vec3 n = d.heading ? d.heading->cross(Vec3::UnitZ()) : Vec3::UnitX();
-      pl.M = Mat3::Identity() - 2.0 * n * n.transpose();
-      pl.t = 2.0 * n * n.dot(d.centre);
-    }
-    pl.t += d.offset;
-    return pl;
+    DancerGeometry g;
+    g.centre = d.centre;
+    g.heading = d.heading;
+    return placement::labPlacement(g, d.mirrored, d.offset);
   }
 
   // nullopt: nothing to draw at this frame (Overlay, no waist near it).
@@ -490,18 +363,8 @@ struct SceneView::Impl {
       d.waistGap = true;
       return std::nullopt;
     }
-    // core's p'' = T0 R^T (p - G), then mirrored about the pelvis' sagittal
-    // plane (x is the dancer's right), then stood at the common spot.
-    Placement pl;
-    pl.M = d.T0 * pose->R.transpose();
-    pl.t = -pl.M * pose->G;
-    if (d.mirrored) {
-      pl.M.row(0) *= -1.0;
-      pl.t.x() = -pl.t.x();
-    }
-    pl.t.z() += overlayHeight;
     *pelvis = Vec3(0.0, 0.0, overlayHeight);
-    return pl;
+    return overlayPlacement(*pose, d.T0, d.mirrored, overlayHeight);
   }
 
   void showFrame(Dancer& d, qint64 frame) {

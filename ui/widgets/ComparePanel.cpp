@@ -13,6 +13,7 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QPushButton>
+#include <QSignalBlocker>
 #include <QSpinBox>
 #include <QTableWidget>
 #include <QToolButton>
@@ -211,7 +212,8 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   dl->addWidget(scale_);
   col->addWidget(diff);
 
-  connect(segments_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
+  connect(segments_, &QComboBox::currentIndexChanged, this,
+          [this] { emit referenceChosen(referenceSegment()); });
   connect(mirror_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
   connect(criterion_, &QComboBox::currentIndexChanged, this, &ComparePanel::settingsChanged);
   connect(markers_, &QSpinBox::valueChanged, this, &ComparePanel::settingsChanged);
@@ -219,28 +221,36 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   showDifferences(tr("No match yet."), {});
 }
 
-void ComparePanel::setReferenceSegments(const std::vector<Segment>& segments) {
-  // An edit of the list (rename, new segment) keeps the motion the coach
-  // picked when it is still there; a new take starts at its first motion.
-  const std::optional<Segment> picked = referenceSegment();
-  const bool whole = !segmentList_.empty() && segments_->currentIndex() == 0;
+void ComparePanel::setReferenceSegments(const std::vector<Segment>& segments,
+                                        const std::optional<Segment>& current) {
   segmentList_ = segments;
-  const QSignalBlocker block(segments_);
-  segments_->clear();
-  segments_->addItem(tr("Whole takes"));
-  for (const Segment& s : segments)
-    segments_->addItem(
-        QStringLiteral("%1   (%2)").arg(QString::fromStdString(s.label), framesText(s)));
-  int current = segments.empty() || whole ? 0 : 1;
-  if (picked) {
-    const auto same = [&](const Segment& s) {
-      return s.start == picked->start && s.end == picked->end;
-    };
-    if (auto it = std::find_if(segments.begin(), segments.end(), same); it != segments.end())
-      current = static_cast<int>(it - segments.begin()) + 1;
+  {
+    const QSignalBlocker block(segments_);
+    segments_->clear();
+    segments_->addItem(tr("Whole takes"));
+    // Repeated labels are told apart: "C-10 #1", "C-10 #2".
+    for (size_t k = 0; k < segments.size(); ++k) {
+      int same = 0, nth = 0;
+      for (size_t q = 0; q < segments.size(); ++q)
+        if (segments[q].label == segments[k].label) {
+          ++same;
+          if (q <= k) ++nth;
+        }
+      QString name = QString::fromStdString(segments[k].label);
+      if (same > 1) name += QStringLiteral(" #%1").arg(nth);
+      segments_->addItem(QStringLiteral("%1   (%2)").arg(name, framesText(segments[k])));
+    }
   }
-  segments_->setCurrentIndex(current);
-  emit settingsChanged();
+  setReferenceSegment(current);
+}
+
+void ComparePanel::setReferenceSegment(const std::optional<Segment>& motion) {
+  int index = 0;
+  if (motion)
+    for (size_t k = 0; k < segmentList_.size(); ++k)
+      if (segmentList_[k] == *motion) index = static_cast<int>(k) + 1;
+  const QSignalBlocker block(segments_);
+  segments_->setCurrentIndex(index);
 }
 
 std::optional<Segment> ComparePanel::referenceSegment() const {
@@ -302,6 +312,10 @@ void ComparePanel::setStatus(const QString& text) { status_->setText(text); }
 void ComparePanel::showResult(const MatchResult* r) {
   ranking_->setRowCount(0);
   if (!r) return;
+  // One cost, named as everywhere else (the ranking's: "cost" or "search cost").
+  QString costName = QString::fromStdString(r->cost_name);
+  if (!costName.isEmpty()) costName[0] = costName[0].toUpper();
+  ranking_->horizontalHeaderItem(2)->setText(costName);
   // The row shown (the best, or the one the user picked) is bold.
   int shown = 0;
   for (size_t k = 0; k < r->ranking.size(); ++k)

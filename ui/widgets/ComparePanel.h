@@ -48,8 +48,12 @@ class ComparePanel : public QWidget {
  public:
   ComparePanel(QAction* match, QAction* cancel, QWidget* parent = nullptr);
 
-  // The reference's segments (combo: "Whole takes" first, then label + frames).
-  void setReferenceSegments(const std::vector<Segment>& segments);
+  // The reference's segments (combo: "Whole takes" first, then label + frames)
+  // with `current` selected (nullopt or not in the list: "Whole takes").
+  void setReferenceSegments(const std::vector<Segment>& segments,
+                            const std::optional<Segment>& current = std::nullopt);
+  // Shows `motion` as the chosen one (no referenceChosen signal).
+  void setReferenceSegment(const std::optional<Segment>& motion);
   // The chosen reference motion; nullopt: whole takes.
   std::optional<Segment> referenceSegment() const;
   // Selects the first segment labelled `label`; false when there is none.
@@ -84,6 +88,8 @@ class ComparePanel : public QWidget {
   void settingsChanged();
   // The user picked row `row` of the ranking: show that target motion.
   void rankingRowActivated(int row);
+  // The user chose another reference motion (nullopt: whole takes).
+  void referenceChosen(const std::optional<md::Segment>& motion);
 
  private:
   QComboBox* segments_ = nullptr;

@@ -102,8 +102,8 @@ void CostMatrixView::setResult(MatchResultPtr result) {
   heat_ = QImage();
   lo_ = 0.0;
   hi_ = 1.0;
-  if (result_ && !result_->cost.empty()) {
-    const auto& c = result_->cost;
+  if (result_ && !result_->cost_matrix.empty()) {
+    const auto& c = result_->cost_matrix;
     std::vector<float> finite;
     finite.reserve(c.cells.size());
     for (float v : c.cells)
@@ -162,8 +162,8 @@ QPointF CostMatrixView::pointOfPathIndex(qint64 p) const {
 
 QPointF CostMatrixView::cellCentre(int row, int col) const {
   const QRectF plot = plotRect();
-  if (!result_ || result_->cost.empty()) return plot.center();
-  const auto& c = result_->cost;
+  if (!result_ || result_->cost_matrix.empty()) return plot.center();
+  const auto& c = result_->cost_matrix;
   return {plot.left() + (row + 0.5) / c.rows * plot.width(),
           plot.bottom() - (col + 0.5) / c.cols * plot.height()};
 }
@@ -302,7 +302,7 @@ void CostMatrixView::paintStatic(QPainter& p, const QSize& size) const {
     g.setColorAt(static_cast<double>(k) / (std::size(kStops) - 1), kStops[k]);
   p.fillRect(bar, g);
   p.drawRect(bar);
-  const bool clipped = result_->cost.max > hi_;
+  const bool clipped = result_->cost_matrix.max > hi_;
   const QString top = number(hi_) + (clipped ? QStringLiteral("+") : QString());
   p.drawText(QPointF(bar.right() + 4, bar.top() + fm.ascent()), top);
   p.drawText(QPointF(bar.right() + 4, bar.bottom()), number(lo_));

@@ -62,7 +62,7 @@ QList<QPointF> thinned(const QList<QPointF>& pts) {
   return out;
 }
 
-double markerMean(const Differences& d, int m) {
+double markerMean(const analysis::Differences& d, int m) {
   double s = 0;
   size_t n = 0;
   for (size_t p = 0; p < d.points(); ++p)
@@ -218,7 +218,7 @@ void DifferencePlot::rebuildSeries() {
   double top = 0.0;
   const bool any = result_ && !times_.empty();
   if (any) {
-    const Differences& d = result_->differences;
+    const analysis::Differences& d = result_->differences;
     const size_t n = std::min(times_.size(), d.points());
     for (int m : shownMarkers()) {
       QList<QPointF> pts;
@@ -414,21 +414,12 @@ bool DifferencePlot::exportTable(const QString& path, QString* error) const {
     return false;
   };
   if (!result_) return fail(tr("There is no difference table to export: match the takes first."));
-  const auto& a = result_->alignment;
-  const Differences& d = result_->differences;
-  analysis::DifferenceTable t;
-  t.markers = d.names;
-  t.unit = "mm";
-  t.reference_rate_hz = result_->reference_rate_hz;
-  t.frames.reserve(a.path.size());
-  for (auto [i, j] : a.path) t.frames.emplace_back(a.reference.start + i, a.target.start + j);
-  if (d.points() != a.path.size())
-    return fail(tr("The differences do not cover the path (%1 of %2 points).")
-                    .arg(d.points())
-                    .arg(a.path.size()));
-  t.values.assign(d.mm.begin(), d.mm.end());
   try {
-    analysis::writeDifferenceTable(QFile::encodeName(path).toStdString(), t);
+    // The table `motiondiff-cli align --csv` writes: the same core call.
+    analysis::writeDifferenceTable(
+        QFile::encodeName(path).toStdString(),
+        analysis::differenceTable(result_->differences, result_->alignment,
+                                  result_->reference_rate_hz));
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }

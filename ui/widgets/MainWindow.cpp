@@ -1,9 +1,11 @@
 #include "widgets/MainWindow.h"
 
 #include "Theme.h"
+#include "analysis/Comparison.h"
 #include "analysis/PreparedTake.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
+#include "model/Playback.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
 #include "widgets/ComparePanel.h"
@@ -59,10 +61,9 @@ QString clockText(double s) {
 
 MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWindow(parent) {
   initUiResources();
-  document_ = new TakeDocument(this);
-  cursor_ = new AlignedCursor(this);
-  loader_ = read ? new TakeLoader(std::move(read), this) : new TakeLoader(this);
-  matcher_ = new MatchRunner(this);
+  session_ = new Session(std::move(read), this);
+  document_ = session_->document();
+  cursor_ = session_->cursor();
   reporter_ = [this](const QString& title, const QString& text) {
     QMessageBox::warning(this, title, text);
   };
@@ -76,15 +77,14 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   buildTimeline();
   buildPlots();
 
-  connect(loader_, &TakeLoader::started, this, [this](Role role, const QString& path) {
+  TakeLoader* loader = session_->loader();
+  connect(loader, &TakeLoader::started, this, [this](Role role, const QString& path) {
     busy_->show();
     statusBar()->showMessage(
-        tr("Loading %1 take %2\u2026").arg(roleTitle(role).toLower(), QFileInfo(path).fileName()));
+        tr("Loading %1 take %2…").arg(roleTitle(role).toLower(), QFileInfo(path).fileName()));
   });
-  connect(loader_, &TakeLoader::loaded, this,
+  connect(session_, &Session::takeLoaded, this,
           [this](Role role, const PreparedPtr& p, const QString& note) {
-            notes_[index(role)] = note;
-            document_->setTake(role, p);
             const Take& take = p->take;
             QString msg = tr("Loaded %1 as %2: %3 frames, %4 markers, %5 Hz")
                               .arg(QString::fromStdString(take.name), roleTitle(role).toLower())
@@ -101,12 +101,32 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
             else
               statusBar()->showMessage(msg, 6000);
           });
-  connect(loader_, &TakeLoader::failed, this, &MainWindow::onLoadFailed);
-  connect(loader_, &TakeLoader::idle, busy_, &QWidget::hide);
+  connect(loader, &TakeLoader::failed, this, &MainWindow::onLoadFailed);
+  connect(loader, &TakeLoader::idle, busy_, &QWidget::hide);
 
   connect(document_, &TakeDocument::takeChanged, this, &MainWindow::onTakeChanged);
   connect(document_, &TakeDocument::segmentsChanged, this, [this](Role role) {
-    if (role == Role::Reference) panel_->setReferenceSegments(document_->segments(role));
+    if (role == Role::Reference)
+      panel_->setReferenceSegments(document_->segments(role), session_->referenceMotion());
+  });
+  connect(session_, &Session::referenceMotionChanged, this, [this] {
+    panel_->setReferenceSegment(session_->referenceMotion());
+    updateActions();
+  });
+  connect(session_, &Session::settingsChanged, this, [this] {
+    const auto& s = session_->settings();
+    // Shown, not fed back: the panel's own signal would write its old values.
+    const QSignalBlocker block(panel_);
+    panel_->setCriterion(s.criterion.criterion);
+    panel_->setMarkers(s.criterion.markers);
+    panel_->setMirror(s.mirror);
+  });
+  connect(panel_, &ComparePanel::referenceChosen, session_, &Session::setReferenceMotion);
+  connect(panel_, &ComparePanel::settingsChanged, this, [this] {
+    session_->setCriterion(panel_->criterion());
+    session_->setMarkers(panel_->markers());
+    session_->setMirror(panel_->mirror());
+    updateActions();
   });
   connect(cursor_, &AlignedCursor::timelineChanged, this, &MainWindow::onTimelineChanged);
   connect(cursor_, &AlignedCursor::framesChanged, this, &MainWindow::onFramesChanged);
@@ -116,31 +136,36 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   });
   connect(slider_, &QSlider::valueChanged, cursor_, [this](int v) { cursor_->setStep(v); });
 
-  connect(matcher_, &MatchRunner::started, this, [this] {
+  connect(session_, &Session::matchStarted, this, [this](const QString& what) {
     panel_->setRunning(true);
     panel_->setStatus(tr("Matching…"));
+    statusBar()->showMessage(what);
     updateActions();
   });
-  connect(matcher_, &MatchRunner::progress, panel_, &ComparePanel::setProgress);
-  connect(matcher_, &MatchRunner::finished, this, &MainWindow::onMatchFinished);
-  connect(matcher_, &MatchRunner::cancelled, this, [this] {
+  connect(session_, &Session::matchProgress, panel_, &ComparePanel::setProgress);
+  connect(session_, &Session::resultChanged, this, &MainWindow::onResultChanged);
+  connect(session_, &Session::matchCancelled, this, [this] {
     panel_->setRunning(false);
     panel_->setStatus(tr("Match cancelled."));
-    statusBar()->showMessage(tr("Match cancelled"), 4000);
-    keepRanking_.clear();
     updateActions();
-    emit matchDone(false);
   });
-  connect(matcher_, &MatchRunner::failed, this, [this](const QString& reason) {
+  connect(session_, &Session::matchFailed, this, [this](const QString& reason) {
     panel_->setRunning(false);
     panel_->setStatus(tr("Could not match: %1").arg(reason));
-    statusBar()->showMessage(tr("Could not match: %1").arg(reason), 8000);
-    keepRanking_.clear();
     updateActions();
-    emit matchDone(false);
   });
-  connect(panel_, &ComparePanel::settingsChanged, this, &MainWindow::updateActions);
-  connect(panel_, &ComparePanel::rankingRowActivated, this, &MainWindow::showRankedTarget);
+  connect(session_, &Session::matchDone, this, &MainWindow::matchDone);
+  connect(session_, &Session::message, this,
+          [this](const QString& text, int timeout) { statusBar()->showMessage(text, timeout); });
+  connect(panel_, &ComparePanel::rankingRowActivated, session_, &Session::showRankedTarget);
+  connect(session_->playback(), &Playback::playingChanged, this, [this](bool playing) {
+    playButton_->setIcon(
+        style()->standardIcon(playing ? QStyle::SP_MediaPause : QStyle::SP_MediaPlay));
+  });
+  connect(session_->playback(), &Playback::speedChanged, this, [this](double v) {
+    const int i = speed_->findData(v);
+    if (i >= 0 && i != speed_->currentIndex()) speed_->setCurrentIndex(i);
+  });
 
   onTimelineChanged(0);
   onFramesChanged(-1, -1);
@@ -185,13 +210,8 @@ void MainWindow::buildUi() {
   for (double v : {0.25, 0.5, 0.75, 1.0, 1.5, 2.0})
     speed_->addItem(QStringLiteral("%1×").arg(v), v);
   speed_->setCurrentIndex(3);
-  connect(speed_, &QComboBox::currentIndexChanged, this, [this] {
-    // Keep playing from where the cursor is, at the new speed.
-    if (playTimer_->isActive()) {
-      playStartTime_ = cursor_->playTime(cursor_->step());
-      playClock_.restart();
-    }
-  });
+  connect(speed_, &QComboBox::currentIndexChanged, this,
+          [this] { session_->playback()->setSpeed(playSpeed()); });
   row->addWidget(playButton_);
   row->addWidget(slider_, 1);
   row->addWidget(timeLabel_);
@@ -242,10 +262,6 @@ void MainWindow::buildUi() {
   busy_->hide();
   statusBar()->addPermanentWidget(busy_);
   statusBar()->addPermanentWidget(frameStatus_);
-
-  playTimer_ = new QTimer(this);
-  playTimer_->setInterval(15);  // as fast as the view can follow; the clock sets the step
-  connect(playTimer_, &QTimer::timeout, this, &MainWindow::onPlayTick);
 }
 
 void MainWindow::buildMenus() {
@@ -305,10 +321,7 @@ void MainWindow::buildMenus() {
   play->setObjectName(QStringLiteral("playbackMenu"));
   playAction_ = play->addAction(tr("&Play / pause"), this, &MainWindow::togglePlay);
   playAction_->setShortcut(QKeySequence(Qt::Key_Space));
-  auto stepBy = [this](qint64 n) {
-    stopPlaying();
-    cursor_->setStep(cursor_->step() + n);
-  };
+  auto stepBy = [this](qint64 n) { session_->playback()->stepBy(n); };
   play->addAction(tr("Step &back"), this, [stepBy] { stepBy(-1); })
       ->setShortcut(QKeySequence(Qt::Key_Left));
   play->addAction(tr("Step &forward"), this, [stepBy] { stepBy(1); })
@@ -320,7 +333,7 @@ void MainWindow::buildMenus() {
 }
 
 void MainWindow::openTake(Role role, const QString& path, const QString& segments) {
-  loader_->load(role, path, segments);
+  session_->openTake(role, path, segments);
 }
 
 void MainWindow::setErrorReporter(ErrorReporter reporter) { reporter_ = std::move(reporter); }
@@ -337,22 +350,12 @@ void MainWindow::chooseAndOpen(Role role) {
 void MainWindow::onTakeChanged(Role role) {
   const TakePtr take = document_->take(role);
   const PreparedPtr prepared = document_->prepared(role);
-  stopPlaying();
-  // A match of the old take no longer applies.
-  if (matcher_->isRunning()) matcher_->cancel();
-  match_.reset();
-  panel_->showResult(nullptr);
   view_->setMarkerColors(Role::Target, {});
   view_->setTake(role, take);
   if (prepared) view_->setBones(role, prepared->model.links);
   if (prepared) view_->setWaist(role, prepared->model.waist);  // Overlay / Ghost layouts
   legend_->setTake(role, take);
-  // A new take starts at its own first motion, not at the old pick's frames
-  // (its segments follow in segmentsChanged).
-  if (role == Role::Reference) panel_->setReferenceSegments({});
   updateActions();
-  // The cursor then announces the frames, which the view and legend show.
-  cursor_->setTake(role, take ? take->frameCount() : 0, take ? take->rate_hz : 0.0);
   updateTitle();
 }
 
@@ -418,36 +421,7 @@ void MainWindow::onLoadFailed(Role role, const QString& path, const QString& rea
   if (reporter_) reporter_(title, text);
 }
 
-void MainWindow::togglePlay() {
-  if (playTimer_->isActive()) {
-    stopPlaying();
-    return;
-  }
-  if (cursor_->stepCount() < 2) return;
-  if (cursor_->step() >= cursor_->stepCount() - 1) cursor_->setStep(0);
-  playStartStep_ = cursor_->step();
-  playStartTime_ = cursor_->playTime(playStartStep_);
-  playClock_.start();
-  playTimer_->start();
-  playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPause));
-}
-
-void MainWindow::stopPlaying() {
-  if (!playTimer_->isActive()) return;
-  playTimer_->stop();
-  playButton_->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
-}
-
-void MainWindow::onPlayTick() {
-  if (playLoopTick()) return;  // looping the aligned pair (MainWindowTimeline.cpp)
-  // Real time from the clock, not one step per tick: a slow frame drops
-  // steps instead of slowing the dance down.
-  // Play time (AlignedCursor): the reference's real time along the path.
-  const double elapsed = playClock_.nsecsElapsed() * 1e-9 * playSpeed();
-  const qint64 step = std::max(playStartStep_, cursor_->stepAtPlayTime(playStartTime_ + elapsed));
-  cursor_->setStep(step);
-  if (step >= cursor_->stepCount() - 1) stopPlaying();
-}
+void MainWindow::togglePlay() { session_->playback()->toggle(); }
 
 void MainWindow::updateTitle() {
   auto name = [this](Role r) {
@@ -470,119 +444,57 @@ double MainWindow::playSpeed() const {
 }
 
 bool MainWindow::selectReferenceSegment(const QString& label) {
-  return panel_->selectSegment(label);
+  return session_->selectReferenceMotion(label);
 }
 
 void MainWindow::updateActions() {
+  const bool running = session_->matcher()->isRunning();
   const bool canMatch = document_->hasModel(Role::Reference) && document_->hasModel(Role::Target);
-  matchAction_->setEnabled(canMatch && !matcher_->isRunning());
-  cancelAction_->setEnabled(matcher_->isRunning());
-  if (!matcher_->isRunning()) {
-    if (!document_->hasBoth())
-      panel_->setStatus(tr("Load both takes, then Match."));
-    else if (!canMatch)
-      panel_->setStatus(tr("Matching needs a recognised marker set in both takes."));
-  }
+  matchAction_->setEnabled(canMatch && !running);
+  cancelAction_->setEnabled(running);
+  if (running) return;
+  if (!document_->hasBoth())
+    panel_->setStatus(tr("Load both takes, then Match."));
+  else if (!canMatch)
+    panel_->setStatus(tr("Matching needs a recognised marker set in both takes."));
+  else if (!session_->result())
+    panel_->setStatus(tr("Both takes are loaded: choose the reference motion, then Match."));
 }
 
-void MainWindow::startMatch() {
-  keepRanking_.clear();
-  if (!document_->hasModel(Role::Reference) || !document_->hasModel(Role::Target)) {
-    emit matchDone(false);
+void MainWindow::startMatch() { session_->startMatch(); }
+
+void MainWindow::cancelMatch() { session_->cancelMatch(); }
+
+void MainWindow::showRankedTarget(int row) { session_->showRankedTarget(row); }
+
+void MainWindow::onResultChanged(const MatchResultPtr& r) {
+  panel_->setRunning(session_->matcher()->isRunning());
+  panel_->showResult(r.get());
+  if (!r) {
+    showDifferencesAtCursor();
+    updateActions();
     return;
   }
-  stopPlaying();
-  MatchRequest rq;
-  rq.reference = document_->prepared(Role::Reference);
-  rq.target = document_->prepared(Role::Target);
-  rq.referenceSegment = panel_->referenceSegment();
-  rq.targetSegments = document_->segments(Role::Target);
-  // A project's filter and DTW options, then what the panel shows on top.
-  rq.settings = projectSettings_;
-  rq.settings.mirror = panel_->mirror();
-  rq.settings.criterion.criterion = panel_->criterion();
-  rq.settings.criterion.markers = panel_->markers();
-  rq.wholeTakeBand_percent = wholeTakeBand_;
-  statusBar()->showMessage(rq.referenceSegment
-                               ? tr("Matching %1 against the target's motions\u2026")
-                                     .arg(QString::fromStdString(rq.referenceSegment->label))
-                               : tr("Aligning the whole takes\u2026"));
-  matcher_->start(std::move(rq));
-}
-
-void MainWindow::cancelMatch() { matcher_->cancel(); }
-
-void MainWindow::showRankedTarget(int row) {
-  if (!match_ || match_->wholeTake || matcher_->isRunning()) return;
-  if (row < 0 || row >= static_cast<int>(match_->ranking.size())) return;
-  const RankedTarget& t = match_->ranking[static_cast<size_t>(row)];
-  if (t.segment == match_->alignment.target) return;
-  stopPlaying();
-  MatchRequest rq;
-  rq.reference = document_->prepared(Role::Reference);
-  rq.target = document_->prepared(Role::Target);
-  rq.referenceSegment = match_->alignment.reference;
-  rq.targetSegment = t.segment;
-  rq.settings = projectSettings_;
-  rq.settings.mirror =
-      t.mirrored ? analysis::MatchSettings::Mirror::On : analysis::MatchSettings::Mirror::Off;
-  rq.settings.criterion.criterion = panel_->criterion();
-  rq.settings.criterion.markers = panel_->markers();
-  keepRanking_ = match_->ranking;  // the new result ranks one motion only
-  matcher_->start(std::move(rq));
-}
-
-void MainWindow::onMatchFinished(const MatchResultPtr& result) {
-  MatchResultPtr r = result;
-  const bool picked = !keepRanking_.empty();
-  if (picked) {
-    // A row picked from the ranking: keep the full ranking on show.
-    auto merged = std::make_shared<MatchResult>(*result);
-    merged->ranking = std::move(keepRanking_);
-    keepRanking_.clear();
-    r = std::move(merged);
-  }
-  match_ = r;
-  panel_->setRunning(false);
-  panel_->showResult(r.get());
   const auto& a = r->alignment;
-  AlignedCursor::Path path;
-  path.reserve(a.path.size());
-  for (auto [i, j] : a.path) path.emplace_back(i, j);
-  const QString what =
-      r->wholeTake ? tr("Whole takes aligned")
-                   : (picked        ? tr("%1 (%2\u2013%3) aligned with target %4 (%5\u2013%6)")
-                      : r->searched ? tr("%1 (%2\u2013%3) searched for in the unsegmented target: "
-                                         "%4 at %5\u2013%6")
-                                    : tr("%1 (%2\u2013%3) best matches target %4 (%5\u2013%6)"))
-                         .arg(QString::fromStdString(a.reference.label))
-                         .arg(a.reference.start)
-                         .arg(a.reference.end)
-                         .arg(QString::fromStdString(a.target.label))
-                         .arg(a.target.start)
-                         .arg(a.target.end);
-  panel_->setStatus(tr("%1%2. Cost %3, path of %4 points, %5 s.")
-                        .arg(what, r->mirrored ? tr(", mirrored") : QString())
-                        .arg(a.normalized, 0, 'f', a.normalized >= 100 ? 0 : 2)
+  panel_->setStatus(tr("%1. Path of %2 points, %3 s.")
+                        .arg(QString::fromStdString(analysis::summaryLine(*r)))
                         .arg(a.path.size())
                         .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));
-  statusBar()->showMessage(what, 8000);
-  cursor_->setAlignment(a.reference.start, a.target.start, std::move(path));
   view_->resetCamera();  // frame both dancers at the start of the aligned pair
   updateActions();
-  emit matchDone(true);
 }
 
 void MainWindow::showDifferencesAtCursor() {
   const qint64 p = cursor_->pathIndex();
-  if (!match_ || p < 0 || static_cast<size_t>(p) >= match_->differences.points()) {
+  const MatchResultPtr match = session_->result();
+  if (!match || p < 0 || static_cast<size_t>(p) >= match->differences.points()) {
     view_->setMarkerColors(Role::Target, {});
-    panel_->showDifferences(match_ ? tr("Outside the aligned pair: each take plays its own time.")
-                                   : tr("No match yet."),
-                            {});
+    panel_->showDifferences(
+        match ? tr("Outside the aligned pair: each take plays its own time.") : tr("No match yet."),
+        {});
     return;
   }
-  const Differences& d = match_->differences;
+  const analysis::Differences& d = match->differences;
   std::vector<QRgb> colors(static_cast<size_t>(d.markers), 0);  // alpha 0: dancer colour
   for (int m = 0; m < d.markers; ++m)
     if (const float v = d.at(static_cast<size_t>(p), m); std::isfinite(v))
@@ -596,7 +508,7 @@ void MainWindow::showDifferencesAtCursor() {
                               .arg(p + 1)
                               .arg(cursor_->path().size())
                               .arg(std::lround(d.mean(static_cast<size_t>(p))))
-                              .arg(match_->mirrored ? tr(" (novice mirrored)") : QString()),
+                              .arg(match->mirrored ? tr(" (novice mirrored)") : QString()),
                           rows);
 }
 

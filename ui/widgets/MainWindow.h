@@ -1,14 +1,14 @@
 // The main window: the 3D view of both takes at the cursor, the legend, the
-// frame slider, menus and status bar. It owns the session objects
-// (document, cursor, loader) and wires them; widgets only show and edit them.
+// frame slider, the panels, menus and status bar. It holds no session state:
+// the Session (model/Session.h) does, and the window only builds the widgets,
+// wires them to it and asks the coach questions (dialogs).
 #pragma once
 
-#include "analysis/Project.h"  // Project (MainWindowProject.cpp)
 #include "io/TakeLoader.h"
 #include "model/Role.h"
+#include "model/Session.h"
 #include "work/MatchRunner.h"
 
-#include <QElapsedTimer>
 #include <QImage>
 #include <QMainWindow>
 
@@ -21,13 +21,13 @@ class QLabel;
 class QMenu;
 class QProgressBar;
 class QSlider;
-class QTimer;
 class QToolButton;
 
 namespace md::ui {
 
 class AlignedCursor;
-class AlignedTimeline;  // Timelines (MainWindowTimeline.cpp)
+class AlignedTimeline;
+class Playback;  // Timelines (MainWindowTimeline.cpp)
 class ComparePanel;
 class CostMatrixView;
 class DifferencePlot;
@@ -61,14 +61,16 @@ class MainWindow : public QMainWindow {
   QImage renderWindow();
   bool saveScreenshot(const QString& path, QString* error = nullptr);
 
-  TakeDocument* document() const { return document_; }
-  AlignedCursor* cursor() const { return cursor_; }
-  TakeLoader* loader() const { return loader_; }
+  Session* session() const { return session_; }
+  TakeDocument* document() const { return session_->document(); }
+  AlignedCursor* cursor() const { return session_->cursor(); }
+  TakeLoader* loader() const { return session_->loader(); }
+  Playback* playback() const { return session_->playback(); }
   SceneView* sceneView() const { return view_; }
   TakeLegend* legend() const { return legend_; }
   QSlider* slider() const;
   TimelineSlider* timeline() const { return slider_; }
-  MatchRunner* matcher() const { return matcher_; }
+  MatchRunner* matcher() const { return session_->matcher(); }
   // Views (MainWindowViews.cpp): the video panels, their docks, the exporter.
   VideoPanel* videoPanel(Role role) const { return videoPanels_[index(role)]; }
   QDockWidget* videoDock(Role role) const { return videoDocks_[index(role)]; }
@@ -80,11 +82,11 @@ class MainWindow : public QMainWindow {
   QAction* cancelAction() const { return cancelAction_; }
   QComboBox* speedCombo() const { return speed_; }
   // The last finished match (null before one, and after a take changed).
-  MatchResultPtr lastMatch() const { return match_; }
+  MatchResultPtr lastMatch() const { return session_->result(); }
   // Selects the reference motion by label (first occurrence); false if none.
   bool selectReferenceSegment(const QString& label);
   // Whole-take matches: DTW band half-width in percent (0: full matrix).
-  void setWholeTakeBand(double percent) { wholeTakeBand_ = percent; }
+  void setWholeTakeBand(double percent) { session_->setWholeTakeBand(percent); }
   double playSpeed() const;
   QString frameStatus() const;  // the status bar's permanent frame/time text
 
@@ -117,7 +119,7 @@ class MainWindow : public QMainWindow {
   bool openProject(const QString& path);
   bool saveProject(const QString& path);  // false: the error was reported
   bool newProject();                      // false: the user kept the changes
-  QString projectPath() const { return projectPath_; }
+  QString projectPath() const { return session_->projectPath(); }
   bool loadSegments(Role role, const QString& csv);  // one undoable replace
   bool saveSegments(Role role, const QString& csv);  // written atomically
   // What dropping these files does: a project opens; one take goes into the
@@ -152,16 +154,14 @@ class MainWindow : public QMainWindow {
   void onFramesChanged(qint64 reference, qint64 target);
   void onTimelineChanged(qint64 steps);
   void onLoadFailed(Role role, const QString& path, const QString& reason);
-  void onPlayTick();
-  void stopPlaying();
   void updateTitle();
-  void onMatchFinished(const MatchResultPtr& result);
+  void onResultChanged(const MatchResultPtr& result);
   void showDifferencesAtCursor();
   void updateActions();
 
-  TakeDocument* document_ = nullptr;
-  AlignedCursor* cursor_ = nullptr;
-  TakeLoader* loader_ = nullptr;
+  Session* session_ = nullptr;
+  TakeDocument* document_ = nullptr;  // session_'s, for brevity
+  AlignedCursor* cursor_ = nullptr;   // session_'s
   SceneView* view_ = nullptr;
   TakeLegend* legend_ = nullptr;
   TimelineSlider* slider_ = nullptr;
@@ -169,23 +169,14 @@ class MainWindow : public QMainWindow {
   QLabel* timeLabel_ = nullptr;
   QLabel* frameStatus_ = nullptr;
   QProgressBar* busy_ = nullptr;
-  QTimer* playTimer_ = nullptr;
-  QElapsedTimer playClock_;
-  qint64 playStartStep_ = 0;
   QAction* playAction_ = nullptr;
-  double playStartTime_ = 0.0;
   ErrorReporter reporter_;
-  MatchRunner* matcher_ = nullptr;
   ComparePanel* panel_ = nullptr;
   DifferencePlot* plot_ = nullptr;
   CostMatrixView* costView_ = nullptr;
   QAction* matchAction_ = nullptr;
   QAction* cancelAction_ = nullptr;
   QComboBox* speed_ = nullptr;
-  MatchResultPtr match_;
-  double wholeTakeBand_ = 10.0;
-  std::vector<RankedTarget> keepRanking_;  // shown again after showRankedTarget
-  std::array<QString, 2> notes_;           // load notes per role (no marker set, ...)
   QString lastDir_;
   QMenu* fileMenu_ = nullptr;    // File
   QMenu* exportMenu_ = nullptr;  // File > Export
@@ -195,7 +186,6 @@ class MainWindow : public QMainWindow {
 
   // Timelines (MainWindowTimeline.cpp)
   void buildTimeline();
-  bool playLoopTick();  // one playback tick when looping the aligned pair
   AlignedTimeline* alignedTimeline_ = nullptr;
   QAction* loopAction_ = nullptr;
   QAction* markInAction_ = nullptr;
@@ -224,20 +214,10 @@ class MainWindow : public QMainWindow {
   void rememberFile(const QString& path);  // recent files (when persistent)
   void rebuildRecentMenu();
   void storeSettings();
-  void onProjectTakesIdle();
-  void onProjectMatchDone(bool ok);
   void updateProjectActions();
   QString decoratedTitle(const QString& title) const;  // project name, "*" when modified
   SaveQuestion saveQuestion_;
   RoleQuestion roleQuestion_;
-  QString projectPath_;
-  // The project's settings beyond what the panel shows, kept for saving.
-  analysis::MatchSettings projectSettings_;
-  std::optional<analysis::Project> opening_;  // a project whose takes are loading
-  QString openingPath_;
-  bool openingFailed_ = false;
-  std::optional<Segment> pendingTarget_;  // the pair's picked target motion
-  std::optional<int64_t> pendingStep_;    // the saved cursor step
   QMenu* recentMenu_ = nullptr;
   std::array<QAction*, 4> segmentActions_{};  // load ref, load tgt, save ref, save tgt
   QAction* saveProjectAction_ = nullptr;

@@ -4,7 +4,6 @@
 // clears them when a take changes.
 #include "widgets/MainWindow.h"
 
-#include "model/TakeDocument.h"
 #include "widgets/CostMatrixView.h"
 #include "widgets/DifferencePlot.h"
 
@@ -84,16 +83,11 @@ void MainWindow::buildPlots() {
                [this](const QString& p, QString* e) { return costView_->exportImage(p, e); });
   });
 
-  connect(matcher_, &MatchRunner::finished, this, [this, enable](const MatchResultPtr& r) {
+  // A new result, or none (a take changed: the old match no longer applies).
+  connect(session_, &Session::resultChanged, this, [this, enable](const MatchResultPtr& r) {
     plot_->setResult(r);
     costView_->setResult(r);
     enable(r != nullptr);
-  });
-  // A match of the old take no longer applies.
-  connect(document_, &TakeDocument::takeChanged, this, [this, enable] {
-    plot_->setResult(nullptr);
-    costView_->setResult(nullptr);
-    enable(false);
   });
 }
 

@@ -5,6 +5,7 @@
 #include "widgets/MainWindow.h"
 
 #include "analysis/PreparedTake.h"
+#include "analysis/SettingNames.h"
 #include "io/ProjectIO.h"
 #include "io/ReadError.h"
 #include "model/AlignedCursor.h"
@@ -95,10 +96,10 @@ void MainWindow::buildProjectActions() {
   });
   openAct->setShortcut(QKeySequence(Qt::CTRL | Qt::SHIFT | Qt::Key_P));
   saveProjectAction_ = add(tr("&Save project"), QStringLiteral("saveProjectAction"), [this] {
-    if (projectPath_.isEmpty())
+    if (projectPath().isEmpty())
       chooseAndSaveProject();
     else
-      saveProject(projectPath_);
+      saveProject(projectPath());
   });
   saveProjectAction_->setShortcut(QKeySequence::Save);
   QAction* saveAs = add(tr("Save project &as\u2026"), QStringLiteral("saveProjectAsAction"),
@@ -134,13 +135,13 @@ void MainWindow::buildProjectActions() {
   setAcceptDrops(true);
   connect(document_, &TakeDocument::modifiedChanged, this, [this] { updateTitle(); });
   connect(document_, &TakeDocument::takeChanged, this, &MainWindow::updateProjectActions);
-  connect(loader_, &TakeLoader::loaded, this,
+  connect(session_, &Session::takeLoaded, this,
           [this](Role, const PreparedPtr& p) { rememberFile(toQString(p->file)); });
-  connect(loader_, &TakeLoader::failed, this, [this] {
-    if (opening_) openingFailed_ = true;
+  connect(session_, &Session::projectPathChanged, this, [this](const QString& path) {
+    rememberFile(path);
+    updateTitle();
   });
-  connect(loader_, &TakeLoader::idle, this, &MainWindow::onProjectTakesIdle);
-  connect(this, &MainWindow::matchDone, this, &MainWindow::onProjectMatchDone);
+  connect(session_, &Session::projectOpened, this, &MainWindow::projectOpened);
   updateProjectActions();
 }
 
@@ -151,7 +152,8 @@ void MainWindow::updateProjectActions() {
 
 QString MainWindow::decoratedTitle(const QString& title) const {
   QString t = title;
-  if (!projectPath_.isEmpty()) t += QStringLiteral(" \u2014 ") + QFileInfo(projectPath_).fileName();
+  const QString project = session_->projectPath();
+  if (!project.isEmpty()) t += QStringLiteral(" \u2014 ") + QFileInfo(project).fileName();
   if (document_->isModified()) t += QLatin1Char('*');
   return t;
 }
@@ -160,7 +162,7 @@ bool MainWindow::maybeSave() {
   if (!document_->isModified()) return true;
   switch (saveQuestion_ ? saveQuestion_() : SaveAnswer::Cancel) {
     case SaveAnswer::Save:
-      return projectPath_.isEmpty() ? chooseAndSaveProject() : saveProject(projectPath_);
+      return projectPath().isEmpty() ? chooseAndSaveProject() : saveProject(projectPath());
     case SaveAnswer::Discard:
       return true;
     case SaveAnswer::Cancel:
@@ -174,7 +176,7 @@ bool MainWindow::mayReplace(Role role) { return !document_->hasEdits(role) || ma
 bool MainWindow::chooseAndSaveProject() {
   QString path = QFileDialog::getSaveFileName(
       this, tr("Save project"),
-      projectPath_.isEmpty() ? lastDir_ + QStringLiteral("/session.motiondiff") : projectPath_,
+      projectPath().isEmpty() ? lastDir_ + QStringLiteral("/session.motiondiff") : projectPath(),
       projectFilter());
   if (path.isEmpty()) return false;
   if (!isProjectFile(path)) path += QLatin1String(analysis::kProjectExtension);
@@ -184,54 +186,29 @@ bool MainWindow::chooseAndSaveProject() {
 
 bool MainWindow::newProject() {
   if (!maybeSave()) return false;
-  cancelMatch();
-  opening_.reset();
-  pendingTarget_.reset();
-  pendingStep_.reset();
-  for (Role r : kRoles) document_->setTake(r, nullptr);
-  document_->markSaved();
-  projectPath_.clear();
-  projectSettings_ = {};
+  session_->newProject();
   updateTitle();
   return true;
 }
 
 bool MainWindow::saveProject(const QString& path) {
-  ProjectState st;
-  st.settings = projectSettings_;
-  // What the panel shows is what the coach chose.
-  st.settings.criterion.criterion = panel_->criterion();
-  st.settings.criterion.markers = panel_->markers();
-  st.settings.mirror = panel_->mirror();
-  st.pair.reference = panel_->referenceSegment();
-  // A target motion picked from the ranking (not the best one) is kept.
-  if (match_ && !match_->wholeTake && st.pair.reference && !match_->ranking.empty() &&
-      match_->alignment.reference == *st.pair.reference &&
-      !(match_->alignment.target == match_->ranking.front().segment))
-    st.pair.target = match_->alignment.target;
-  st.view = analysis::ProjectView{cursor_->step(), playSpeed()};
-  try {
-    analysis::writeProject(toPath(path), projectFromDocument(*document_, st));
-  } catch (const std::exception& e) {
-    if (reporter_)
-      reporter_(
-          tr("Could not save the project"),
-          tr("MotionDiff could not save the project \u201C%1\u201D.\n\n%2").arg(path, reason(e)));
-    return false;
+  QString error;
+  if (session_->saveProject(path, &error)) {
+    updateTitle();
+    return true;
   }
-  projectPath_ = QFileInfo(path).absoluteFilePath();
-  document_->markSaved();
-  rememberFile(projectPath_);
-  updateTitle();
-  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 4000);
-  return true;
+  if (reporter_)
+    reporter_(tr("Could not save the project"),
+              tr("MotionDiff could not save the project \u201C%1\u201D.\n\n%2").arg(path, error));
+  return false;
 }
 
 bool MainWindow::openProject(const QString& path) {
-  // Read first: a file that cannot be opened should not cost the session.
-  analysis::Project p;
+  // Read first: a file that cannot be opened should not cost the session;
+  // then ask to save what would be replaced.
+  analysis::Project probe;
   try {
-    p = analysis::readProject(toPath(path));
+    probe = analysis::readProject(toPath(path));
   } catch (const std::exception& e) {
     if (reporter_)
       reporter_(
@@ -241,135 +218,31 @@ bool MainWindow::openProject(const QString& path) {
     return false;
   }
   if (!maybeSave()) return false;
-  cancelMatch();
-  pendingTarget_.reset();
-  pendingStep_.reset();
-  projectSettings_ = p.settings;
-  panel_->setCriterion(p.settings.criterion.criterion);
-  panel_->setMarkers(p.settings.criterion.markers);
-  panel_->setMirror(p.settings.mirror);
-  if (p.view) {
-    const int i = speed_->findData(p.view->play_speed);
-    if (i >= 0) speed_->setCurrentIndex(i);
-  }
-  openingPath_ = QFileInfo(path).absoluteFilePath();
-  openingFailed_ = false;
-  opening_ = p;
-  bool loading = false;
-  for (Role r : kRoles) {
-    const analysis::ProjectTake& t = r == Role::Reference ? p.reference : p.target;
-    if (t.file.empty()) {
-      document_->setTake(r, nullptr);
-    } else {
-      loader_->load(r, toQString(t.file));
-      loading = true;
-    }
-  }
-  statusBar()->showMessage(tr("Opening project %1\u2026").arg(QFileInfo(path).fileName()));
-  if (!loading) onProjectTakesIdle();
+  session_->openProject(probe, path);
   return true;
-}
-
-void MainWindow::onProjectTakesIdle() {
-  if (!opening_) return;
-  const analysis::Project p = std::move(*opening_);
-  opening_.reset();
-  // A take that was refused leaves its role empty, not holding the previous
-  // session's take (which saving would then write into this project).
-  for (Role r : kRoles) {
-    const analysis::ProjectTake& t = r == Role::Reference ? p.reference : p.target;
-    if (document_->has(r) && QFileInfo(document_->path(r)).absoluteFilePath() !=
-                                 QFileInfo(toQString(t.file)).absoluteFilePath())
-      document_->setTake(r, nullptr);
-  }
-  applyProjectToDocument(*document_, p);
-  projectPath_ = openingPath_;
-  if (openingFailed_) {
-    // Saving over the project now would write the refused take's role empty:
-    // keep the file as it is and ask for a name on the next save.
-    projectPath_.clear();
-    document_->markModified();
-  }
-  rememberFile(projectPath_);
-  updateTitle();
-
-  // The pair: the reference motion (or the whole takes), then the match; a
-  // picked target is shown once the ranking is in (onProjectMatchDone).
-  QComboBox* combo = panel_->segmentCombo();
-  int pick = 0;
-  if (p.pair.reference) {
-    const auto& segs = document_->segments(Role::Reference);
-    for (size_t k = 0; k < segs.size(); ++k)
-      if (segs[k] == *p.pair.reference) pick = static_cast<int>(k) + 1;
-    if (pick == 0 && !selectReferenceSegment(QString::fromStdString(p.pair.reference->label)))
-      pick = -1;
-  }
-  if (pick >= 0 && pick < combo->count()) combo->setCurrentIndex(pick);
-  pendingTarget_ = p.pair.target;
-  if (p.view) pendingStep_ = p.view->step;
-  statusBar()->showMessage(tr("Opened project %1").arg(QFileInfo(projectPath_).fileName()), 6000);
-  emit projectOpened(!openingFailed_);
-  if (matchAction_->isEnabled()) {
-    startMatch();
-  } else if (pendingStep_) {
-    cursor_->setStep(*pendingStep_);
-    pendingStep_.reset();
-  }
-}
-
-void MainWindow::onProjectMatchDone(bool ok) {
-  if (!ok || !match_) {
-    pendingTarget_.reset();
-    pendingStep_.reset();
-    return;
-  }
-  if (pendingTarget_) {
-    const Segment want = *pendingTarget_;
-    pendingTarget_.reset();
-    for (size_t row = 0; row < match_->ranking.size(); ++row)
-      if (match_->ranking[row].segment == want && !(match_->alignment.target == want)) {
-        showRankedTarget(static_cast<int>(row));
-        return;  // the step is applied after that match
-      }
-  }
-  if (pendingStep_) {
-    cursor_->setStep(*pendingStep_);
-    pendingStep_.reset();
-  }
 }
 
 bool MainWindow::loadSegments(Role role, const QString& csv) {
-  if (!document_->has(role)) return false;
-  std::vector<Segment> segs;
-  try {
-    segs = segment::readSegments(toPath(csv), document_->prepared(role)->take.frameCount());
-  } catch (const std::exception& e) {
-    if (reporter_)
-      reporter_(tr("Could not load the segments"),
-                tr("MotionDiff could not load \u201C%1\u201D as the %2 take's segments.\n\n%3")
-                    .arg(csv, roleTitle(role).toLower(), reason(e)));
-    return false;
+  QString error;
+  if (session_->loadSegments(role, csv, &error)) {
+    rememberFile(csv);
+    return true;
   }
-  document_->replaceSegments(
-      role, std::move(segs),
-      tr("Load %1 segments from %2").arg(roleTitle(role).toLower(), QFileInfo(csv).fileName()));
-  rememberFile(csv);
-  return true;
+  if (!error.isEmpty() && reporter_)
+    reporter_(tr("Could not load the segments"),
+              tr("MotionDiff could not load \u201C%1\u201D as the %2 take's segments.\n\n%3")
+                  .arg(csv, roleTitle(role).toLower(), error));
+  return false;
 }
 
 bool MainWindow::saveSegments(Role role, const QString& csv) {
-  if (!document_->has(role)) return false;
-  try {
-    segment::writeSegments(toPath(csv), document_->segments(role));
-  } catch (const std::exception& e) {
-    if (reporter_)
-      reporter_(tr("Could not save the segments"),
-                tr("MotionDiff could not save the %1 take's segments to \u201C%2\u201D.\n\n%3")
-                    .arg(roleTitle(role).toLower(), csv, reason(e)));
-    return false;
-  }
-  statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(csv).fileName()), 4000);
-  return true;
+  QString error;
+  if (session_->saveSegments(role, csv, &error)) return true;
+  if (!error.isEmpty() && reporter_)
+    reporter_(tr("Could not save the segments"),
+              tr("MotionDiff could not save the %1 take's segments to \u201C%2\u201D.\n\n%3")
+                  .arg(roleTitle(role).toLower(), csv, error));
+  return false;
 }
 
 void MainWindow::chooseSegmentFile(Role role, bool save) {
@@ -507,15 +380,14 @@ void MainWindow::restoreSettings() {
   const int speed = speed_->findData(s.value(QStringLiteral("playSpeed"), 1.0).toDouble());
   if (speed >= 0) speed_->setCurrentIndex(speed);
   s.beginGroup(QStringLiteral("match"));
-  if (const auto c = features::tryParseCriterion(
-          s.value(QStringLiteral("criterion")).toString().toStdString()))
-    panel_->setCriterion(*c);
-  if (const int n = s.value(QStringLiteral("markers"), 0).toInt(); n > 0) panel_->setMarkers(n);
-  const QString mirror = s.value(QStringLiteral("mirror")).toString();
-  using Mirror = analysis::MatchSettings::Mirror;
-  if (mirror == QLatin1String("off")) panel_->setMirror(Mirror::Off);
-  if (mirror == QLatin1String("on")) panel_->setMirror(Mirror::On);
-  if (mirror == QLatin1String("either")) panel_->setMirror(Mirror::Either);
+  auto word = [&s](const char* key) {
+    return s.value(QString::fromLatin1(key)).toString().toStdString();
+  };
+  if (const auto c = analysis::tryParseWord<features::Criterion>(word("criterion")))
+    session_->setCriterion(*c);
+  if (const int n = s.value(QStringLiteral("markers"), 0).toInt(); n > 0) session_->setMarkers(n);
+  if (const auto m = analysis::tryParseWord<analysis::MatchSettings::Mirror>(word("mirror")))
+    session_->setMirror(*m);
   s.endGroup();
   rebuildRecentMenu();
 }
@@ -528,14 +400,11 @@ void MainWindow::storeSettings() {
   s.setValue(QStringLiteral("lastDirectory"), lastDir_);
   s.setValue(QStringLiteral("playSpeed"), playSpeed());
   s.beginGroup(QStringLiteral("match"));
-  s.setValue(QStringLiteral("criterion"),
-             QString::fromStdString(std::string(features::criterionName(panel_->criterion()))));
-  s.setValue(QStringLiteral("markers"), panel_->markers());
-  using Mirror = analysis::MatchSettings::Mirror;
-  const Mirror m = panel_->mirror();
-  s.setValue(QStringLiteral("mirror"), m == Mirror::Off  ? QStringLiteral("off")
-                                       : m == Mirror::On ? QStringLiteral("on")
-                                                         : QStringLiteral("either"));
+  const auto& m = session_->settings();
+  auto word = [](std::string_view w) { return QString::fromUtf8(w.data(), qsizetype(w.size())); };
+  s.setValue(QStringLiteral("criterion"), word(analysis::nameOf(m.criterion.criterion)));
+  s.setValue(QStringLiteral("markers"), m.criterion.markers);
+  s.setValue(QStringLiteral("mirror"), word(analysis::nameOf(m.mirror)));
   s.endGroup();
 }
 

@@ -2,6 +2,7 @@
 // the transport row, segment marking and notes, and looping the aligned pair.
 // Kept apart from MainWindow.cpp so that this feature's wiring stays in one place.
 #include "model/AlignedCursor.h"
+#include "model/Playback.h"
 #include "model/TakeDocument.h"
 #include "widgets/AlignedTimeline.h"
 #include "widgets/ComparePanel.h"
@@ -30,6 +31,8 @@ void MainWindow::buildTimeline() {
   loopAction_ = new QAction(tr("&Loop aligned pair"), this);
   loopAction_->setObjectName(QStringLiteral("loopAction"));
   loopAction_->setCheckable(true);
+  connect(loopAction_, &QAction::toggled, session_->playback(), &Playback::setLoop);
+  connect(session_->playback(), &Playback::loopChanged, loopAction_, &QAction::setChecked);
   loopAction_->setShortcut(QKeySequence(Qt::Key_L));
   loopAction_->setToolTip(tr("Loop the aligned pair (L)"));
   loopAction_->setStatusTip(tr("Playing past the aligned pair's end jumps back to its start"));
@@ -80,10 +83,7 @@ void MainWindow::buildTimeline() {
   connect(alignedTimeline_, &AlignedTimeline::referenceSegmentPicked, this, [this](int i) {
     const auto& segs = document_->segments(Role::Reference);
     if (i < 0 || i >= static_cast<int>(segs.size())) return;
-    // The panel lists "Whole takes" first, then the document's segments.
-    panel_->segmentCombo()->setCurrentIndex(i + 1);
-    if (panel_->referenceSegment() != segs[static_cast<size_t>(i)])
-      selectReferenceSegment(QString::fromStdString(segs[static_cast<size_t>(i)].label));
+    session_->setReferenceMotion(segs[static_cast<size_t>(i)]);
     statusBar()->showMessage(
         tr("Reference motion: %1").arg(QString::fromStdString(segs[static_cast<size_t>(i)].label)),
         4000);
@@ -112,15 +112,6 @@ void MainWindow::buildTimeline() {
   };
   connect(cursor_, &AlignedCursor::framesChanged, this, showNote);
   connect(document_, &TakeDocument::notesChanged, this, showNote);
-}
-
-bool MainWindow::playLoopTick() {
-  if (!loopAction_ || !loopAction_->isChecked() || !cursor_->loopsFrom(playStartTime_))
-    return false;
-  // Same clock as onPlayTick; the play time wraps inside the pair (AlignedCursor).
-  const double t = playStartTime_ + playClock_.nsecsElapsed() * 1e-9 * playSpeed();
-  cursor_->setStep(cursor_->stepAtPlayTime(cursor_->loopedPlayTime(playStartTime_, t)));
-  return true;
 }
 
 }  // namespace md::ui

@@ -2,6 +2,7 @@
 // mirror, the video panels and the video export. Kept apart from
 // MainWindow.cpp so those features wire themselves in one call.
 #include "model/AlignedCursor.h"
+#include "model/Playback.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
 #include "widgets/MainWindow.h"
@@ -105,7 +106,7 @@ void MainWindow::buildViews() {
   mirror->setToolTip(mirror->statusTip());
   connect(mirror, &QAction::toggled, view_,
           [this](bool on) { view_->setMirrored(Role::Target, on); });
-  connect(matcher_, &MatchRunner::finished, mirror, [mirror](const MatchResultPtr& result) {
+  connect(session_, &Session::resultChanged, mirror, [mirror](const MatchResultPtr& result) {
     if (result) mirror->setChecked(result->mirrored);
   });
   bar->addAction(mirror);
@@ -161,7 +162,7 @@ void MainWindow::buildViews() {
         tr("AVI video (*.avi)"));
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".avi");
-    stopPlaying();  // playback would move the cursor under the export
+    session_->playback()->stop();  // playback would move the cursor under the export
     QString error;
     if (!videoExporter_->start(path, 25.0, this, &error)) {
       if (reporter_) reporter_(tr("Could not export the video"), error);

@@ -8,6 +8,7 @@
 
 #include <chrono>
 
+#include "AnalysisTestUtil.h"
 #include "TestData.h"
 
 using namespace md;
@@ -29,12 +30,7 @@ const std::vector<PreparedTake>& demoTakes() {
   return takes;
 }
 
-MatchSettings with(Criterion c, int n) {
-  MatchSettings s;
-  s.criterion.criterion = c;
-  s.criterion.markers = n;
-  return s;
-}
+MatchSettings with(Criterion c, int n) { return test::settingsWith(c, n); }
 
 }  // namespace
 

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include "AnalysisTestUtil.h"
 #include "TestData.h"
 
 using namespace md;
@@ -20,12 +21,7 @@ const PreparedTake& performerB() {
   return t;
 }
 
-MatchSettings with(Criterion c, int n) {
-  MatchSettings s;
-  s.criterion.criterion = c;
-  s.criterion.markers = n;
-  return s;
-}
+MatchSettings with(Criterion c, int n) { return test::settingsWith(c, n); }
 
 bool overlap(const Segment& a, const Segment& b) { return a.start <= b.end && b.start <= a.end; }
 

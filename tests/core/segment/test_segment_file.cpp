@@ -89,3 +89,18 @@ TEST(SegmentFile, ParsesRanges) {
   EXPECT_THROW(parseRange("10-250"), std::invalid_argument);
   EXPECT_THROW(parseRange("30..10"), std::invalid_argument);
 }
+
+TEST(SegmentFile, ATakesSegmentFileIsItsSiblingCsvWhenThereIsOne) {
+  const auto dir = md::test::tempDir("sibling");
+  const auto take = dir / "dance.c3d";
+  EXPECT_EQ(md::segment::siblingSegmentPath(take), dir / "dance.csv");
+  EXPECT_FALSE(md::segment::siblingSegmentFile(take));
+  { std::ofstream(dir / "dance.csv") << "label,start_frame,end_frame\n"; }
+  ASSERT_TRUE(md::segment::siblingSegmentFile(take));
+  EXPECT_EQ(*md::segment::siblingSegmentFile(take), dir / "dance.csv");
+  // A folder of that name is not a segment file; a CSV take has none.
+  std::filesystem::create_directory(dir / "other.csv");
+  EXPECT_FALSE(md::segment::siblingSegmentFile(dir / "other.trc"));
+  EXPECT_FALSE(md::segment::siblingSegmentFile(dir / "dance.csv"));
+  std::filesystem::remove_all(dir);
+}

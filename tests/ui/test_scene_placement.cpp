@@ -1,0 +1,104 @@
+// The 3D view's placement geometry without a GL context (view/ScenePlacement):
+// the overlay shows exactly core's waist-frame coordinates p'', the display
+// mirror is a reflection that keeps the dancer in place, two takes of one lab
+// share a floor and partners a few metres apart do not.
+#include "view/ScenePlacement.h"
+
+#include "analysis/PreparedTake.h"
+#include "body/WaistFrame.h"
+
+#include <Eigen/LU>
+#include <QtTest>
+
+using namespace md::ui::placement;
+
+namespace {
+
+Bounds box(double x0, double y0, double x1, double y1) {
+  Bounds b;
+  b.addPoint({x0, y0, 0.0});
+  b.addPoint({x1, y1, 1800.0});
+  return b;
+}
+
+const md::analysis::PreparedTake& expert() {
+  static const md::analysis::PreparedTake t = md::analysis::loadPreparedTake(
+      QStringLiteral(MOTIONDIFF_DEMO_DIR "/15.c3d").toStdString(), std::nullopt, {});
+  return t;
+}
+
+}  // namespace
+
+class TestScenePlacement : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void takesOfOneLabShareAFloorAndPartnersApartDoNot() {
+    QVERIFY(shareFloor(box(0, 0, 4000, 3000), box(500, 200, 4200, 3100)));
+    QVERIFY(!shareFloor(box(0, 0, 1000, 1000), box(3000, 0, 4000, 1000)));
+    // Overlapping, but by less than half of the smaller floor.
+    QVERIFY(!shareFloor(box(0, 0, 2000, 2000), box(1500, 0, 3500, 2000)));
+    QVERIFY(!shareFloor(Bounds{}, box(0, 0, 1, 1)));
+  }
+
+  void yUpTakesStandUpRightHanded() {
+    md::Take t;
+    t.resize(1, 1);
+    t.positions.row(0) << 1.0, 2.0, 3.0;
+    t.valid(0, 0) = true;
+    t.vertical = md::Axis::Y;
+    const Vec3 p = toZUp(t, 0, 0);
+    QCOMPARE(p, Vec3(1.0, -3.0, 2.0));  // height (y) becomes z, depth flips sign
+    const Bounds b = takeBounds(t);
+    QCOMPARE(b.hi[2], 2.0);
+  }
+
+  void theOverlayShowsCoresWaistFrameCoordinates() {
+    const auto& p = expert();
+    const DancerGeometry g = dancerGeometry(p.take, p.model.waist, takeBounds(p.take));
+    QVERIFY(g.waistOk);
+    QVERIFY(g.heading.has_value());
+    const int64_t last = p.take.frameCount() - 1;
+    const auto wc = md::body::toWaistFrame(p.take, p.model, 0, last);
+    for (int64_t f : {int64_t{100}, last / 2, last - 10}) {
+      const auto pose = md::body::waistPose(p.take, p.model.waist, f);
+      QVERIFY(pose.has_value());
+      const Placement pl = overlayPlacement(*pose, g.T0, false, 1000.0);
+      for (int m : {0, 10, 30}) {
+        if (!shown(p.take, f, m)) continue;
+        const Vec3 scene = pl.apply(toZUp(p.take, f, m));
+        const Vec3 core = wc.pos.block<1, 3>(f, 3 * m).transpose();
+        QVERIFY2((scene - Vec3(0, 0, 1000.0) - core).norm() < 1e-6,
+                 qPrintable(QStringLiteral("frame %1 marker %2").arg(f).arg(m)));
+      }
+      // The pelvis stands at the common spot; mirrored, x flips about it.
+      const Vec3 pelvis = pl.apply(pose->G);
+      QVERIFY((pelvis - Vec3(0, 0, 1000.0)).norm() < 1e-9);
+      const Placement mirrored = overlayPlacement(*pose, g.T0, true, 1000.0);
+      const Vec3 a = pl.apply(toZUp(p.take, f, 0)), b = mirrored.apply(toZUp(p.take, f, 0));
+      QVERIFY(std::abs(a.x() + b.x()) < 1e-9 && std::abs(a.y() - b.y()) < 1e-9);
+    }
+  }
+
+  void theLabMirrorIsAReflectionThatKeepsTheDancerInPlace() {
+    DancerGeometry g;
+    g.centre = Vec3(2000, 500, 0);
+    g.heading = Vec3(0, 1, 0);
+    const Placement pl = labPlacement(g, true, Vec3::Zero());
+    QVERIFY(std::abs(pl.M.determinant() + 1.0) < 1e-12);
+    // The centre and the heading line through it stay; twice is nothing.
+    QVERIFY((pl.apply(g.centre) - g.centre).norm() < 1e-9);
+    QVERIFY((pl.apply(g.centre + 700 * *g.heading) - (g.centre + 700 * *g.heading)).norm() < 1e-9);
+    const Vec3 q(2300, 900, 1200);
+    QVERIFY((pl.apply(pl.apply(q)) - q).norm() < 1e-9);
+    QVERIFY(std::abs(pl.apply(q).x() - 1700) < 1e-9);
+    // The side-by-side shift comes after the reflection.
+    const Placement shifted = labPlacement(g, false, Vec3(-1500, 0, 0));
+    QVERIFY((shifted.apply(q) - (q + Vec3(-1500, 0, 0))).norm() < 1e-12);
+    const Bounds b = transformed(box(0, 0, 100, 100), shifted);
+    QCOMPARE(b.lo[0], -1500.0);
+  }
+};
+
+QTEST_GUILESS_MAIN(TestScenePlacement)
+#include "test_scene_placement.moc"
