@@ -104,16 +104,15 @@ AlignedQuantities alignedQuantities(const PreparedTake& reference, const Prepare
     const std::string& name = R.marker_names[static_cast<size_t>(k)];
     const int t = T.markerIndex(name);
     if (t < 0) continue;
-    int shown = t;
-    if (mirrored) {
-      const int takeMarker = T.take_markers[static_cast<size_t>(t)];
-      const int original = static_cast<size_t>(takeMarker) < perm.size()
-                               ? perm[static_cast<size_t>(takeMarker)]
-                               : takeMarker;
+    const int takeMarker = T.take_markers[static_cast<size_t>(t)];
+    int original = takeMarker, shown = t;
+    if (mirrored && static_cast<size_t>(takeMarker) < perm.size()) {
+      original = perm[static_cast<size_t>(takeMarker)];
       if (const int s = target.model.featureIndex(original); s >= 0) shown = s;
     }
     q.markers.push_back({name, reference.model.display[static_cast<size_t>(k)],
-                         target.model.display[static_cast<size_t>(shown)], k, t});
+                         target.model.display[static_cast<size_t>(shown)], k, t,
+                         R.take_markers[static_cast<size_t>(k)], original});
   }
   for (int k = 0; k < R.joints; ++k) {
     const std::string& name = R.joint_names[static_cast<size_t>(k)];

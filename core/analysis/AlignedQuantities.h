@@ -29,6 +29,9 @@ struct ComparedItem {
   std::string novice_name;   // display name of the novice's limb ("right elbow" when mirrored)
   int reference_index = -1;  // into the reference's features (markers or joints)
   int target_index = -1;     // into the target's features
+  // Markers only: the take marker indices to highlight, the novice's in its
+  // take as recorded (not the mirrored copy).
+  int reference_marker = -1, novice_marker = -1;
 };
 
 struct AlignedQuantities {

@@ -130,8 +130,10 @@ TEST(Findings, AMirroredPairNamesWhoseSideIsCompared) {
   EXPECT_TRUE(said);
   // Every compared marker and joint names the novice's mirror limb.
   for (const auto& c : r.quantities.markers) {
+    EXPECT_EQ(c.reference_marker, e.take.find(c.name));
     if (c.expert_name.rfind("left ", 0) == 0) {
       EXPECT_EQ(c.novice_name, "right " + c.expert_name.substr(5));
+      EXPECT_EQ(c.novice_marker, novice.take.find("R" + c.name.substr(1))) << c.name;
     }
   }
   for (const auto& c : r.quantities.joints) {
