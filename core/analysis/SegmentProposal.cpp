@@ -433,9 +433,27 @@ std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSett
   const SegmentFeatures coarse = segment::featureRows(full, 0, full.frames - 1, q);
   const Eigen::VectorXd speed = smoothedSpeed(full);
 
-  // Posture in the waist frame, frame by frame: a figure's frames resemble
-  // each other; a new figure brings new postures.
-  segment::FrameVectors x = coarse.pos;
+  // Frame by frame, the per-marker quantity the match criterion compares
+  // (acceleration by default; the combined criterion uses acceleration): a
+  // figure's frames resemble each other, a new figure brings new ones.
+  const features::Criterion quantity = settings.criterion.criterion == features::Criterion::Combined
+                                           ? features::Criterion::Acceleration
+                                           : features::baseQuantity(settings.criterion.criterion);
+  segment::FrameVectors x;
+  switch (quantity) {
+    case features::Criterion::Distance:
+      x = coarse.pos;
+      break;
+    case features::Criterion::Velocity:
+      x = coarse.speed;
+      break;
+    case features::Criterion::Angle:
+      x = coarse.angle;
+      break;
+    default:
+      x = coarse.accel;
+      break;
+  }
   for (Eigen::Index r = 0; r < x.rows(); ++r)
     for (Eigen::Index c = 0; c < x.cols(); ++c)
       if (!std::isfinite(x(r, c))) x(r, c) = 0;
@@ -443,9 +461,9 @@ std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSett
   const Eigen::VectorXd novelty = segment::noveltyCurve(x, halfWidth);
   run.poll();
   run.progress(0.4);
-  // A boundary stands out from the take's own novelty: above its mean.
-  const double threshold = novelty.mean();
-  std::vector<int64_t> peaks = segment::peaks(novelty, std::max<int64_t>(1, unit / q), threshold);
+  // A boundary stands out from the take's own novelty: above its mean, and
+  // one unit from a stronger one.
+  std::vector<int64_t> peaks = segment::peaks(novelty, halfWidth, novelty.mean());
   if (options.max_segments > 0 && peaks.size() + 1 > options.max_segments) {
     std::stable_sort(peaks.begin(), peaks.end(),
                      [&](int64_t a, int64_t b) { return novelty(a) > novelty(b); });
@@ -453,12 +471,13 @@ std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSett
     std::sort(peaks.begin(), peaks.end());
   }
   const double strongest = novelty.maxCoeff() > 0 ? novelty.maxCoeff() : 1.0;
-  // Each cut at the whole-body speed minimum within a quarter of the kernel.
+  // Cut at the peak itself: moving it to the nearest whole-body speed minimum
+  // was measured and lost (docs/segmentation.md).
   std::vector<int64_t> cuts{0};
   std::vector<double> strength{1.0};
   for (int64_t p : peaks) {
-    const int64_t at = segment::lowestNear(speed, p * q, std::max<int64_t>(1, halfWidth * q / 4));
-    if (at - cuts.back() < unit / 2) continue;
+    const int64_t at = std::min<int64_t>(p * q, take.take.frameCount() - 1);
+    if (at <= cuts.back()) continue;
     cuts.push_back(at);
     strength.push_back(std::clamp(novelty(p) / strongest, 0.0, 1.0));
   }
