@@ -348,7 +348,9 @@ std::vector<Proposal> labelFromReference(const PreparedTake& reference,
   // asked per segment: the version whose best set gains more.
   auto choose = [&](const std::vector<Spot>& s) {
     std::vector<segment::Candidate> c;
-    for (const Spot& x : s) c.push_back({x.start, x.end, x.gain});
+    // Coarse ends are uncertain by a coarse step, so neighbours that truly
+    // touch may overlap by a step: they compete only beyond that.
+    for (const Spot& x : s) c.push_back({x.start + q, std::max(x.start + q, x.end - q), x.gain});
     std::vector<Spot> chosen;
     for (size_t i : segment::selectNonOverlapping(c, options.max_segments)) chosen.push_back(s[i]);
     return chosen;
