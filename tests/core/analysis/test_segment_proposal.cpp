@@ -2,12 +2,15 @@
 #include "analysis/SegmentProposal.h"
 #include "body/WaistFrame.h"
 #include "match/Cancelled.h"
+#include "segment/BeatGrid.h"
 
 #include <gtest/gtest.h>
 #include <Eigen/Geometry>
 
 #include "TestData.h"
 
+#include <algorithm>
+#include <atomic>
 #include <cmath>
 
 using namespace md;
@@ -48,6 +51,12 @@ class Builder {
   // Motion that is no figure of the reference: the demo take before its first
   // labelled clip (the dancer walking in and preparing).
   void gap(int64_t frames, int64_t from = 300) { add(performerB(), from, from + frames - 1); }
+  // Standing still: one posture held.
+  void hold(int64_t frames) {
+    const Positions last = pos_.back().bottomRows(1);
+    pos_.push_back(last.replicate(frames, 1));
+    rows_ += frames;
+  }
 
   Constructed build() {
     Take t = performerB().take;
@@ -153,4 +162,121 @@ TEST(SegmentProposal, FindsAMirroredFigureWhenMirroringIsDecidedPerSegment) {
   s.mirror = MatchSettings::Mirror::Either;
   s.mirror_choice = MatchSettings::MirrorChoice::PerSegment;
   expectFound(labelFromReference(performerB(), performerB().segments, c.take, s), c, 2);
+}
+
+TEST(SegmentProposal, RoutineAlignmentCarriesBoundariesWhenTheOrderIsTheReferences) {
+  // C-3 .. C-9 danced in the reference's order with pauses of other motion.
+  Builder b;
+  b.gap(60);
+  for (size_t k = 4; k <= 10; ++k) {
+    b.figure(k);
+    if (k % 3 == 0) b.gap(30, 400 + 40 * static_cast<int64_t>(k));
+  }
+  const Constructed c = b.build();
+  const std::vector<Segment> figures(performerB().segments.begin() + 4,
+                                     performerB().segments.begin() + 11);
+  LabelOptions o;
+  o.method = LabelOptions::Method::Routine;
+  expectFound(labelFromReference(performerB(), figures, c.take, MatchSettings{}, o), c, 2);
+}
+
+TEST(SegmentProposal, KeepsToMaxAndPutsBoundariesOnBeats) {
+  Builder b;
+  b.gap(70);
+  b.figure(11);
+  b.gap(50, 500);
+  b.figure(4);
+  b.gap(50, 700);
+  b.figure(15);
+  const Constructed c = b.build();
+  LabelOptions o;
+  o.max_segments = 2;
+  const auto two = labelFromReference(performerB(), performerB().segments, c.take, {}, o);
+  ASSERT_EQ(two.size(), 2u);
+  // The two that gain most: the two long figures (C-10, C-12), not C-3.
+  EXPECT_EQ(two[0].segment.label, "C-10");
+  EXPECT_EQ(two[1].segment.label, "C-12");
+
+  o.max_segments = 0;
+  o.beats = segment::BeatGrid{125.0, 0.37};
+  const double rate = c.take.take.rate_hz;
+  const auto onBeats = labelFromReference(performerB(), performerB().segments, c.take, {}, o);
+  ASSERT_EQ(onBeats.size(), 3u);
+  const double period = 60.0 / 125.0 * rate;
+  for (size_t k = 0; k < onBeats.size(); ++k) {
+    const Segment& s = onBeats[k].segment;
+    EXPECT_EQ(s.start, segment::nearestBeatFrame(*o.beats, rate, s.start));
+    EXPECT_EQ(s.end + 1, segment::nearestBeatFrame(*o.beats, rate, s.end + 1));
+    EXPECT_EQ(s.label, c.truth[k].label);
+    EXPECT_LE(std::abs(double(s.start - c.truth[k].start)), period / 2 + 2);
+  }
+}
+
+TEST(SegmentProposal, ReportsProgressStopsWhenCancelledAndRefusesBadInput) {
+  const PreparedTake& b = performerB();
+  const std::vector<Segment> figs(b.segments.begin(), b.segments.begin() + 3);
+  std::vector<double> seen;
+  ProposalControl control;
+  control.progress = [&](double f) { seen.push_back(f); };
+  labelFromReference(b, figs, b, MatchSettings{}, {}, control);
+  ASSERT_GE(seen.size(), 3u);
+  EXPECT_DOUBLE_EQ(seen.front(), 0.0);
+  EXPECT_DOUBLE_EQ(seen.back(), 1.0);
+  EXPECT_TRUE(std::is_sorted(seen.begin(), seen.end()));
+
+  std::atomic<bool> cancel{false};
+  control.progress = [&](double f) {
+    if (f > 0.2) cancel = true;
+  };
+  control.cancel = &cancel;
+  EXPECT_THROW(labelFromReference(b, figs, b, MatchSettings{}, {}, control), match::Cancelled);
+  cancel = false;
+  EXPECT_THROW(cutAutomatically(b, MatchSettings{}, {}, control), match::Cancelled);
+
+  EXPECT_THROW(labelFromReference(b, {}, b, MatchSettings{}), std::invalid_argument);
+  EXPECT_THROW(labelFromReference(b, {{"x", 10, 100000, {}}}, b, MatchSettings{}),
+               std::invalid_argument);
+  PreparedTake faster = b;
+  faster.take.rate_hz = 100;
+  EXPECT_THROW(labelFromReference(b, figs, faster, MatchSettings{}), std::invalid_argument);
+  LabelOptions o;
+  o.beats = segment::BeatGrid{0.0, 0.0};
+  EXPECT_THROW(labelFromReference(b, figs, b, MatchSettings{}, o), std::invalid_argument);
+}
+
+TEST(SegmentProposal, CutsAutomaticallyNamesRepeatsAlikeAndLeavesStillnessOut) {
+  // Two seconds standing still, then one figure (C-2) danced four times: the
+  // cut is the same in every repeat, so the parts of one repeat are named as
+  // the same parts of the next.
+  Builder b;
+  b.gap(1);
+  b.hold(160);
+  for (int k = 0; k < 4; ++k) b.figure(2);
+  const Constructed c = b.build();
+  const auto got = cutAutomatically(c.take, MatchSettings{});
+  ASSERT_GE(got.size(), 4u);
+  for (size_t k = 0; k < got.size(); ++k) {
+    const Segment& s = got[k].segment;
+    EXPECT_GE(s.start, 150) << "the still start is no motion";
+    EXPECT_GT(got[k].score, 0.0);
+    if (k > 0) {
+      EXPECT_GT(s.start, got[k - 1].segment.end);
+    }
+  }
+  const int64_t period = c.truth[1].start - c.truth[0].start;
+  int compared = 0;
+  for (const auto& p : got) {
+    if (p.segment.start < c.truth[1].start || p.segment.end > c.truth[1].end) continue;
+    const auto next = std::find_if(got.begin(), got.end(), [&](const Proposal& q) {
+      return std::abs(q.segment.start - (p.segment.start + period)) <= 3 &&
+             std::abs(q.segment.end - (p.segment.end + period)) <= 3;
+    });
+    ASSERT_NE(next, got.end()) << "no repeat of " << p.segment.start << ".." << p.segment.end;
+    EXPECT_EQ(next->segment.label, p.segment.label);
+    ++compared;
+  }
+  EXPECT_GE(compared, 1);
+  AutoCutOptions few;
+  few.max_segments = 2;
+  EXPECT_LE(cutAutomatically(c.take, MatchSettings{}, few).size(), 2u);
 }
