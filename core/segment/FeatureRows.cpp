@@ -1,5 +1,6 @@
 #include "segment/FeatureRows.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -7,11 +8,17 @@ namespace md::segment {
 
 namespace {
 
+// Row r: the mean of rows first + r*step .. first + r*step + step - 1 (those
+// that exist up to `last`): a box low-pass before thinning, so that where the
+// thinning grid falls (its phase) changes the result little.
 template <class M>
-M pick(const M& m, int first, int count, int step) {
-  M out(count, m.cols());
+M pick(const M& m, int first, int last, int count, int step) {
   if (m.rows() == 0) return M(0, m.cols());
-  for (int r = 0; r < count; ++r) out.row(r) = m.row(first + r * step);
+  M out(count, m.cols());
+  for (int r = 0; r < count; ++r) {
+    const int a = first + r * step, b = std::min(last, a + step - 1);
+    out.row(r) = m.middleRows(a, b - a + 1).colwise().mean();
+  }
   return out;
 }
 
@@ -36,10 +43,10 @@ features::SegmentFeatures featureRows(const features::SegmentFeatures& f, int fi
   out.rate_hz = f.rate_hz / step;
   out.first = f.first + first;
   out.last = f.first + first + static_cast<int64_t>(count - 1) * step;
-  out.pos = pick(f.pos, first, count, step);
-  out.speed = pick(f.speed, first, count, step);
-  out.accel = pick(f.accel, first, count, step);
-  out.angle = pick(f.angle, first, count, step);
+  out.pos = pick(f.pos, first, last, count, step);
+  out.speed = pick(f.speed, first, last, count, step);
+  out.accel = pick(f.accel, first, last, count, step);
+  out.angle = pick(f.angle, first, last, count, step);
   return out;
 }
 

@@ -8,9 +8,12 @@
 
 namespace md::segment {
 
-// Rows first, first + step, ... <= last (indices into f's frames, inclusive)
-// of every per-frame matrix; first/last/rate_hz describe the result (first and
-// last as stored frames). Throws std::out_of_range for a bad range or step < 1.
+// Every per-frame matrix over rows first..last (indices into f's frames,
+// inclusive), thinned to one row per `step`: row r is the mean of rows
+// first + r*step .. first + r*step + step - 1 (up to last), a box low-pass
+// before thinning, so that the phase of the thinning grid matters little.
+// first/last/rate_hz describe the result (stored frames of each row's first
+// sample). Throws std::out_of_range for a bad range or step < 1.
 features::SegmentFeatures featureRows(const features::SegmentFeatures& f, int first, int last,
                                       int step = 1);
 

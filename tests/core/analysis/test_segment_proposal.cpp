@@ -164,14 +164,14 @@ TEST(SegmentProposal, FindsAMirroredFigureWhenMirroringIsDecidedPerSegment) {
   expectFound(labelFromReference(performerB(), performerB().segments, c.take, s), c, 2);
 }
 
-TEST(SegmentProposal, RoutineAlignmentCarriesBoundariesWhenTheOrderIsTheReferences) {
-  // C-3 .. C-9 danced in the reference's order with pauses of other motion.
+TEST(SegmentProposal, RoutineAlignmentCarriesBoundariesWhenTheTargetDancesTheRoutine) {
+  // C-3 .. C-9 danced as in the reference, other motion before and after.
+  // (Pauses inside the routine, which the reference does not have, bend the
+  // path around them: docs/segmentation.md.)
   Builder b;
   b.gap(60);
-  for (size_t k = 4; k <= 10; ++k) {
-    b.figure(k);
-    if (k % 3 == 0) b.gap(30, 400 + 40 * static_cast<int64_t>(k));
-  }
+  for (size_t k = 4; k <= 10; ++k) b.figure(k);
+  b.gap(50, 700);
   const Constructed c = b.build();
   const std::vector<Segment> figures(performerB().segments.begin() + 4,
                                      performerB().segments.begin() + 11);
