@@ -2,6 +2,8 @@
 
 #include "analysis/Alignment.h"
 #include "analysis/detail/LocalCosts.h"
+#include "analysis/detail/Parallel.h"
+#include "body/Mirror.h"
 #include "features/Attention.h"
 #include "features/SegmentFeatures.h"
 #include "match/Cancelled.h"
@@ -12,13 +14,16 @@
 #include "segment/IntervalSelection.h"
 #include "segment/Novelty.h"
 #include "segment/SpeedProfile.h"
+#include "segment/TakeRows.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <mutex>
 #include <numeric>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace md::analysis {
 
@@ -34,6 +39,33 @@ struct Run {
   void progress(double f) const {
     if (control.progress) control.progress(std::clamp(f, 0.0, 1.0));
   }
+};
+
+// Steps done out of a total, from any worker thread; the callback is called
+// one at a time, never going backwards, and cancellation is polled.
+class ProgressCounter {
+ public:
+  ProgressCounter(const Run& run, size_t total) : run_(run), total_(std::max<size_t>(1, total)) {}
+  void step() {
+    run_.poll();
+    std::lock_guard lock(mutex_);
+    ++done_;
+    const double f = std::min(0.99, static_cast<double>(done_) / static_cast<double>(total_));
+    if (f > last_) {
+      last_ = f;
+      run_.progress(f);
+    }
+  }
+  void retotal(size_t total) {
+    std::lock_guard lock(mutex_);
+    total_ = std::max(total, done_ + 1);
+  }
+
+ private:
+  const Run& run_;
+  size_t total_, done_ = 0;
+  double last_ = 0;
+  std::mutex mutex_;
 };
 
 // The search runs at a coarse rate: the cleaned motion holds nothing above
@@ -78,20 +110,20 @@ match::SubsequenceOptions subsequenceOptions(const Run& run) {
 // figure anywhere else in its own reference take (the closest other figure, or
 // a stretch across two, of the same dancer; spans touching a figure with the
 // same label excluded). A span closer than that is the figure by the
-// nearest-neighbour rule over the reference routine. A reference that holds
-// nothing else falls back to the figure's median cost in the target.
-double acceptanceCost(const Segment& figure, const features::SegmentFeatures& coarseFigure,
+// nearest-neighbour rule over the reference routine. Infinite when the
+// reference holds nothing else (the caller falls back to the target).
+double acceptanceCost(const Segment& figure, const SegmentFeatures& coarseFigure,
                       const features::CriterionOptions& criterion,
-                      const std::vector<Segment>& figures, const features::SegmentFeatures& rest,
+                      const std::vector<Segment>& figures, const SegmentFeatures& wholeReference,
                       int q, const std::string& file, const Run& run) {
   double best = std::numeric_limits<double>::infinity();
-  if (rest.frames < coarseFigure.frames / 2 + 1) return best;
-  withCosts(coarseFigure, rest, criterion, file, run, [&](const match::CostView& d) {
+  if (wholeReference.frames < coarseFigure.frames / 2 + 1) return best;
+  withCosts(coarseFigure, wholeReference, criterion, file, run, [&](const match::CostView& d) {
     const auto prof = match::subsequenceProfile(d, subsequenceOptions(run));
     for (Eigen::Index e = 0; e < prof.cost.size(); ++e) {
       if (!std::isfinite(prof.cost(e))) continue;
-      const int64_t s = rest.first + static_cast<int64_t>(prof.start[static_cast<size_t>(e)]) * q;
-      const int64_t t = rest.first + static_cast<int64_t>(e) * q;
+      const int64_t s = static_cast<int64_t>(prof.start[static_cast<size_t>(e)]) * q;
+      const int64_t t = static_cast<int64_t>(e) * q + q - 1;
       const bool same = std::any_of(figures.begin(), figures.end(), [&](const Segment& g) {
         return g.label == figure.label && s <= g.end && g.start <= t;
       });
@@ -101,10 +133,10 @@ double acceptanceCost(const Segment& figure, const features::SegmentFeatures& co
   return best / coarseFigure.frames;
 }
 
-// One version of the target (as recorded or reflected) with its features.
+// The target as recorded or reflected, thinned for the search.
 struct TargetVersion {
   bool mirrored = false;
-  SegmentFeatures full, coarse;
+  SegmentFeatures coarse;
 };
 
 struct Figure {
@@ -132,9 +164,15 @@ double gainOf(double cost, double threshold, int64_t length) {
   return cost < threshold ? static_cast<double>(length) * (1.0 - cost / threshold) : 0.0;
 }
 
+// Coarse frames [a, b] (inclusive) as full-rate frames of a take of `frames`.
+std::pair<int64_t, int64_t> fullRate(int64_t a, int64_t b, int q, int64_t frames) {
+  return {std::min(a * q, frames - 1), std::min(b * q + q - 1, frames - 1)};
+}
+
 // Every clear local minimum of the figure's subsequence profile.
 void spotFigure(const Figure& f, size_t fi, const TargetVersion& t, size_t vi, int q,
-                const std::string& file, const Run& run, double threshold, std::vector<Spot>& out) {
+                int64_t frames, const std::string& file, const Run& run, double threshold,
+                std::vector<Spot>& out) {
   match::SubsequenceProfile prof;
   withCosts(f.coarse, t.coarse, f.criterion, file, run, [&](const match::CostView& d) {
     prof = match::subsequenceProfile(d, subsequenceOptions(run));
@@ -145,8 +183,8 @@ void spotFigure(const Figure& f, size_t fi, const TargetVersion& t, size_t vi, i
     Spot s;
     s.figure = fi;
     s.version = vi;
-    s.start = static_cast<int64_t>(prof.start[static_cast<size_t>(e)]) * q;
-    s.end = std::min<int64_t>(e * q + q - 1, t.full.frames - 1);
+    std::tie(s.start, s.end) =
+        fullRate(static_cast<int64_t>(prof.start[static_cast<size_t>(e)]), e, q, frames);
     s.cost = c(e);
     s.gain = gainOf(s.cost, threshold, s.end - s.start + 1);
     if (s.gain > 0) out.push_back(s);
@@ -154,19 +192,19 @@ void spotFigure(const Figure& f, size_t fi, const TargetVersion& t, size_t vi, i
 }
 
 // The figures carried through one alignment of the whole reference routine.
-void spotRoutine(const PreparedTake& reference, const std::vector<Figure>& figs,
-                 const TargetVersion& t, size_t vi, int q, const MatchSettings& settings,
-                 const std::string& file, const Run& run, const std::vector<double>& thresholds,
-                 std::vector<Spot>& out) {
+void spotRoutine(const Take& coarseReference, const body::BodyModel& model,
+                 const std::vector<Figure>& figs, const TargetVersion& t, size_t vi, int q,
+                 int64_t frames, const MatchSettings& settings, const std::string& file,
+                 const Run& run, const std::vector<double>& thresholds, std::vector<Spot>& out) {
   int64_t first = figs.front().range.start, last = figs.front().range.end;
   for (const auto& f : figs) {
     first = std::min(first, f.range.start);
     last = std::max(last, f.range.end);
   }
-  const SegmentFeatures Rfull =
-      features::computeFeatures(reference.take, reference.model, first, last, settings.features);
-  const SegmentFeatures R = segment::featureRows(Rfull, 0, Rfull.frames - 1, q);
-  const auto opts = attentionOf(Rfull, settings.criterion);
+  const int64_t cf = first / q, cl = std::min(last / q, coarseReference.frameCount() - 1);
+  const SegmentFeatures R =
+      features::computeFeatures(coarseReference, model, cf, cl, settings.features);
+  const auto opts = attentionOf(R, settings.criterion);
   withCosts(R, t.coarse, opts, file, run, [&](const match::CostView& d) {
     match::SubsequenceOptions so = subsequenceOptions(run);
     so.with_paths = true;
@@ -174,8 +212,8 @@ void spotRoutine(const PreparedTake& reference, const std::vector<Figure>& figs,
     if (found.empty()) return;
     const auto& path = found.front().path;
     for (size_t fi = 0; fi < figs.size(); ++fi) {
-      const auto a = static_cast<match::Index>((figs[fi].range.start - first) / q);
-      const auto b = static_cast<match::Index>((figs[fi].range.end - first) / q);
+      const auto a = static_cast<match::Index>(figs[fi].range.start / q - cf);
+      const auto b = static_cast<match::Index>(figs[fi].range.end / q - cf);
       match::Index js = -1, je = -1;
       double sum = 0;
       for (const auto& [i, j] : path) {
@@ -188,13 +226,21 @@ void spotRoutine(const PreparedTake& reference, const std::vector<Figure>& figs,
       Spot s;
       s.figure = fi;
       s.version = vi;
-      s.start = static_cast<int64_t>(js) * q;
-      s.end = std::min<int64_t>(static_cast<int64_t>(je) * q + q - 1, t.full.frames - 1);
+      std::tie(s.start, s.end) = fullRate(js, je, q, frames);
       s.cost = sum / static_cast<double>(b - a + 1);
       s.gain = gainOf(s.cost, thresholds[fi], s.end - s.start + 1);
       if (s.gain > 0) out.push_back(s);
     }
   });
+}
+
+// Full-rate features of frames [first, last] of the target, reflected when
+// asked; frame 0 of the result is `first`.
+SegmentFeatures windowFeatures(const PreparedTake& t, bool mirrored, int64_t first, int64_t last,
+                               const MatchSettings& settings) {
+  Take w = segment::takeRows(t.take, first, last);
+  if (mirrored) w = body::mirrored(w, t.model);
+  return features::computeFeatures(w, t.model, 0, w.frameCount() - 1, settings.features);
 }
 
 Eigen::VectorXd smoothedSpeed(const SegmentFeatures& f) {
@@ -205,7 +251,8 @@ Eigen::VectorXd smoothedSpeed(const SegmentFeatures& f) {
 
 // Adjacent proposals that overlap after refinement share the frame of least
 // whole-body speed in their overlap as the boundary.
-void resolveOverlaps(std::vector<Proposal>& ps, const Eigen::VectorXd& speed) {
+void resolveOverlaps(std::vector<Proposal>& ps, const PreparedTake& take,
+                     const MatchSettings& settings) {
   std::sort(ps.begin(), ps.end(),
             [](const Proposal& a, const Proposal& b) { return a.segment.start < b.segment.start; });
   for (size_t i = 1; i < ps.size(); ++i) {
@@ -213,7 +260,8 @@ void resolveOverlaps(std::vector<Proposal>& ps, const Eigen::VectorXd& speed) {
     Segment& b = ps[i].segment;
     if (a.end < b.start) continue;
     const int64_t lo = b.start, hi = std::min(a.end, b.end);
-    const int64_t cut = segment::lowestNear(speed, (lo + hi) / 2, (hi - lo + 1) / 2);
+    const Eigen::VectorXd speed = smoothedSpeed(windowFeatures(take, false, lo, hi, settings));
+    const int64_t cut = lo + segment::lowestNear(speed, (hi - lo) / 2, (hi - lo + 1) / 2);
     a.end = std::max(a.start, cut - 1);
     b.start = std::max(cut, a.end + 1);
   }
@@ -273,74 +321,81 @@ std::vector<Proposal> labelFromReference(const PreparedTake& reference,
   int64_t shortest = figures.front().length();
   for (const Segment& f : figures) shortest = std::min(shortest, f.length());
   const int q = coarseStep(settings, target.take.rate_hz, shortest);
+  const int64_t frames = target.take.frameCount();
 
-  // Work units for progress: figures x versions, then the refinement.
   using Mirror = MatchSettings::Mirror;
   std::vector<bool> versions;
   if (settings.mirror != Mirror::On) versions.push_back(false);
   if (settings.mirror != Mirror::Off) versions.push_back(true);
-  const double units = static_cast<double>(figures.size() * versions.size() + figures.size());
-  double done = 0;
-  auto step = [&] {
-    run.poll();
-    run.progress(++done / units);
-  };
+  // Progress: one unit per figure and version searched, one per proposal refined
+  // (counted as one figure's worth until their number is known).
+  ProgressCounter progress(run, figures.size() * versions.size() + figures.size());
   run.progress(0);
 
+  // The search reads thinned takes; features at the full rate are computed
+  // only for the figures and the windows refined.
+  const Take coarseTarget = segment::takeRows(target.take, 0, frames - 1, q);
   std::vector<TargetVersion> ts;
   for (bool m : versions) {
     TargetVersion t;
     t.mirrored = m;
-    const PreparedTake* src = &target;
-    PreparedTake reflected;
-    if (m) {
-      reflected = mirroredCopy(target);
-      src = &reflected;
-    }
-    t.full = features::computeFeatures(src->take, src->model, 0, src->take.frameCount() - 1,
-                                       settings.features);
-    t.coarse = segment::featureRows(t.full, 0, t.full.frames - 1, q);
+    const Take reflected = m ? body::mirrored(coarseTarget, target.model) : Take{};
+    const Take& src = m ? reflected : coarseTarget;
+    t.coarse =
+        features::computeFeatures(src, target.model, 0, src.frameCount() - 1, settings.features);
     ts.push_back(std::move(t));
     run.poll();
   }
-  std::vector<Figure> figs;
-  for (const Segment& r : figures) {
-    Figure f;
-    f.range = r;
-    f.full = features::computeFeatures(reference.take, reference.model, r.start, r.end,
-                                       settings.features);
-    f.coarse = segment::featureRows(f.full, 0, f.full.frames - 1, q);
-    f.criterion = attentionOf(f.full, settings.criterion);
-    figs.push_back(std::move(f));
-  }
-
+  const Take coarseReference =
+      segment::takeRows(reference.take, 0, reference.take.frameCount() - 1, q);
+  const SegmentFeatures wholeReference = features::computeFeatures(
+      coarseReference, reference.model, 0, coarseReference.frameCount() - 1, settings.features);
+  std::vector<Figure> figs(figures.size());
   const std::string file = target.file.string();
-  const SegmentFeatures refTake = segment::featureRows(
-      features::computeFeatures(reference.take, reference.model, 0, reference.take.frameCount() - 1,
-                                settings.features),
-      0, static_cast<int>(reference.take.frameCount() - 1), q);
   std::vector<double> thresholds(figs.size());
-  for (size_t fi = 0; fi < figs.size(); ++fi)
-    thresholds[fi] = acceptanceCost(figs[fi].range, figs[fi].coarse, figs[fi].criterion, figures,
-                                    refTake, q, reference.file.string(), run);
-  std::vector<std::vector<Spot>> spots(ts.size());
-  for (size_t vi = 0; vi < ts.size(); ++vi)
-    for (size_t fi = 0; fi < figs.size(); ++fi) {
-      if (!std::isfinite(thresholds[fi])) {
-        // Nothing else in the reference: chance level in this target instead.
-        std::vector<Spot> none;
-        spotFigure(figs[fi], fi, ts[vi], vi, q, file, run, 1e300, none);
-        std::vector<double> costs;
-        for (const Spot& s : none) costs.push_back(s.cost);
-        thresholds[fi] = median(costs);
-      }
-      spotFigure(figs[fi], fi, ts[vi], vi, q, file, run, thresholds[fi], spots[vi]);
-      step();
+  detail::parallelFor(figs.size(), control.threads, [&](size_t fi) {
+    Figure& f = figs[fi];
+    f.range = figures[fi];
+    f.full = features::computeFeatures(reference.take, reference.model, f.range.start, f.range.end,
+                                       settings.features);
+    f.criterion = attentionOf(f.full, settings.criterion);
+    const int64_t cs = std::min<int64_t>(f.range.start / q, coarseReference.frameCount() - 1);
+    const int64_t ce =
+        std::clamp<int64_t>((f.range.end + 1) / q - 1, cs, coarseReference.frameCount() - 1);
+    f.coarse =
+        features::computeFeatures(coarseReference, reference.model, cs, ce, settings.features);
+    thresholds[fi] = acceptanceCost(f.range, f.coarse, f.criterion, figures, wholeReference, q,
+                                    reference.file.string(), run);
+  });
+
+  std::vector<std::vector<Spot>> perFigure(figs.size() * ts.size());
+  detail::parallelFor(perFigure.size(), control.threads, [&](size_t job) {
+    const size_t fi = job % figs.size(), vi = job / figs.size();
+    if (!std::isfinite(thresholds[fi]) && vi == 0) {
+      // Nothing else in the reference: chance level in this target instead,
+      // the median of the figure's local minima there.
+      std::vector<Spot> all;
+      spotFigure(figs[fi], fi, ts[0], 0, q, frames, file, run, 1e300, all);
+      std::vector<double> costs;
+      for (const Spot& s : all) costs.push_back(s.cost);
+      thresholds[fi] = median(costs);
     }
+  });
+  detail::parallelFor(perFigure.size(), control.threads, [&](size_t job) {
+    const size_t fi = job % figs.size(), vi = job / figs.size();
+    spotFigure(figs[fi], fi, ts[vi], vi, q, frames, file, run, thresholds[fi], perFigure[job]);
+    progress.step();
+  });
+  std::vector<std::vector<Spot>> spots(ts.size());
+  for (size_t job = 0; job < perFigure.size(); ++job) {
+    auto& to = spots[job / figs.size()];
+    to.insert(to.end(), perFigure[job].begin(), perFigure[job].end());
+  }
   if (options.method == LabelOptions::Method::Routine) {
     for (size_t vi = 0; vi < ts.size(); ++vi) {
       spots[vi].clear();
-      spotRoutine(reference, figs, ts[vi], vi, q, settings, file, run, thresholds, spots[vi]);
+      spotRoutine(coarseReference, reference.model, figs, ts[vi], vi, q, frames, settings, file,
+                  run, thresholds, spots[vi]);
     }
   }
 
@@ -372,25 +427,26 @@ std::vector<Proposal> labelFromReference(const PreparedTake& reference,
     }
   }
 
-  std::vector<Proposal> out;
-  const Eigen::VectorXd speed = smoothedSpeed(ts.front().full);
-  for (const Spot& s : chosen) {
+  progress.retotal(figures.size() * versions.size() + chosen.size());
+  std::vector<Proposal> out(chosen.size());
+  detail::parallelFor(chosen.size(), control.threads, [&](size_t k) {
+    const Spot& s = chosen[k];
     const Figure& f = figs[s.figure];
-    const TargetVersion& t = ts[s.version];
-    Proposal p;
+    const bool mirrored = ts[s.version].mirrored;
+    Proposal& p = out[k];
     p.segment.label = f.range.label;
     p.segment.start = s.start;
     p.segment.end = s.end;
     p.cost = s.cost;
     p.figure = static_cast<int>(s.figure);
-    p.mirrored = t.mirrored;
+    p.mirrored = mirrored;
+    // The coarse ends are off by up to a coarse step and the path's slack;
+    // search again at the full rate in a window that covers both.
+    const int64_t margin = std::max<int64_t>(4 * q, f.full.frames / 10);
+    const int64_t first = std::max<int64_t>(0, s.start - margin);
+    const int64_t last = std::min<int64_t>(frames - 1, s.end + margin);
     if (options.refine == LabelOptions::Refine::Dtw) {
-      // The coarse ends are off by up to a coarse step and the path's slack;
-      // search again at the full rate in a window that covers both.
-      const int64_t margin = std::max<int64_t>(4 * q, f.full.frames / 10);
-      const int first = static_cast<int>(std::max<int64_t>(0, s.start - margin));
-      const int last = static_cast<int>(std::min<int64_t>(t.full.frames - 1, s.end + margin));
-      const SegmentFeatures window = segment::featureRows(t.full, first, last, 1);
+      const SegmentFeatures window = windowFeatures(target, mirrored, first, last, settings);
       withCosts(f.full, window, f.criterion, file, run, [&](const match::CostView& d) {
         const auto m = match::subsequenceDtw(d, subsequenceOptions(run));
         if (m.empty()) return;
@@ -399,17 +455,18 @@ std::vector<Proposal> labelFromReference(const PreparedTake& reference,
         p.cost = m.front().normalized;
       });
     } else if (options.refine == LabelOptions::Refine::SpeedMinimum) {
+      const Eigen::VectorXd speed =
+          smoothedSpeed(windowFeatures(target, false, first, last, settings));
       const int64_t radius = q + std::lround(0.1 * target.take.rate_hz);
-      p.segment.start = segment::lowestNear(speed, s.start, radius);
-      p.segment.end = std::max(p.segment.start, segment::lowestNear(speed, s.end + 1, radius) - 1);
+      p.segment.start = first + segment::lowestNear(speed, s.start - first, radius);
+      p.segment.end = std::max(p.segment.start,
+                               first + segment::lowestNear(speed, s.end + 1 - first, radius) - 1);
     }
     p.score = std::clamp(1.0 - p.cost / thresholds[s.figure], 0.0, 1.0);
-    out.push_back(std::move(p));
-    run.poll();
-  }
-  done = units - 1;
-  step();
-  resolveOverlaps(out, speed);
+    progress.step();
+  });
+  resolveOverlaps(out, target, settings);
+  run.progress(1);
   return finish(std::move(out), target, options.beats);
 }
 

@@ -20,7 +20,10 @@ namespace md::analysis {
 
 struct ProposalControl {
   const std::atomic<bool>* cancel = nullptr;  // polled between steps and inside the DTW
-  std::function<void(double done)> progress;  // fraction in [0, 1], on the calling thread
+  // Fraction done in [0, 1], rising; called from worker threads too, one call
+  // at a time (a GUI posts it to its own thread).
+  std::function<void(double done)> progress;
+  unsigned threads = 0;  // 0: all cores
 };
 
 struct Proposal {
