@@ -13,6 +13,7 @@
 #include "segment/SegmentFile.h"
 #include "segment/SegmentScore.h"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -40,8 +41,9 @@ std::string usage() {
          "                       and boundary F1\n"
          "  --tolerance S        seconds (default 0.25)\n\n" +
          matchOptionsUsage() +
-         "  --json               JSON: segments [{label, start_frame, end_frame, score}]\n"
-         "                       (0-based stored frames, end inclusive)\n";
+         "  --json               JSON: take, rate_hz, frames, segments [{label, start_frame,\n"
+         "                       end_frame, score, cost, mirrored}] (0-based stored frames,\n"
+         "                       end inclusive; score in (0, 1], 1 = a perfect match)\n";
 }
 
 std::optional<segment::BeatGrid> beatGrid(const Args& a) {
@@ -77,10 +79,18 @@ analysis::LabelOptions labelOptions(const Args& a) {
   return o;
 }
 
+// Labelled from a reference, only the clips whose label the reference has can
+// be found: those are the truth of the per-segment score (all count for the
+// boundaries).
 void printScore(const std::vector<Segment>& proposed, const std::string& truthFile,
-                const analysis::PreparedTake& take, double toleranceS, bool json,
-                json::Object& out) {
-  const auto truth = segment::readSegments(truthFile, take.take.frameCount());
+                const analysis::PreparedTake& take, const std::vector<Segment>* referenceFigures,
+                double toleranceS, bool json, json::Object& out) {
+  const auto all = segment::readSegments(truthFile, take.take.frameCount());
+  std::vector<Segment> truth;
+  for (const Segment& t : all)
+    if (!referenceFigures || std::any_of(referenceFigures->begin(), referenceFigures->end(),
+                                         [&](const Segment& f) { return f.label == t.label; }))
+      truth.push_back(t);
   const auto tol = static_cast<int64_t>(std::floor(toleranceS * take.take.rate_hz + 1e-9));
   const auto seg = segment::scoreSegments(proposed, truth, tol);
   const int64_t n = take.take.frameCount();
@@ -94,14 +104,16 @@ void printScore(const std::vector<Segment>& proposed, const std::string& truthFi
     };
     out.emplace_back("score", json::Object{{"against", truthFile},
                                            {"tolerance_frames", tol},
+                                           {"labelled", static_cast<int64_t>(all.size())},
                                            {"segments", counts(seg)},
                                            {"boundaries", counts(bnd)}});
     return;
   }
   std::cout << "against " << truthFile << " (tolerance " << tol << " frames)\n"
             << "  segments: " << seg.correct << " right of " << seg.proposed << " proposed, "
-            << seg.truth << " labelled; precision " << seg.precision() << " recall " << seg.recall()
-            << " F1 " << seg.f1() << "\n"
+            << seg.truth << " labelled" << (referenceFigures ? " with a reference label" : "")
+            << "; precision " << seg.precision() << " recall " << seg.recall() << " F1 " << seg.f1()
+            << "\n"
             << "  boundaries: " << bnd.correct << " of " << bnd.proposed << " proposed, "
             << bnd.truth << " labelled; precision " << bnd.precision() << " recall " << bnd.recall()
             << " F1 " << bnd.f1() << "\n";
@@ -181,6 +193,7 @@ int run(const std::vector<std::string>& argv) {
                                   {"mirrored", p.mirrored}});
     root.emplace_back("take", file);
     root.emplace_back("rate_hz", take.take.rate_hz);
+    root.emplace_back("frames", take.take.frameCount());
     root.emplace_back("mode", std::string(automatic ? "auto" : "like"));
     if (like) root.emplace_back("reference", *like);
     root.emplace_back("segments", std::move(list));
@@ -192,7 +205,8 @@ int run(const std::vector<std::string>& argv) {
                 << "  score " << p.score << (p.mirrored ? "  mirrored" : "") << "\n";
   }
   if (auto truth = a.value("score-against"))
-    printScore(segments, *truth, take, tolerance, json, root);
+    printScore(segments, *truth, take, automatic ? nullptr : &loaded[0].segments, tolerance, json,
+               root);
   if (json) std::cout << json::write(json::Value(std::move(root)), 1) << "\n";
   return kOk;
 }
