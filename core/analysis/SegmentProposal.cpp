@@ -9,7 +9,6 @@
 #include "match/Cancelled.h"
 #include "match/Dtw.h"
 #include "match/SubsequenceDtw.h"
-#include "segment/FeatureRows.h"
 #include "segment/Grouping.h"
 #include "segment/IntervalSelection.h"
 #include "segment/Novelty.h"
@@ -73,7 +72,7 @@ class ProgressCounter {
 // figure's shape depends on; the shortest figure keeps at least 16 samples.
 int coarseStep(const MatchSettings& s, double rate, int64_t shortestFrames) {
   if (!s.clean.filter.enabled || !(s.clean.filter.cutoff_hz > 0)) return 1;
-  const int q = segment::decimationStep(rate, 4.0 * s.clean.filter.cutoff_hz);
+  const int q = std::max(1, static_cast<int>(std::floor(rate / (4.0 * s.clean.filter.cutoff_hz))));
   return std::max(1, std::min<int>(q, static_cast<int>(shortestFrames / 16)));
 }
 
@@ -486,11 +485,17 @@ std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSett
   const double unit_s = options.beats ? 2 * 60.0 / options.beats->bpm : 1.0;
   const int64_t unit = std::max<int64_t>(2, std::lround(unit_s * rate));
   const int q = coarseStep(settings, rate, unit);
-  const SegmentFeatures full = features::computeFeatures(
-      take.take, take.model, 0, take.take.frameCount() - 1, settings.features);
+  const Take coarseTake = segment::takeRows(take.take, 0, take.take.frameCount() - 1, q);
+  const int64_t coarseFrames = coarseTake.frameCount();
+  const SegmentFeatures coarse =
+      features::computeFeatures(coarseTake, take.model, 0, coarseFrames - 1, settings.features);
   run.poll();
-  const SegmentFeatures coarse = segment::featureRows(full, 0, full.frames - 1, q);
-  const Eigen::VectorXd speed = smoothedSpeed(full);
+  const Eigen::VectorXd speed = smoothedSpeed(coarse);  // per thinned frame
+  // A segment's thinned frames, first and last.
+  auto thinned = [&](const Segment& s) {
+    const int64_t a = std::min(s.start / q, coarseFrames - 1);
+    return std::pair<int64_t, int64_t>{a, std::clamp(s.end / q, a, coarseFrames - 1)};
+  };
 
   // Frame by frame, the per-marker quantity the match criterion compares
   // (acceleration by default; the combined criterion uses acceleration): a
@@ -553,7 +558,8 @@ std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSett
     p.segment.start = cuts[k];
     p.segment.end = cuts[k + 1] - 1;
     if (p.segment.end < p.segment.start) continue;
-    if (speed.segment(p.segment.start, p.segment.length()).mean() < still) continue;
+    const auto [a, b] = thinned(p.segment);
+    if (speed.segment(a, b - a + 1).mean() < still) continue;
     p.score = 0.5 * (strength[k] + strength[k + 1]);
     out.push_back(std::move(p));
   }
@@ -565,9 +571,8 @@ std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSett
       Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   std::vector<SegmentFeatures> segs;
   for (const auto& p : out) {
-    const SegmentFeatures f = features::computeFeatures(take.take, take.model, p.segment.start,
-                                                        p.segment.end, settings.features);
-    segs.push_back(segment::featureRows(f, 0, f.frames - 1, q));
+    const auto [a, b] = thinned(p.segment);
+    segs.push_back(features::computeFeatures(coarseTake, take.model, a, b, settings.features));
   }
   for (size_t a = 0; a < n; ++a) {
     const auto opts = attentionOf(segs[a], settings.criterion);
