@@ -49,21 +49,4 @@ int64_t lowestNear(const Eigen::VectorXd& x, int64_t at, int64_t radius) {
   return best;
 }
 
-std::vector<int64_t> localMinima(const Eigen::VectorXd& x) {
-  std::vector<int64_t> out;
-  const int64_t n = x.size();
-  int64_t i = 1;
-  while (i < n - 1) {
-    if (x(i) < x(i - 1)) {
-      int64_t j = i;
-      while (j + 1 < n && x(j + 1) == x(i)) ++j;  // a plateau
-      if (j + 1 < n && x(j + 1) > x(i)) out.push_back((i + j) / 2);
-      i = j + 1;
-    } else {
-      ++i;
-    }
-  }
-  return out;
-}
-
 }  // namespace md::segment

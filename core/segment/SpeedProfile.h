@@ -9,7 +9,6 @@
 #include <Eigen/Core>
 
 #include <cstdint>
-#include <vector>
 
 namespace md::segment {
 
@@ -22,8 +21,5 @@ Eigen::VectorXd movingAverage(const Eigen::VectorXd& x, int window);
 // Index of the smallest x in [at - radius, at + radius] (clipped to x), the
 // one closest to `at` among equals.
 int64_t lowestNear(const Eigen::VectorXd& x, int64_t at, int64_t radius);
-
-// Strict local minima of x (plateaus count once, at their middle), in order.
-std::vector<int64_t> localMinima(const Eigen::VectorXd& x);
 
 }  // namespace md::segment

@@ -31,7 +31,7 @@ features::SegmentFeatures ramp(int frames, int markers) {
 
 }  // namespace
 
-TEST(SpeedProfile, AveragesMarkersSkippingNaNAndFindsMinima) {
+TEST(SpeedProfile, AveragesMarkersSkippingNaNAndFindsTheLowestNearAFrame) {
   auto f = ramp(5, 3);
   f.speed(2, 1) = std::nan("");
   const Eigen::VectorXd s = wholeBodySpeed(f);
@@ -40,7 +40,6 @@ TEST(SpeedProfile, AveragesMarkersSkippingNaNAndFindsMinima) {
 
   Eigen::VectorXd x(9);
   x << 5, 3, 4, 4, 2, 2, 2, 6, 1;
-  EXPECT_EQ(localMinima(x), (std::vector<int64_t>{1, 5}));  // the plateau at its middle
   EXPECT_EQ(lowestNear(x, 3, 1), 4);
   EXPECT_EQ(lowestNear(x, 3, 3), 5 - 1);  // equals: the one closest to 3
   EXPECT_EQ(lowestNear(x, 7, 5), 8);      // clipped at the end
