@@ -21,10 +21,16 @@ struct Pair {
   std::vector<Segment> figures;
 };
 
+std::filesystem::path sharedChoreonet() {
+  return std::filesystem::path(MD_SHARED_DATA) / "choreonet";
+}
+
+bool haveData() { return std::filesystem::exists(sharedChoreonet() / "c3d/15.c3d"); }
+
 const Pair& fiveMinutes() {
   static const Pair p = [] {
     Pair out;
-    const std::filesystem::path data = std::filesystem::path(MD_SHARED_DATA) / "choreonet";
+    const std::filesystem::path data = sharedChoreonet();
     MatchSettings s;
     PreparedTake b = loadPreparedTake(data / "c3d/15.c3d", data / "segments/15.csv", s);
     const double k = 200.0 / b.take.rate_hz;
@@ -57,6 +63,10 @@ const Pair& fiveMinutes() {
 }
 
 void BM_LabelFiveMinutesFromTwentyFigures(benchmark::State& st) {
+  if (!haveData()) {
+    st.SkipWithError("shared data suite absent (choreonet/c3d/15.c3d): skipped");
+    return;
+  }
   const Pair& p = fiveMinutes();
   size_t found = 0;
   for (auto _ : st) {
@@ -73,6 +83,10 @@ BENCHMARK(BM_LabelFiveMinutesFromTwentyFigures)
     ->UseRealTime();
 
 void BM_CutFiveMinutesAutomatically(benchmark::State& st) {
+  if (!haveData()) {
+    st.SkipWithError("shared data suite absent (choreonet/c3d/15.c3d): skipped");
+    return;
+  }
   const Pair& p = fiveMinutes();
   size_t found = 0;
   for (auto _ : st) {
