@@ -62,7 +62,9 @@ const Pair& fiveMinutes() {
   return p;
 }
 
-void BM_LabelFiveMinutesFromTwentyFigures(benchmark::State& st) {
+// Runs `propose` (returning the proposals) as the benchmark's loop body.
+template <class F>
+void run(benchmark::State& st, F&& propose) {
   if (!haveData()) {
     st.SkipWithError("shared data suite absent (choreonet/c3d/15.c3d): skipped");
     return;
@@ -70,12 +72,17 @@ void BM_LabelFiveMinutesFromTwentyFigures(benchmark::State& st) {
   const Pair& p = fiveMinutes();
   size_t found = 0;
   for (auto _ : st) {
-    const auto got = labelFromReference(p.reference, p.figures, p.target, MatchSettings{});
-    found = got.size();
+    found = propose(p).size();
     benchmark::DoNotOptimize(found);
   }
   st.counters["proposals"] = static_cast<double>(found);
   st.counters["target_frames"] = static_cast<double>(p.target.take.frameCount());
+}
+
+void BM_LabelFiveMinutesFromTwentyFigures(benchmark::State& st) {
+  run(st, [](const Pair& p) {
+    return labelFromReference(p.reference, p.figures, p.target, MatchSettings{});
+  });
 }
 BENCHMARK(BM_LabelFiveMinutesFromTwentyFigures)
     ->Unit(benchmark::kMillisecond)
@@ -83,17 +90,7 @@ BENCHMARK(BM_LabelFiveMinutesFromTwentyFigures)
     ->UseRealTime();
 
 void BM_CutFiveMinutesAutomatically(benchmark::State& st) {
-  if (!haveData()) {
-    st.SkipWithError("shared data suite absent (choreonet/c3d/15.c3d): skipped");
-    return;
-  }
-  const Pair& p = fiveMinutes();
-  size_t found = 0;
-  for (auto _ : st) {
-    found = cutAutomatically(p.target, MatchSettings{}).size();
-    benchmark::DoNotOptimize(found);
-  }
-  st.counters["proposals"] = static_cast<double>(found);
+  run(st, [](const Pair& p) { return cutAutomatically(p.target, MatchSettings{}); });
 }
 BENCHMARK(BM_CutFiveMinutesAutomatically)
     ->Unit(benchmark::kMillisecond)
