@@ -43,7 +43,7 @@ std::string usage() {
          matchOptionsUsage() +
          "  --json               JSON: take, rate_hz, frames, segments [{label, start_frame,\n"
          "                       end_frame, score, cost, mirrored}] (0-based stored frames,\n"
-         "                       end inclusive; score in (0, 1], 1 = a perfect match)\n";
+         "                       end inclusive; score in [0, 1], 1 = a perfect match)\n";
 }
 
 std::optional<segment::BeatGrid> beatGrid(const Args& a) {

@@ -27,10 +27,14 @@ struct ProposalControl {
 };
 
 struct Proposal {
-  Segment segment;   // stored frames, end inclusive; label: a reference label or a group name
-  double score = 0;  // in (0, 1]: 1 a perfect match, towards 0 no better than chance
-  double cost = 0;   // normalised DTW cost against the reference figure (auto cut: group medoid)
-  int figure = -1;   // index into the reference figures (auto cut: the group)
+  Segment segment;  // stored frames, end inclusive; label: a reference label or a group name
+  // Labelled: 1 - cost / the figure's acceptance cost, in [0, 1] (1: a perfect
+  // match). Automatic: the mean strength of its two cuts, in (0, 1].
+  double score = 0;
+  // Labelled: normalised DTW cost against the reference figure. Automatic:
+  // the mean DTW cost to the other members of its group (0 when alone).
+  double cost = 0;
+  int figure = -1;        // index into the reference figures (automatic: the group)
   bool mirrored = false;  // the take was searched reflected left<->right
 };
 
