@@ -1,5 +1,7 @@
 #include "MatchOutput.h"
 
+#include "features/Criterion.h"
+
 #include <cstdio>
 #include <optional>
 #include <stdexcept>
@@ -65,6 +67,58 @@ std::string percent(double v) {
   char b[32];
   std::snprintf(b, sizeof b, "%5.1f", v);
   return b;
+}
+
+json::Value identifyJson(const analysis::IdentifyResult& res, int markers) {
+  json::Array ranking;
+  for (const auto& r : res.ranking) {
+    json::Array targets;
+    for (const auto& t : r.targets) {
+      json::Value v = segmentJson(t.segment);
+      v.set("cost", t.cost);
+      targets.push_back(std::move(v));
+    }
+    json::Value v = segmentJson(r.reference);
+    json::Array att;
+    for (const auto& n : r.attention) att.push_back(n);
+    v.set("attention", std::move(att));
+    v.set("targets", std::move(targets));
+    ranking.push_back(std::move(v));
+  }
+  json::Value out = scoreJson(res.score);
+  out.set("criterion", std::string(features::criterionName(res.criterion)));
+  out.set("markers", markers);
+  out.set("ranking", std::move(ranking));
+  if (!res.mirror_decisions.empty()) {
+    json::Array decisions;
+    for (const auto& d : res.mirror_decisions)
+      decisions.push_back(json::Object{{"reference_file", d.reference_file},
+                                       {"target_file", d.target_file},
+                                       {"reflected", d.reflected}});
+    out.set("mirror_decisions", std::move(decisions));
+  }
+  return out;
+}
+
+void printIdentify(std::ostream& os, const analysis::IdentifyResult& res) {
+  os << "criterion " << features::criterionName(res.criterion) << ", n = " << res.markers << "\n\n";
+  for (const auto& r : res.ranking) {
+    os << r.reference.label << " " << r.reference.file << " " << r.reference.start << ".."
+       << r.reference.end << "\n";
+    size_t shown = 0;
+    for (const auto& t : r.targets) {
+      if (++shown > 5) break;
+      os << "   " << (t.segment.label == r.reference.label ? "*" : " ") << " " << t.segment.label
+         << "  cost " << t.cost << "  " << t.segment.file << " " << t.segment.start << ".."
+         << t.segment.end << "\n";
+    }
+  }
+  for (const auto& d : res.mirror_decisions)
+    if (d.reflected) os << "\nreflected: " << d.target_file << " against " << d.reference_file;
+  os << "\nidentification rate " << percent(res.score.rate) << " %  top-1 "
+     << percent(res.score.top1) << " %  balanced " << percent(res.score.balanced) << " %  ("
+     << res.score.references << " references, " << res.score.skipped
+     << " skipped without a same-label target)\n";
 }
 
 }  // namespace md::cli

@@ -1,5 +1,5 @@
 // Loading the takes of a matching command and writing its results (text
-// tables and JSON), shared by identify, sweep and align.
+// tables and JSON), shared by identify, sweep, align and merge.
 #pragma once
 
 #include "MatchArgs.h"
@@ -7,6 +7,7 @@
 #include "analysis/Identification.h"
 #include "io/Json.h"
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -28,5 +29,11 @@ ExperimentArgs parseExperimentArgs(const std::vector<std::string>& argv,
 json::Value segmentJson(const analysis::SegmentId& s);
 json::Value scoreJson(const analysis::IdentificationScore& s);
 std::string percent(double v);
+
+// identify's results, also what merge writes for many identify outputs: the
+// JSON object (`markers`: the attention count to report) and the text table
+// (each reference's five cheapest targets, then the scores).
+json::Value identifyJson(const analysis::IdentifyResult& res, int markers);
+void printIdentify(std::ostream& os, const analysis::IdentifyResult& res);
 
 }  // namespace md::cli

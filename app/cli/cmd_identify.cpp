@@ -4,7 +4,7 @@
 #include "Command.h"
 #include "MatchOutput.h"
 
-#include "features/Criterion.h"
+#include "analysis/SettingsJson.h"
 
 #include <iostream>
 
@@ -21,74 +21,38 @@ std::string usage() {
          "ranking, so giving the same takes on both sides ranks each clip against all\n"
          "others.\n\n" +
          matchOptionsUsage() +
+         "  --threads N          worker threads, 0 = every core [0]; batch jobs that each\n"
+         "                       get one core say 1 (docs/batch.md)\n"
          "  --json               one JSON object: rate, top1, balanced, references, skipped,\n"
-         "                       criterion, markers, ranking, and mirror_decisions when\n"
-         "                       mirroring is decided per take pair\n"
+         "                       criterion, markers, ranking, mirror_decisions when\n"
+         "                       mirroring is decided per take pair, and settings (what\n"
+         "                       merge checks before combining runs)\n"
          "\nexit status: 0 ok, 1 bad arguments, 2 a file was refused\n";
 }
 
 int run(const std::vector<std::string>& argv) {
-  const ExperimentArgs e = parseExperimentArgs(argv);
+  const ExperimentArgs e = parseExperimentArgs(argv, {"threads"});
   const Args& a = e.args;
   const auto settings = matchSettings(a);
+  auto control = terminalProgress("identify");
+  const int threads = a.integer("threads", 0);
+  if (threads < 0) throw ArgError("--threads must be 0 (every core) or more");
+  control.threads = static_cast<unsigned>(threads);
   const auto refs = loadTakes(e.references, settings, true);
   const auto tgts = loadTakes(e.targets, settings, true);
-  const auto res =
-      analysis::identify(refs, tgts, settings, segmentFilter(a), terminalProgress("identify"));
+  const auto res = analysis::identify(refs, tgts, settings, segmentFilter(a), control);
 
   if (a.flag("json")) {
-    json::Array ranking;
-    for (const auto& r : res.ranking) {
-      json::Array targets;
-      for (const auto& t : r.targets) {
-        json::Value v = segmentJson(t.segment);
-        v.set("cost", t.cost);
-        targets.push_back(std::move(v));
-      }
-      json::Value v = segmentJson(r.reference);
-      json::Array att;
-      for (const auto& n : r.attention) att.push_back(n);
-      v.set("attention", std::move(att));
-      v.set("targets", std::move(targets));
-      ranking.push_back(std::move(v));
-    }
-    json::Value out = scoreJson(res.score);
-    out.set("criterion", std::string(features::criterionName(res.criterion)));
-    out.set("markers", settings.criterion.attention.empty()
-                           ? json::Value(res.markers)
-                           : json::Value(static_cast<int>(settings.criterion.attention.size())));
-    out.set("ranking", std::move(ranking));
-    if (!res.mirror_decisions.empty()) {
-      json::Array decisions;
-      for (const auto& d : res.mirror_decisions)
-        decisions.push_back(json::Object{{"reference_file", d.reference_file},
-                                         {"target_file", d.target_file},
-                                         {"reflected", d.reflected}});
-      out.set("mirror_decisions", std::move(decisions));
-    }
+    json::Value out =
+        identifyJson(res, settings.criterion.attention.empty()
+                              ? res.markers
+                              : static_cast<int>(settings.criterion.attention.size()));
+    // What merge checks before combining the outputs of many runs.
+    out.set("settings", analysis::settingsToJson(settings));
     std::cout << json::write(out, 1) << "\n";
     return kOk;
   }
-  std::cout << "criterion " << features::criterionName(res.criterion) << ", n = " << res.markers
-            << "\n\n";
-  for (const auto& r : res.ranking) {
-    std::cout << r.reference.label << " " << r.reference.file << " " << r.reference.start << ".."
-              << r.reference.end << "\n";
-    size_t shown = 0;
-    for (const auto& t : r.targets) {
-      if (++shown > 5) break;
-      std::cout << "   " << (t.segment.label == r.reference.label ? "*" : " ") << " "
-                << t.segment.label << "  cost " << t.cost << "  " << t.segment.file << " "
-                << t.segment.start << ".." << t.segment.end << "\n";
-    }
-  }
-  for (const auto& d : res.mirror_decisions)
-    if (d.reflected)
-      std::cout << "\nreflected: " << d.target_file << " against " << d.reference_file;
-  std::cout << "\nidentification rate " << percent(res.score.rate) << " %  top-1 "
-            << percent(res.score.top1) << " %  balanced " << percent(res.score.balanced) << " %  ("
-            << res.score.references << " references, " << res.score.skipped
-            << " skipped without a same-label target)\n";
+  printIdentify(std::cout, res);
   return kOk;
 }
 

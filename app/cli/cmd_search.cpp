@@ -7,6 +7,7 @@
 #include "SegmentArg.h"
 
 #include "analysis/MotionSearch.h"
+#include "analysis/SettingsJson.h"
 #include "features/Criterion.h"
 
 #include <iostream>
@@ -23,7 +24,8 @@ std::string usage() {
          "never overlapping, and aligns each with the reference. B needs no segments.\n\n" +
          matchOptionsUsage() +
          "  --json               JSON: criterion, reference, occurrences [{start_frame,\n"
-         "                       end_frame, search_cost, cost, normalized_cost, mirrored}]\n";
+         "                       end_frame, search_cost, cost, normalized_cost, mirrored}],\n"
+         "                       settings (what merge checks before combining runs)\n";
 }
 
 int run(const std::vector<std::string>& argv) {
@@ -75,7 +77,9 @@ int run(const std::vector<std::string>& argv) {
                                    {"start_frame", ref.start},
                                    {"end_frame", ref.end}}},
         {"target", takes[1].file},
-        {"occurrences", std::move(occ)}};
+        {"occurrences", std::move(occ)},
+        // What merge checks before combining the outputs of many runs.
+        {"settings", analysis::settingsToJson(settings)}};
     std::cout << json::write(out, 1) << "\n";
     return kOk;
   }

@@ -50,6 +50,12 @@ CliRun runCli(const std::vector<std::string>& args) {
   return r;
 }
 
+ScratchDir::ScratchDir(const std::string& tag) : path(tempDir(tag)) {}
+ScratchDir::~ScratchDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path, ec);
+}
+
 int lineCount(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';

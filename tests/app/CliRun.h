@@ -2,6 +2,7 @@
 // and stderr, for the CLI tests.
 #pragma once
 
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -16,5 +17,15 @@ CliRun runCli(const std::vector<std::string>& args);
 
 // Number of '\n' in s.
 int lineCount(const std::string& s);
+
+// A fresh temporary folder (tempDir(tag)), removed with everything in it
+// when the object goes.
+struct ScratchDir {
+  explicit ScratchDir(const std::string& tag);
+  ~ScratchDir();
+  ScratchDir(const ScratchDir&) = delete;
+  ScratchDir& operator=(const ScratchDir&) = delete;
+  std::filesystem::path path;
+};
 
 }  // namespace md::test
