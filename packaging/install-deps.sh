@@ -17,8 +17,12 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri
   # a font for the GUI's text (a bare Debian has none)
   fonts-dejavu-core
-  # packaging checks
-  desktop-file-utils shared-mime-info
+  # packaging: the .deb's Depends (dpkg-shlibdeps) and its checks (the desktop
+  # entry, the MIME types through xdg-mime, which needs mimetype from
+  # libfile-mimeinfo-perl, the man pages, lintian)
+  dpkg-dev desktop-file-utils shared-mime-info xdg-utils libfile-mimeinfo-perl groff-base lintian
+  # the batch recipe over an archive (docs/batch.md)
+  parallel
 )
 
 missing=()

@@ -42,6 +42,10 @@ endif()
 
 if(MOTIONDIFF_BUILD_GUI)
   add_subdirectory(ui)
+  # The package needs the GUI; sanitizer builds make none.
+  if(NOT MOTIONDIFF_SANITIZE)
+    add_subdirectory(packaging)
+  endif()
 endif()
 if(MOTIONDIFF_BUILD_FUZZ)
   add_subdirectory(fuzz)

@@ -23,4 +23,7 @@ target_compile_definitions(motiondiff_ui PUBLIC
   MOTIONDIFF_DEMO_DIR="${CMAKE_SOURCE_DIR}/resources/demo"
   MOTIONDIFF_RESOURCE_DIR="${CMAKE_SOURCE_DIR}/resources"
   MOTIONDIFF_VERSION="${PROJECT_VERSION}")
+# The About box names VTK's version; VTK headers stay in ui/view, so CMake tells it.
+set_property(SOURCE widgets/AboutDialog.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  MD_VTK_VERSION="${VTK_VERSION}")
 vtk_module_autoinit(TARGETS motiondiff_ui MODULES ${VTK_LIBRARIES})

@@ -124,21 +124,23 @@ void sortByCost(std::vector<T>& v, Cost cost) {
 }
 
 // What every input must share with the first: its kind, criterion, markers
-// and recorded settings.
+// and recorded settings (kept from the first, for the output).
 class Agreement {
  public:
   void check(const std::string& file, Kind kind, const json::Value& doc) {
     const std::string criterion = doc.at("criterion").asString();
     const std::string markers =
         doc.find("markers") ? json::write(doc.at("markers")) : std::string("-");
-    const std::string settings =
-        doc.find("settings") ? json::write(doc.at("settings")) : std::string();
+    const json::Value* settings = doc.find("settings");
+    const std::string settingsText = settings ? json::write(*settings) : std::string();
     if (first_.empty()) {
       first_ = file;
       kind_ = kind;
       criterion_ = criterion;
       markers_ = markers;
-      settings_ = settings;
+      settingsText_ = settingsText;
+      if (settings) settings_ = *settings;
+      if (const auto* m = doc.find("markers")) markerCount_ = static_cast<int>(m->asInt());
       return;
     }
     auto refuse = [&](const std::string& what) {
@@ -149,92 +151,159 @@ class Agreement {
              " output among the others");
     if (criterion != criterion_) refuse("criterion " + criterion + ", not " + criterion_);
     if (markers != markers_) refuse("markers " + markers + ", not " + markers_);
-    if (settings != settings_) refuse("other matching settings");
+    if (settingsText != settingsText_) refuse("other matching settings");
   }
   const std::string& firstFile() const { return first_; }
+  Kind kind() const { return kind_; }
   const std::string& criterion() const { return criterion_; }
+  int markers() const { return markerCount_; }
+  // Adds the first input's settings to `out`, when it recorded them.
+  void addSettings(json::Value& out) const {
+    if (!settings_.isNull()) out.set("settings", settings_);
+  }
 
  private:
-  std::string first_, criterion_, markers_, settings_;
+  std::string first_, criterion_, markers_, settingsText_;
+  json::Value settings_;
+  int markerCount_ = 0;
   Kind kind_ = Kind::Identify;
 };
 
-struct Input {
-  std::string file;
-  json::Value doc;
-};
-
-// Calls body(input) for each, prefixing any error with the file's name.
-template <class F>
-void forEach(const std::vector<Input>& inputs, F body) {
-  for (const auto& in : inputs) {
-    try {
-      body(in);
-    } catch (const std::exception& e) {
-      const std::string what = e.what();
-      throw std::runtime_error(what.rfind(in.file + ":", 0) == 0 ? what : in.file + ": " + what);
-    }
-  }
+std::string mergedFrom(size_t inputs) {
+  return "(merged from " + std::to_string(inputs) + (inputs == 1 ? " file)\n" : " files)\n");
 }
 
-int mergeIdentify(const std::vector<Input>& inputs, bool asJson) {
-  analysis::IdentifyResult res;
-  std::map<SegmentKey, size_t> refIndex;
-  std::map<std::pair<SegmentKey, SegmentKey>, std::string> seen;  // pair -> file giving it
-  forEach(inputs, [&](const Input& in) {
-    const auto& doc = in.doc;
+// Each identify output's rankings, added as read (the parsed file is
+// dropped after), ranked and scored at the end.
+class IdentifyMerge {
+ public:
+  void add(const std::string& file, const json::Value& doc) {
     for (const auto& r : doc.at("ranking").asArray()) {
       const auto ref = segmentOf(r);
       std::vector<std::string> attention;
       for (const auto& n : r.at("attention").asArray()) attention.push_back(n.asString());
-      auto [it, fresh] = refIndex.emplace(keyOf(ref), res.ranking.size());
-      if (fresh) res.ranking.push_back({ref, attention, {}});
-      auto& ranking = res.ranking[it->second];
+      const size_t refId = intern(ref);
+      auto [it, fresh] = refIndex_.emplace(refId, res_.ranking.size());
+      if (fresh) res_.ranking.push_back({ref, attention, {}});
+      auto& ranking = res_.ranking[it->second];
       if (ranking.attention != attention)
         throw std::runtime_error(describe(ref) +
                                  ": other attention markers than in another input (made with "
                                  "other settings?)");
       for (const auto& t : r.at("targets").asArray()) {
         const auto tgt = segmentOf(t);
-        auto [s, added] = seen.emplace(std::make_pair(keyOf(ref), keyOf(tgt)), in.file);
+        auto [s, added] = seen_.emplace(std::make_pair(refId, intern(tgt)), files_.size());
         if (!added)
           throw std::runtime_error(describe(ref) + " against " + describe(tgt) + " is also in " +
-                                   s->second + " (give each pair of takes once)");
+                                   files_[s->second] + " (give each pair of takes once)");
         ranking.targets.push_back({tgt, costOf(t.at("cost"))});
       }
     }
     if (const auto* d = doc.find("mirror_decisions"))
       for (const auto& m : d->asArray())
-        res.mirror_decisions.push_back({m.at("reference_file").asString(),
-                                        m.at("target_file").asString(),
-                                        m.at("reflected").asBool()});
-  });
-
-  std::vector<analysis::Query> queries;
-  for (auto& r : res.ranking) {
-    sortByCost(r.targets, [](const analysis::RankedSegment& t) { return t.cost; });
-    analysis::Query q{r.reference.label, {}};
-    for (const auto& t : r.targets) q.candidates.push_back({t.segment.label, t.cost});
-    queries.push_back(std::move(q));
+        res_.mirror_decisions.push_back({m.at("reference_file").asString(),
+                                         m.at("target_file").asString(),
+                                         m.at("reflected").asBool()});
+    files_.push_back(file);
   }
-  res.score = analysis::score(queries);
-  const auto& first = inputs.front().doc;
-  res.criterion = features::parseCriterion(first.at("criterion").asString());
-  res.markers = static_cast<int>(first.at("markers").asInt());
 
-  if (asJson) {
-    json::Value out = identifyJson(res, res.markers);
-    if (const auto* s = first.find("settings")) out.set("settings", *s);
-    out.set("inputs", inputs.size());
-    std::cout << json::write(out, 1) << "\n";
-    return kOk;
+  void write(const Agreement& agreement, bool asJson) {
+    std::vector<analysis::Query> queries;
+    for (auto& r : res_.ranking) {
+      sortByCost(r.targets, [](const analysis::RankedSegment& t) { return t.cost; });
+      analysis::Query q{r.reference.label, {}};
+      for (const auto& t : r.targets) q.candidates.push_back({t.segment.label, t.cost});
+      queries.push_back(std::move(q));
+    }
+    res_.score = analysis::score(queries);
+    res_.criterion = features::parseCriterion(agreement.criterion());
+    res_.markers = agreement.markers();
+    if (asJson) {
+      json::Value out = identifyJson(res_, res_.markers);
+      agreement.addSettings(out);
+      out.set("inputs", files_.size());
+      std::cout << json::write(out, 1) << "\n";
+      return;
+    }
+    printIdentify(std::cout, res_);
+    std::cout << mergedFrom(files_.size());
   }
-  printIdentify(std::cout, res);
-  std::cout << "(merged from " << inputs.size() << (inputs.size() == 1 ? " file)\n" : " files)\n");
-  return kOk;
-}
 
-int mergeSearch(const std::vector<Input>& inputs, bool asJson) {
+ private:
+  // One number per distinct segment, so the pairs seen cost two integers.
+  size_t intern(const analysis::SegmentId& s) {
+    return segments_.emplace(keyOf(s), segments_.size()).first->second;
+  }
+
+  analysis::IdentifyResult res_;
+  std::map<SegmentKey, size_t> segments_;
+  std::map<size_t, size_t> refIndex_;                 // segment -> its ranking
+  std::map<std::pair<size_t, size_t>, size_t> seen_;  // (reference, target) -> file
+  std::vector<std::string> files_;
+};
+
+// Each search output's occurrences, grouped by reference motion.
+class SearchMerge {
+ public:
+  void add(const std::string& file, const json::Value& doc) {
+    const auto ref = segmentOf(doc.at("reference"));
+    const std::string target = doc.at("target").asString();
+    auto [s, added] = seen_.emplace(std::make_pair(keyOf(ref), target), files_.size());
+    if (!added)
+      throw std::runtime_error(describe(ref) + " searched in " + target + " is also in " +
+                               files_[s->second] + " (give each search once)");
+    auto [it, fresh] = refIndex_.emplace(keyOf(ref), refs_.size());
+    if (fresh) refs_.push_back({ref, {}});
+    for (const auto& o : doc.at("occurrences").asArray())
+      refs_[it->second].found.push_back({target, o.at("start_frame").asInt(),
+                                         o.at("end_frame").asInt(), costOf(o.at("search_cost")),
+                                         costOf(o.at("cost")), costOf(o.at("normalized_cost")),
+                                         o.at("mirrored").asBool()});
+    files_.push_back(file);
+  }
+
+  void write(const Agreement& agreement, bool asJson) {
+    for (auto& r : refs_) sortByCost(r.found, [](const Found& f) { return f.normalized; });
+    if (asJson) {
+      json::Array references;
+      for (const auto& r : refs_) {
+        json::Array occ;
+        for (const auto& f : r.found)
+          occ.push_back(json::Object{{"target", f.target},
+                                     {"start_frame", f.start},
+                                     {"end_frame", f.end},
+                                     {"search_cost", f.search_cost},
+                                     {"cost", f.cost},
+                                     {"normalized_cost", f.normalized},
+                                     {"mirrored", f.mirrored}});
+        json::Value v = segmentJson(r.segment);
+        v.set("occurrences", std::move(occ));
+        references.push_back(std::move(v));
+      }
+      json::Value out = json::Object{{"criterion", agreement.criterion()}};
+      agreement.addSettings(out);
+      out.set("inputs", files_.size());
+      out.set("references", std::move(references));
+      std::cout << json::write(out, 1) << "\n";
+      return;
+    }
+    std::cout << "criterion " << agreement.criterion() << "\n";
+    for (const auto& r : refs_) {
+      std::cout << "\n" << describe(r.segment) << ", cheapest aligned cost first:\n";
+      size_t shown = 0;
+      for (const auto& f : r.found) {
+        if (++shown > 5) break;
+        std::cout << "  cost " << f.normalized << "  " << f.target << " " << f.start << ".."
+                  << f.end << "  search cost " << f.search_cost << (f.mirrored ? "  mirrored" : "")
+                  << "\n";
+      }
+      if (r.found.size() > 5) std::cout << "  (" << r.found.size() - 5 << " more in --json)\n";
+      if (r.found.empty()) std::cout << "  (found nowhere)\n";
+    }
+    std::cout << "\n" << mergedFrom(files_.size());
+  }
+
+ private:
   struct Found {
     std::string target;
     int64_t start = 0, end = 0;
@@ -245,84 +314,41 @@ int mergeSearch(const std::vector<Input>& inputs, bool asJson) {
     analysis::SegmentId segment;
     std::vector<Found> found;
   };
-  std::vector<Reference> refs;
-  std::map<SegmentKey, size_t> refIndex;
-  std::map<std::pair<SegmentKey, std::string>, std::string> seen;  // (reference, take) -> file
-  forEach(inputs, [&](const Input& in) {
-    const auto ref = segmentOf(in.doc.at("reference"));
-    const std::string target = in.doc.at("target").asString();
-    auto [s, added] = seen.emplace(std::make_pair(keyOf(ref), target), in.file);
-    if (!added)
-      throw std::runtime_error(describe(ref) + " searched in " + target + " is also in " +
-                               s->second + " (give each search once)");
-    auto [it, fresh] = refIndex.emplace(keyOf(ref), refs.size());
-    if (fresh) refs.push_back({ref, {}});
-    for (const auto& o : in.doc.at("occurrences").asArray())
-      refs[it->second].found.push_back({target, o.at("start_frame").asInt(),
-                                        o.at("end_frame").asInt(), costOf(o.at("search_cost")),
-                                        costOf(o.at("cost")), costOf(o.at("normalized_cost")),
-                                        o.at("mirrored").asBool()});
-  });
-  for (auto& r : refs) sortByCost(r.found, [](const Found& f) { return f.normalized; });
-
-  const auto& first = inputs.front().doc;
-  if (asJson) {
-    json::Array references;
-    for (const auto& r : refs) {
-      json::Array occ;
-      for (const auto& f : r.found)
-        occ.push_back(json::Object{{"target", f.target},
-                                   {"start_frame", f.start},
-                                   {"end_frame", f.end},
-                                   {"search_cost", f.search_cost},
-                                   {"cost", f.cost},
-                                   {"normalized_cost", f.normalized},
-                                   {"mirrored", f.mirrored}});
-      json::Value v = segmentJson(r.segment);
-      v.set("occurrences", std::move(occ));
-      references.push_back(std::move(v));
-    }
-    json::Value out = json::Object{{"criterion", first.at("criterion")}};
-    if (const auto* s = first.find("settings")) out.set("settings", *s);
-    out.set("inputs", inputs.size());
-    out.set("references", std::move(references));
-    std::cout << json::write(out, 1) << "\n";
-    return kOk;
-  }
-  std::cout << "criterion " << first.at("criterion").asString() << "\n";
-  for (const auto& r : refs) {
-    std::cout << "\n" << describe(r.segment) << ", cheapest aligned cost first:\n";
-    size_t shown = 0;
-    for (const auto& f : r.found) {
-      if (++shown > 5) break;
-      std::cout << "  cost " << f.normalized << "  " << f.target << " " << f.start << ".." << f.end
-                << "  search cost " << f.search_cost << (f.mirrored ? "  mirrored" : "") << "\n";
-    }
-    if (r.found.size() > 5) std::cout << "  (" << r.found.size() - 5 << " more in --json)\n";
-    if (r.found.empty()) std::cout << "  (found nowhere)\n";
-  }
-  std::cout << "\n(merged from " << inputs.size()
-            << (inputs.size() == 1 ? " file)\n" : " files)\n");
-  return kOk;
-}
+  std::vector<Reference> refs_;
+  std::map<SegmentKey, size_t> refIndex_;
+  std::map<std::pair<SegmentKey, std::string>, size_t> seen_;  // (reference, take) -> file
+  std::vector<std::string> files_;
+};
 
 int run(const std::vector<std::string>& argv) {
   Args a(argv, {}, {"json"});
   if (a.positional().empty()) throw ArgError("give the JSON files (or folders) to merge");
-  std::vector<Input> inputs;
   Agreement agreement;
+  IdentifyMerge identify;
+  SearchMerge search;
   for (const auto& file : inputFiles(a.positional())) {
-    Input in{file, readJson(file)};
-    forEach({in}, [&](const Input& i) { agreement.check(i.file, kindOf(i.doc), i.doc); });
-    inputs.push_back(std::move(in));
+    const json::Value doc = readJson(file);
+    try {
+      const Kind kind = kindOf(doc);
+      agreement.check(file, kind, doc);
+      if (kind == Kind::Search) {
+        search.add(file, doc);
+        continue;
+      }
+      if (agreement.criterion() == features::criterionName(features::Criterion::Combined))
+        throw std::runtime_error(
+            "criterion combined: its scales come from each run's own references, so runs "
+            "cannot be merged into one table");
+      identify.add(file, doc);
+    } catch (const std::exception& e) {
+      throw std::runtime_error(file + ": " + e.what());
+    }
   }
-  const bool asJson = a.flag("json");
-  if (kindOf(inputs.front().doc) == Kind::Search) return mergeSearch(inputs, asJson);
-  if (agreement.criterion() == features::criterionName(features::Criterion::Combined))
-    throw std::runtime_error(agreement.firstFile() +
-                             ": criterion combined: its scales come from each run's own "
-                             "references, so runs cannot be merged into one table");
-  return mergeIdentify(inputs, asJson);
+  if (agreement.kind() == Kind::Search)
+    search.write(agreement, a.flag("json"));
+  else
+    identify.write(agreement, a.flag("json"));
+  return kOk;
 }
 
 MD_CLI_COMMAND("merge", "combine identify (or search) JSON outputs into one table", kUsage, run);

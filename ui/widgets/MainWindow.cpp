@@ -6,6 +6,7 @@
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
+#include "widgets/AboutDialog.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/TakeLegend.h"
 #include "widgets/TimelineSlider.h"
@@ -317,6 +318,15 @@ void MainWindow::buildMenus() {
       ->setShortcut(QKeySequence(Qt::Key_Home));
   play->addAction(tr("&End"), this, [this] { cursor_->setStep(cursor_->stepCount() - 1); })
       ->setShortcut(QKeySequence(Qt::Key_End));
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->setObjectName(QStringLiteral("helpMenu"));
+  QAction* about = help->addAction(tr("&About MotionDiff"), this, [this] {
+    AboutDialog dialog(this);
+    dialog.exec();
+  });
+  about->setObjectName(QStringLiteral("aboutAction"));
+  about->setMenuRole(QAction::AboutRole);
 }
 
 void MainWindow::openTake(Role role, const QString& path, const QString& segments) {
