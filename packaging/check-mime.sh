@@ -15,12 +15,18 @@ done
 
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-# xdg-mime's generic mode (no desktop environment), reading only our folders
-# and the system's.
+# xdg-mime's generic mode (no desktop environment), reading only scratch
+# folders: the user's with MotionDiff's files, and a system one with the
+# freedesktop.org base types alone (not a MotionDiff installed on this machine).
 unset XDG_CURRENT_DESKTOP DESKTOP_SESSION KDE_FULL_SESSION GNOME_DESKTOP_SESSION_ID DISPLAY
 export HOME=$tmp/home XDG_DATA_HOME=$tmp/data XDG_CONFIG_HOME=$tmp/config
-export XDG_DATA_DIRS=/usr/share XDG_CONFIG_DIRS=$tmp/etc
+export XDG_DATA_DIRS=$tmp/system XDG_CONFIG_DIRS=$tmp/etc
+# Scratch databases need no fsync (update-mime-database's slow default).
+export PKGSYSTEM_ENABLE_FSYNC=0
 mkdir -p "$HOME" "$XDG_DATA_HOME/mime/packages" "$XDG_DATA_HOME/applications"
+mkdir -p "$XDG_DATA_DIRS/mime/packages"
+cp /usr/share/mime/packages/freedesktop.org.xml "$XDG_DATA_DIRS/mime/packages/"
+update-mime-database "$XDG_DATA_DIRS/mime"
 cp "$src/resources/desktop/motiondiff-mime.xml" "$XDG_DATA_HOME/mime/packages/motiondiff.xml"
 cp "$src/resources/desktop/motiondiff.desktop" "$XDG_DATA_HOME/applications/"
 update-mime-database "$XDG_DATA_HOME/mime"

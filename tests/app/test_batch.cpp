@@ -184,3 +184,23 @@ TEST(cli_Batch, SearchRecipeFindsTheMotionInEveryTake) {
   // The other Cha-cha intro before both Tango takes.
   EXPECT_EQ(occ[1].at("target").asString(), (archive / "ll_qq_03_2.c3d").string());
 }
+
+// --threads (for schedulers that give a task one core) changes the work's
+// spread, not the answer.
+TEST(cli_Batch, IdentifyOnOneThreadRanksAsOnEveryCore) {
+  const std::string take = md::test::demoFile("ll_qq_02_2.c3d").string();
+  const std::vector<std::string> base = {"identify", "--reference", take,       "--target",
+                                         take,       "--criterion", "velocity", "--markers",
+                                         "3",        "--json"};
+  auto all = md::test::runCli(base);
+  auto args = base;
+  args.insert(args.end(), {"--threads", "1"});
+  auto one = md::test::runCli(args);
+  ASSERT_EQ(all.code, 0) << all.err;
+  ASSERT_EQ(one.code, 0) << one.err;
+  EXPECT_EQ(one.out, all.out);
+  args.back() = "-1";
+  auto bad = md::test::runCli(args);
+  EXPECT_EQ(bad.code, 1);
+  EXPECT_NE(bad.err.find("--threads"), std::string::npos) << bad.err;
+}
