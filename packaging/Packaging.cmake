@@ -51,7 +51,7 @@ install(FILES ${CMAKE_BINARY_DIR}/packaging/changelog.gz DESTINATION ${MD_DOC})
 
 # A man page per program, written at build time from its template in
 # packaging/man and the program's own --help (packaging/ManPage.cmake). Not
-# for sanitizer builds, which make no package.
+# for sanitizer builds (the asan and fuzz presets), which make no package.
 function(md_man_page program)
   set(page ${CMAKE_BINARY_DIR}/man/${program}.1)
   set(template ${CMAKE_SOURCE_DIR}/packaging/man/${program}.1.in)
@@ -68,7 +68,7 @@ function(md_man_page program)
   add_custom_target(man_${program} ALL DEPENDS ${page}.gz)
   install(FILES ${page}.gz DESTINATION share/man/man1)
 endfunction()
-if(NOT MOTIONDIFF_SANITIZE)
+if(NOT MOTIONDIFF_SANITIZE AND NOT CMAKE_CXX_FLAGS MATCHES "-fsanitize")
   md_man_page(motiondiff-cli -DCOMMANDS=ON)
   if(MOTIONDIFF_BUILD_GUI)
     md_man_page(motiondiff)

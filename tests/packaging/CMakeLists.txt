@@ -14,7 +14,8 @@ add_test(NAME packaging.desktop_entry
           ${CMAKE_SOURCE_DIR}/resources/desktop/motiondiff.desktop)
 set_tests_properties(packaging.desktop_entry PROPERTIES FAIL_REGULAR_EXPRESSION "error:|warning:")
 add_test(NAME packaging.mime COMMAND bash ${_pkg}/check-mime.sh ${CMAKE_SOURCE_DIR})
-add_test(NAME packaging.deb_build COMMAND bash ${_pkg}/build-deb.sh ${CMAKE_BINARY_DIR} ${_deb})
+add_test(NAME packaging.deb_build
+  COMMAND bash ${_pkg}/build-deb.sh ${CMAKE_BINARY_DIR} ${_deb} ${CMAKE_CPACK_COMMAND})
 add_test(NAME packaging.deb_run
   COMMAND bash ${_pkg}/check-deb.sh ${_deb} ${CMAKE_SOURCE_DIR} ${PROJECT_VERSION})
 add_test(NAME packaging.lintian COMMAND bash ${_pkg}/check-lintian.sh ${_deb})
