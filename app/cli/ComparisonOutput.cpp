@@ -110,6 +110,13 @@ json::Value comparisonJson(const analysis::Comparison& c, const analysis::Compar
       {"path_length", a.path.size()},
       {"band_percent", c.mode == analysis::ComparisonMode::WholeTakes ? c.whole_take_band_percent
                                                                       : s.dtw.band_percent},
+      {"similarity", c.similarity ? json::Value(Object{{"percent", c.similarity->percent},
+                                                       {"band", c.similarity->band},
+                                                       {"repeat_cost", c.similarity->scale.repeat},
+                                                       {"other_cost", c.similarity->scale.other},
+                                                       {"repeats", c.similarity->scale.repeats},
+                                                       {"others", c.similarity->scale.others}})
+                                  : json::Value()},
       {"ranking", std::move(ranking)},
       {"top_differences", std::move(diffs)},
       {"summary", analysis::summaryLine(c)}};
@@ -138,9 +145,13 @@ std::string comparisonText(const analysis::Comparison& c, const analysis::Compar
     }
     if (c.ranking.size() > ranked) os << "  ... " << (c.ranking.size() - ranked) << " more\n";
   }
-  os << "\n"
-     << analysis::summaryLine(c) << "\n"
-     << "path of " << a.path.size() << " points, normalised DTW cost " << fixed(a.normalized, 4)
+  os << "\n" << analysis::summaryLine(c) << "\n";
+  if (c.similarity)
+    os << "similarity: 100 % is as close as the expert's own repeat (cost "
+       << fixed(c.similarity->scale.repeat, 2)
+       << "), 0 % as far as another of the expert's figures (cost "
+       << fixed(c.similarity->scale.other, 2) << ")\n";
+  os << "path of " << a.path.size() << " points, normalised DTW cost " << fixed(a.normalized, 4)
      << "\n\nmarkers that differ most (mean " << differenceHeading(c) << "):\n";
   for (const auto& d : analysis::topDifferences(c, top))
     os << "  " << analysis::markerTitle(c.differences, d.marker) << "  " << fixed(d.mean_mm, 1)

@@ -199,6 +199,10 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
         [](const RankedCandidate& a, const RankedCandidate& b) { return a.cost < b.cost; });
   }
   poll();
+  if (!whole)
+    if (const auto scale =
+            similarityScale(ref, refSeg, rq.reference_segments, settings, control.cancel))
+      out.similarity = similarityOf(out.alignment.normalized, *scale);
   out.differences = computeDifferences(ref, tgt, *winnerTake, out.mirrored, out.alignment);
   tick();
   if (rq.cost_matrix_side > 0) {
@@ -233,6 +237,9 @@ std::string summaryLine(const Comparison& c) {
                       : "matched " + range(a.reference) + " with " + range(a.target);
   if (c.mirrored) s += " (mirrored)";
   s += ", " + c.cost_name + " " + cost;
+  if (c.similarity)
+    s += ", similarity " + std::to_string(static_cast<int>(std::lround(c.similarity->percent))) +
+         " % (" + c.similarity->band + ")";
   return s;
 }
 

@@ -26,6 +26,7 @@
 #include "analysis/Differences.h"
 #include "analysis/MatchSettings.h"
 #include "analysis/PreparedTake.h"
+#include "analysis/Similarity.h"
 #include "segment/Segment.h"
 
 #include <atomic>
@@ -94,8 +95,12 @@ struct Comparison {
   double cost = 0.0;
   std::string cost_name = "cost";        // "cost" or "search cost"
   std::vector<RankedCandidate> ranking;  // ascending cost
-  Differences differences;               // per path point, per displayed target marker
-  ReducedCostMatrix cost_matrix;         // empty when it could not be computed
+  // How close the winner is, read against the expert's own take
+  // (Similarity.h, from the alignment's normalised DTW cost); nullopt when it
+  // cannot be said (whole takes, no other figure in the expert's take).
+  std::optional<Similarity> similarity;
+  Differences differences;        // per path point, per displayed target marker
+  ReducedCostMatrix cost_matrix;  // empty when it could not be computed
   double reference_rate_hz = 0.0;
   double whole_take_band_percent = 0.0;  // the band used (whole takes)
   double elapsed_ms = 0.0;
@@ -116,8 +121,8 @@ Comparison compare(const ComparisonRequest& request, const CompareControl& contr
 std::vector<MarkerDifference> topDifferences(const Comparison& c, std::size_t n);
 
 // One line that the GUI (--screenshot mode) and `compare` both print:
-// "matched C-10 3032..3178 with C-10 2364..2520 (mirrored), cost 412.35" (the
-// novice reflected).
+// "matched C-10 3032..3178 with C-10 2364..2520 (mirrored), cost 412.35,
+// similarity 64 % (close)" (the novice reflected).
 std::string summaryLine(const Comparison& c);
 
 }  // namespace md::analysis

@@ -1,11 +1,13 @@
 #include "io/AtomicWrite.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
 #include <fstream>
 #include <stdexcept>
+#include <string>
 #include <system_error>
 
 namespace md::io {
@@ -59,6 +61,27 @@ void writeAtomically(const std::filesystem::path& path,
 
 void writeAtomically(const std::filesystem::path& path, std::string_view bytes) {
   writeAtomically(path, [&](std::ostream& os) { os.write(bytes.data(), bytes.size()); });
+}
+
+namespace {
+// The process umask without changing it (Linux: /proc/self/status; else the
+// umask() round trip).
+mode_t currentUmask() {
+  if (std::ifstream st("/proc/self/status"); st) {
+    for (std::string line; std::getline(st, line);)
+      if (line.rfind("Umask:", 0) == 0)
+        return static_cast<mode_t>(std::stoul(line.substr(6), nullptr, 8));
+  }
+  const mode_t m = ::umask(022);
+  ::umask(m);
+  return m;
+}
+}  // namespace
+
+void setNewFilePermissions(const std::filesystem::path& path) {
+  const mode_t mode = static_cast<mode_t>(0666) & ~currentUmask();
+  if (::chmod(path.c_str(), mode) != 0)
+    throw std::runtime_error(path.string() + ": cannot set the file's permissions");
 }
 
 }  // namespace md::io

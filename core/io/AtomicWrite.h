@@ -16,4 +16,10 @@ void writeAtomically(const std::filesystem::path& path,
 
 void writeAtomically(const std::filesystem::path& path, std::string_view bytes);
 
+// Gives `path` the permissions a new file of the user gets (0666 less the
+// umask): for files written through a private temporary (mode 0600) by
+// other means, such as a video encoder, before they are renamed into place.
+// Throws std::runtime_error naming the file when they cannot be set.
+void setNewFilePermissions(const std::filesystem::path& path);
+
 }  // namespace md::io

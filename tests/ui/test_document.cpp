@@ -74,9 +74,15 @@ class TestDocument : public QObject {
                      {{"B", 50, 60, {}}, {"A", 30, 10, {}}, {"C", 90, 500, {}}, {"", 1, 2, {}}}));
     QCOMPARE(labels(doc.segments(Role::Reference)), QStringLiteral("A:10-30 B:50-60 C:90-99"));
     QVERIFY(doc.notes(Role::Reference).empty());
-    QVERIFY(doc.isModified());
-    QCOMPARE(modified.count(), 1);
+    // Opening a take is not an edit: nothing the coach made is unsaved.
+    QVERIFY(!doc.isModified());
+    QCOMPARE(modified.count(), 0);
     QCOMPARE(doc.path(Role::Reference), QStringLiteral("a.c3d"));
+    // An edit is; replacing the take keeps it unsaved (its undo history goes).
+    QVERIFY(doc.addNote(Role::Reference, 5, "knee") >= 0);
+    QVERIFY(doc.isModified());
+    doc.setTake(Role::Target, preparedTake("b", 100, {}));
+    QVERIFY(doc.isModified());
     doc.markSaved();
     QVERIFY(!doc.isModified());
     QCOMPARE(modified.count(), 2);
@@ -185,10 +191,10 @@ class TestDocument : public QObject {
     doc.undoStack()->undo();
     QVERIFY(doc.isModified());  // behind the saved state is modified too
     QCOMPARE(modified.count(), 5);
-    // Replacing the take is a change, even with nothing to undo.
+    // Replacing a take is not an edit: nothing the coach made is lost.
     doc.markSaved();
     doc.setTake(Role::Target, preparedTake("b", 50, {}));
-    QVERIFY(doc.isModified());
+    QVERIFY(!doc.isModified());
   }
 
   void setTakeDropsTheHistory() {

@@ -110,7 +110,10 @@ class TestGuiCli : public QObject {
              ParsedCommandLine::Action::Error);
     QCOMPARE(parseCommandLine({"motiondiff", "a", "b", "c"}).action,
              ParsedCommandLine::Action::Error);
+    // Frames count from 0 (as in the segment files): 0 is the first, -1 none.
     QCOMPARE(parseCommandLine({"motiondiff", "--frame", "0"}).action,
+             ParsedCommandLine::Action::Run);
+    QCOMPARE(parseCommandLine({"motiondiff", "--frame", "-1"}).action,
              ParsedCommandLine::Action::Error);
     QCOMPARE(parseCommandLine({"motiondiff", "--size", "big"}).action,
              ParsedCommandLine::Action::Error);

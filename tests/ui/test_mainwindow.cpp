@@ -101,8 +101,11 @@ class TestMainWindow : public QObject {
     QCOMPARE(w_->cursor()->frame(Role::Target), 400);
     QCOMPARE(w_->sceneView()->displayedFrame(Role::Reference), 400);
     QCOMPARE(w_->sceneView()->displayedFrame(Role::Target), 400);
-    QVERIFY(w_->legend()->text(Role::Reference).contains("frame 401 of"));
-    QVERIFY(w_->frameStatus().startsWith("Frame 401 of"));
+    // One numbering for people: from 0, as the segment files and the CLI, with seconds.
+    QVERIFY2(w_->legend()->text(Role::Reference).contains("frame 400 (5.00 s) of 0"),
+             qPrintable(w_->legend()->text(Role::Reference)));
+    QVERIFY2(w_->frameStatus().startsWith("Expert frame 400 of 0"), qPrintable(w_->frameStatus()));
+    QVERIFY(w_->frameStatus().contains("novice frame 400 of 0"));
 
     w_->slider()->triggerAction(QAbstractSlider::SliderSingleStepAdd);
     QCOMPARE(w_->cursor()->step(), 401);

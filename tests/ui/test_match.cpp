@@ -159,7 +159,7 @@ class TestMatch : public QObject {
     QCOMPARE(w_->cursor()->phase(), AlignedCursor::Phase::After);
     QCOMPARE(w_->sceneView()->displayedFrame(Role::Reference), a.reference.end + 40);
     QCOMPARE(w_->sceneView()->displayedFrame(Role::Target), a.target.end + 40);
-    QVERIFY(w_->frameStatus().contains("after the aligned pair"));
+    QVERIFY2(w_->frameStatus().startsWith("After the aligned pair"), qPrintable(w_->frameStatus()));
   }
 
   void playFollowsTheReferencesRealTime() {

@@ -183,7 +183,10 @@ class TestProject : public QObject {
 
   void closeAsksOnlyWhenModified() {
     auto w = window();
-    QVERIFY(md::test::loadDemoTakes(*w));  // new takes: unsaved
+    QVERIFY(md::test::loadDemoTakes(*w));
+    QVERIFY(!w->document()->isModified());  // opening takes is not an edit
+    QVERIFY(!w->windowTitle().endsWith('*'));
+    w->document()->addSegment(Role::Reference, {"mine", 100, 200, {}});  // an edit
     answer_ = Answer::Cancel;
     QVERIFY(!w->close());
     QCOMPARE(asked_, 1);
@@ -208,6 +211,7 @@ class TestProject : public QObject {
     // New project asks too, and Cancel keeps the session.
     auto u = window();
     QVERIFY(md::test::loadDemoTakes(*u));
+    u->document()->addNote(Role::Target, 7, "an edit");
     answer_ = Answer::Cancel;
     QVERIFY(!u->newProject());
     QVERIFY(u->document()->hasBoth());

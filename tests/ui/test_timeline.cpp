@@ -300,8 +300,9 @@ class TestTimeline : public QObject {
     QCOMPARE(tl_->hitTest(pin).kind, Hit::Note);
     QVERIFY(tl_->toolTipAt(pin).contains("Hold the frame"));
     QVERIFY(!tl_->toolTipAt(empty).contains("Hold the frame"));
-    QVERIFY(tl_->toolTipAt(empty).contains("frame 201"));  // hover: frame and time
-    QVERIFY(tl_->toolTipAt(empty).contains(QString::number(200 / 80.0, 'f', 3)));
+    // Hover: the frame, counted from 0 as in the segment files, and its time.
+    QVERIFY2(tl_->toolTipAt(empty).contains("frame 200 (2.50 s)"),
+             qPrintable(tl_->toolTipAt(empty)));
 
     // The status bar shows it while the cursor is within two frames of it.
     c_->setStep(c_->stepOfFrame(Role::Reference, 202));

@@ -57,6 +57,7 @@ class AlignedCursor : public QObject {
   qint64 frame(Role role) const { return frameAt(role, step_); }
   qint64 frameAt(Role role, qint64 step) const;
   qint64 frameCount(Role role) const { return tracks_[index(role)].frames; }
+  double frameRate(Role role) const { return tracks_[index(role)].rate_hz; }
 
   Phase phase() const { return phaseAt(step_); }
   Phase phaseAt(qint64 step) const;

@@ -68,11 +68,16 @@ QString TakeDocument::path(Role role) const {
 
 void TakeDocument::setTake(Role role, PreparedPtr take) {
   const int r = index(role);
+  // Opening a take is not an edit (the take is a file; nothing the coach made
+  // is lost): only unsaved edits from before stay "modified", since clearing
+  // the undo history would otherwise hide them.
+  const bool wasModified = isModified();
+  takesChanged_ = wasModified;  // before the undo stack's clean signal below
   takes_[r] = std::move(take);
   segments_[r] = takes_[r] ? normalised(role, takes_[r]->segments) : std::vector<Segment>{};
   notes_[r].clear();
   undo_->clear();
-  setTakesChanged(true);
+  setTakesChanged(wasModified);
   emit takeChanged(role);
   emit segmentsChanged(role);
   emit notesChanged(role);

@@ -62,7 +62,8 @@ class TakeDocument : public QObject {
   bool hasEdits(Role role) const;
 
   QUndoStack* undoStack() const { return undo_; }
-  // Unsaved changes: an edit since the last markSaved(), or a take replaced.
+  // Unsaved changes: an edit since the last markSaved() (opening or replacing
+  // a take is not one, though edits made before it stay unsaved).
   bool isModified() const;
   void markSaved();
   // Unsaved although nothing was edited (a project opened with a take missing:
@@ -88,7 +89,7 @@ class TakeDocument : public QObject {
   std::array<std::vector<Segment>, 2> segments_;
   std::array<std::vector<Note>, 2> notes_;
   QUndoStack* undo_ = nullptr;
-  bool takesChanged_ = false;  // a take set or removed since markSaved()
+  bool takesChanged_ = false;  // modified beyond what the undo stack records
   bool lastModified_ = false;
 };
 

@@ -58,12 +58,18 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
       QStringLiteral("Write an AVI (MJPG) of the 3D view over the aligned part (the whole "
                      "timeline without a match), once loaded and matched."),
       QStringLiteral("PATH"));
+  const QCommandLineOption videoSpeed(
+      QStringLiteral("video-speed"),
+      QStringLiteral("Speed of the exported video, 0.25 to 1 (slow motion below 1; default 1)."),
+      QStringLiteral("F"));
   const QCommandLineOption quit(
       QStringLiteral("quit"),
       QStringLiteral("Exit once loading, the screenshot and the video are done."));
-  const QCommandLineOption frame(QStringLiteral("frame"),
-                                 QStringLiteral("Show frame N (1-based) after loading."),
-                                 QStringLiteral("N"));
+  const QCommandLineOption frame(
+      QStringLiteral("frame"),
+      QStringLiteral("Show the reference take's frame N after loading (counted from 0, as in "
+                     "the segment files)."),
+      QStringLiteral("N"));
   const QCommandLineOption size(
       QStringLiteral("size"), QStringLiteral("Window size, e.g. 1280x800."), QStringLiteral("WxH"));
   const QCommandLineOption layout(
@@ -76,7 +82,7 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
       QStringLiteral("Camera preset: front (default), side, top or follow."),
       QStringLiteral("NAME"));
   p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, criterion, markers, noMatch,
-                shot, video, quit, frame, size, layout, camera});
+                shot, video, videoSpeed, quit, frame, size, layout, camera});
   p.addPositionalArgument(QStringLiteral("REFERENCE"),
                           QStringLiteral("The expert's take, or a .motiondiff project alone."),
                           QStringLiteral("[REFERENCE"));
@@ -152,11 +158,18 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
   o.exportVideo = p.value(video);
   if (p.isSet(video) && o.exportVideo.isEmpty())
     return fail(QStringLiteral("--export-video wants a file path"));
+  if (p.isSet(videoSpeed)) {
+    bool ok = false;
+    o.videoSpeed = p.value(videoSpeed).toDouble(&ok);
+    if (!ok || !(o.videoSpeed >= 0.25 && o.videoSpeed <= 1.0))
+      return fail(QStringLiteral("--video-speed wants a number from 0.25 to 1"));
+  }
   o.quit = p.isSet(quit);
   if (p.isSet(frame)) {
     bool ok = false;
     o.frame = p.value(frame).toLongLong(&ok);
-    if (!ok || o.frame < 1) return fail(QStringLiteral("--frame wants a positive frame number"));
+    if (!ok || o.frame < 0)
+      return fail(QStringLiteral("--frame wants a frame number (0 is the first frame)"));
   }
   if (QString e = choice(layout, analysis::ViewLayout{}, o.layout); !e.isEmpty()) return fail(e);
   if (QString e = choice(camera, analysis::CameraPreset{}, o.camera); !e.isEmpty()) return fail(e);

@@ -24,10 +24,11 @@ struct GuiOptions {
   QString criterion;                          // empty: the engine's default (MatchSettings{})
   int markers = 0;                            // 0: the engine's default
   bool match = true;                          // match once both takes are loaded
-  QString screenshot;   // PNG of the whole window, written once loading and matching are done
-  QString exportVideo;  // AVI of the 3D view (aligned part), written after the screenshot
-  bool quit = false;    // exit once loading (and the screenshot, the video) is done
-  qint64 frame = -1;    // 1-based cursor step to show after loading; -1: first
+  QString screenshot;       // PNG of the whole window, written once loading and matching are done
+  QString exportVideo;      // AVI of the 3D view (aligned part), written after the screenshot
+  double videoSpeed = 1.0;  // 0.25-1: the exported dance slowed down
+  bool quit = false;        // exit once loading (and the screenshot, the video) is done
+  qint64 frame = -1;        // the reference frame (0-based) to show after loading; -1: the start
   QSize size{1280, 800};
   QString layout = QStringLiteral("side");   // 3D layout: side, overlay, ghost
   QString camera = QStringLiteral("front");  // camera preset: front, side, top, follow

@@ -68,8 +68,8 @@ int runGui(const GuiOptions& o) {
   auto finish = [&window, &o, &exitCode, st] {
     if (st->done || !st->loaded || !st->matched || !st->drawn) return;
     st->done = true;
-    if (o.frame > 0) {
-      window.cursor()->setStep(o.frame - 1);
+    if (o.frame >= 0) {
+      window.cursor()->setStep(window.cursor()->stepOfFrame(Role::Reference, o.frame));
       window.sceneView()->resetCamera();  // fit the dancers where they are now
     }
     if (!o.screenshot.isEmpty()) {
@@ -104,7 +104,7 @@ int runGui(const GuiOptions& o) {
                          if (o.quit) QCoreApplication::exit(exitCode);
                        });
       QString error;
-      if (exporter->start(o.exportVideo, 25.0, &window, &error)) return;
+      if (exporter->start(o.exportVideo, 25.0, &window, &error, o.videoSpeed)) return;
       std::fprintf(stderr, "motiondiff: could not export %s: %s\n", qUtf8Printable(o.exportVideo),
                    qUtf8Printable(error));
       if (exitCode == kExitOk) exitCode = kExitVideoFailed;

@@ -1,5 +1,7 @@
 #include "widgets/AlignedTimeline.h"
 
+#include "widgets/DisplayText.h"
+
 #include "Theme.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
@@ -37,7 +39,7 @@ constexpr double kMinSpan = 0.25;  // seconds: the deepest zoom
 
 const QColor kAligned(0xd8, 0x14, 0x5a);  // the slider's mark of the aligned pair
 
-QString secondsText(double s, double step) {
+QString axisLabel(double s, double step) {
   if (step < 1.0) return QString::number(s, 'f', step < 0.1 ? 2 : 1);
   const int whole = static_cast<int>(std::lround(s));
   if (whole < 60) return QStringLiteral("%1 s").arg(whole);
@@ -274,18 +276,17 @@ int AlignedTimeline::noteNear(Role role, qint64 frame, qint64 tolerance) const {
 QString AlignedTimeline::toolTipAt(QPoint pos) const {
   const Hit h = hitTest(pos);
   if (h.kind == Hit::None) return {};
-  const double t = static_cast<double>(h.frame) / takes_[index(h.role)].rate;
-  QString s =
-      tr("%1 frame %2  \u00B7  %3 s").arg(roleTitle(h.role)).arg(h.frame + 1).arg(t, 0, 'f', 3);
+  const double rate = takes_[index(h.role)].rate;
+  QString s = tr("%1 %2").arg(roleTitle(h.role), frameText(h.frame, rate));
   if (h.kind == Hit::Note) {
     const Note& n = doc_->notes(h.role)[static_cast<size_t>(h.index)];
-    s = tr("Note at frame %1: %2").arg(n.frame + 1).arg(QString::fromStdString(n.text));
+    s = tr("Note at %1: %2").arg(frameText(n.frame, rate), QString::fromStdString(n.text));
   } else if (h.kind != Hit::Track) {
+    // The whole label, however narrow the block it is drawn in.
     const Segment& g = doc_->segments(h.role)[static_cast<size_t>(h.index)];
-    s += tr("\n%1: frames %2\u2013%3")
-             .arg(QString::fromStdString(g.label))
-             .arg(g.start + 1)
-             .arg(g.end + 1);
+    s += tr("\n%1: %2")
+             .arg(segmentName(doc_->segments(h.role), static_cast<size_t>(h.index)),
+                  framesText(g.start, g.end, rate));
     if (h.kind != Hit::Segment) s += tr(" (drag the edge to change)");
   }
   return s;
@@ -344,9 +345,8 @@ bool AlignedTimeline::markIn() {
     return false;
   }
   markIn_[index(active_)] = f;
-  emit message(tr("%1 mark in at frame %2; mark out (O) at the motion's end")
-                   .arg(roleTitle(active_))
-                   .arg(f + 1));
+  emit message(tr("%1 mark in at %2; mark out (O) at the motion's end")
+                   .arg(roleTitle(active_), frameText(f, takes_[index(active_)].rate)));
   update();
   return true;
 }
@@ -360,8 +360,9 @@ bool AlignedTimeline::markOut() {
     return false;
   }
   const qint64 s = std::min(in, f), e = std::max(in, f);
-  const QString label = ask(tr("New %1 segment").arg(roleTitle(r).toLower()),
-                            tr("Label of frames %1\u2013%2:").arg(s + 1).arg(e + 1), nextLabel(r));
+  const QString label =
+      ask(tr("New %1 segment").arg(roleTitle(r).toLower()),
+          tr("Label of %1:").arg(framesText(s, e, takes_[index(r)].rate)), nextLabel(r));
   if (label.isEmpty()) return false;  // cancelled: the mark in stays
   Segment seg;
   seg.label = label.toStdString();
@@ -388,7 +389,9 @@ bool AlignedTimeline::deleteSegment(Role role, int i) { return doc_->removeSegme
 bool AlignedTimeline::addNote(Role role, qint64 frame) {
   if (!doc_->has(role) || frame < 0) return false;
   const QString text =
-      ask(tr("Add note"), tr("Note at %1 frame %2:").arg(roleTitle(role).toLower()).arg(frame + 1),
+      ask(tr("Add note"),
+          tr("Note at %1 %2:")
+              .arg(roleTitle(role).toLower(), frameText(frame, takes_[index(role)].rate)),
           QString());
   if (text.isEmpty()) return false;
   return doc_->addNote(role, frame, text.toStdString()) >= 0;
@@ -611,9 +614,9 @@ void AlignedTimeline::paintEvent(QPaintEvent*) {
       const int x = static_cast<int>(std::lround(timeToX(t + off)));
       p.drawLine(x, tickY, x, above ? tickY - 3 : tickY + 3);
       // Labels centred on their tick, but kept on the track's side of the titles.
-      const QRect lr(std::max(x - 40, kLeft - 40 + fm.horizontalAdvance(secondsText(t, step)) / 2),
+      const QRect lr(std::max(x - 40, kLeft - 40 + fm.horizontalAdvance(axisLabel(t, step)) / 2),
                      above ? 0 : tickY + 3, 80, kTicks - 3);
-      p.drawText(lr, Qt::AlignHCenter | Qt::AlignVCenter, secondsText(t, step));
+      p.drawText(lr, Qt::AlignHCenter | Qt::AlignVCenter, axisLabel(t, step));
     }
 
     // Segments: labelled blocks in the dancer's colour; the aligned one ringed.
@@ -636,8 +639,8 @@ void AlignedTimeline::paintEvent(QPaintEvent*) {
       if (box.width() > 14) {
         p.setPen(text);
         p.drawText(box.adjusted(3, 0, -2, 0), Qt::AlignLeft | Qt::AlignVCenter,
-                   fm.elidedText(QString::fromStdString(segs[static_cast<size_t>(i)].label),
-                                 Qt::ElideRight, box.width() - 5));
+                   fm.elidedText(segmentName(segs, static_cast<size_t>(i)), Qt::ElideRight,
+                                 box.width() - 5));
       }
     }
     // The aligned motion, as the slider marks it, on the side facing the links.

@@ -1,6 +1,8 @@
 #include "widgets/ComparePanel.h"
 
 #include "Theme.h"
+#include "analysis/SettingNames.h"
+#include "widgets/DisplayText.h"
 
 #include <QAction>
 #include <QComboBox>
@@ -26,9 +28,7 @@ namespace md::ui {
 
 namespace {
 
-QString framesText(const Segment& s) {
-  return QStringLiteral("%1\u2013%2").arg(s.start).arg(s.end);
-}
+QString rangeText(const Segment& s) { return QStringLiteral("%1\u2013%2").arg(s.start).arg(s.end); }
 
 QTableWidget* makeTable(int columns, const QStringList& headers, QWidget* parent) {
   auto* t = new QTableWidget(0, columns, parent);
@@ -122,21 +122,30 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   mirror_->setCurrentIndex(mirror_->findData(static_cast<int>(defaults.mirror)));
   criterion_ = new QComboBox(setup);
   criterion_->setObjectName(QStringLiteral("criterionCombo"));
-  for (auto c : features::kBaseCriteria)
-    criterion_->addItem(QString::fromUtf8(features::criterionName(c).data()), static_cast<int>(c));
-  criterion_->addItem(
-      QString::fromUtf8(features::criterionName(features::Criterion::Combined).data()),
-      static_cast<int>(features::Criterion::Combined));
+  // Every criterion with its plain-words meaning (analysis/SettingNames.h) as
+  // its tooltip, and the chosen one's meaning on the box.
+  for (const auto& w : analysis::words(features::Criterion{})) {
+    criterion_->addItem(QString::fromUtf8(w.name.data(), qsizetype(w.name.size())),
+                        static_cast<int>(w.value));
+    criterion_->setItemData(criterion_->count() - 1,
+                            QString::fromUtf8(w.meaning.data(), qsizetype(w.meaning.size())),
+                            Qt::ToolTipRole);
+  }
   criterion_->setCurrentIndex(criterion_->findData(static_cast<int>(defaults.criterion.criterion)));
-  criterion_->setToolTip(
-      tr("What is compared frame by frame: marker positions (distance), speeds, accelerations "
-         "or joint angles, in the waist frame"));
+  auto criterionTip = [this] {
+    const auto c = static_cast<features::Criterion>(criterion_->currentData().toInt());
+    const auto m = analysis::meaningOf(c);
+    criterion_->setToolTip(tr("What is compared frame by frame, in the waist frame: %1")
+                               .arg(QString::fromUtf8(m.data(), qsizetype(m.size()))));
+  };
+  criterionTip();
+  connect(criterion_, &QComboBox::currentIndexChanged, this, criterionTip);
   markers_ = new QSpinBox(setup);
   markers_->setObjectName(QStringLiteral("markersSpin"));
   markers_->setRange(1, 64);
   markers_->setValue(defaults.criterion.markers);
   markers_->setToolTip(
-      tr("How many markers (joints for angles) the comparison attends to: "
+      tr("n: how many markers (joints for the angle criteria) the comparison attends to, "
          "those that move most in the expert's motion"));
   form->addRow(tr("Reference motion"), segments_);
   form->addRow(tr("Target"), mirror_);
@@ -188,7 +197,8 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   rl->addWidget(ranking_);
   col->addWidget(rank, 1);
 
-  auto* diff = new QGroupBox(tr("Differences at the cursor (waist frame)"), this);
+  auto* diff =
+      new QGroupBox(tr("Distance to the expert's marker at the cursor (waist frame, mm)"), this);
   auto* dl = new QVBoxLayout(diff);
   diffHeading_ = new QLabel(diff);
   diffHeading_->setWordWrap(true);
@@ -229,17 +239,9 @@ void ComparePanel::setReferenceSegments(const std::vector<Segment>& segments,
     segments_->clear();
     segments_->addItem(tr("Whole takes"));
     // Repeated labels are told apart: "C-10 #1", "C-10 #2".
-    for (size_t k = 0; k < segments.size(); ++k) {
-      int same = 0, nth = 0;
-      for (size_t q = 0; q < segments.size(); ++q)
-        if (segments[q].label == segments[k].label) {
-          ++same;
-          if (q <= k) ++nth;
-        }
-      QString name = QString::fromStdString(segments[k].label);
-      if (same > 1) name += QStringLiteral(" #%1").arg(nth);
-      segments_->addItem(QStringLiteral("%1   (%2)").arg(name, framesText(segments[k])));
-    }
+    for (size_t k = 0; k < segments.size(); ++k)
+      segments_->addItem(
+          QStringLiteral("%1   (%2)").arg(segmentName(segments, k), rangeText(segments[k])));
   }
   setReferenceSegment(current);
 }
@@ -324,7 +326,7 @@ void ComparePanel::showResult(const MatchResult* r) {
   for (int row = 0; row < static_cast<int>(r->ranking.size()); ++row) {
     const RankedTarget& t = r->ranking[static_cast<size_t>(row)];
     ranking_->setItem(row, 0, item(QString::fromStdString(t.segment.label)));
-    ranking_->setItem(row, 1, item(framesText(t.segment)));
+    ranking_->setItem(row, 1, item(rangeText(t.segment)));
     ranking_->setItem(
         row, 2,
         item(std::isfinite(t.cost) ? QString::number(t.cost, 'f', std::abs(t.cost) >= 100 ? 0 : 2)
@@ -350,6 +352,7 @@ void ComparePanel::showDifferences(const QString& heading, const std::vector<Row
     sw->setForeground(r.color);
     diffs_->setItem(k, 0, sw);
     diffs_->setItem(k, 1, item(r.name));
+    if (!r.title.isEmpty()) diffs_->item(k, 1)->setToolTip(r.title);
     diffs_->setItem(k, 2, item(QStringLiteral("%1 mm").arg(std::lround(r.mm)), Qt::AlignRight));
   }
 }

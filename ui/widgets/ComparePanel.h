@@ -74,6 +74,7 @@ class ComparePanel : public QWidget {
     QString name;
     double mm;
     QColor color;
+    QString title;  // the full name (label, the expert's marker): its tooltip
   };
   // The differences at the cursor: a heading and up to five rows.
   void showDifferences(const QString& heading, const std::vector<Row>& rows);

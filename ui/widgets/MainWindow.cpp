@@ -10,6 +10,7 @@
 #include "view/SceneView.h"
 #include "widgets/AboutDialog.h"
 #include "widgets/ComparePanel.h"
+#include "widgets/DisplayText.h"
 #include "widgets/TakeLegend.h"
 #include "widgets/TimelineSlider.h"
 
@@ -26,6 +27,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QPainter>
+#include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QScrollArea>
 #include <QSignalBlocker>
@@ -33,6 +35,7 @@
 #include <QStatusBar>
 #include <QStyle>
 #include <QTableWidget>
+#include <QTime>
 #include <QTimer>
 #include <QToolBar>
 #include <QToolButton>
@@ -81,8 +84,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   TakeLoader* loader = session_->loader();
   connect(loader, &TakeLoader::started, this, [this](Role role, const QString& path) {
     busy_->show();
-    statusBar()->showMessage(
-        tr("Loading %1 take %2…").arg(roleTitle(role).toLower(), QFileInfo(path).fileName()));
+    say(tr("Loading %1 take %2…").arg(roleTitle(role).toLower(), QFileInfo(path).fileName()));
   });
   connect(session_, &Session::takeLoaded, this,
           [this](Role role, const PreparedPtr& p, const QString& note) {
@@ -98,9 +100,9 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
                          .arg(p->segments.size());
             // A limitation stays in the status bar until the next message.
             if (!note.isEmpty())
-              statusBar()->showMessage(msg + QStringLiteral(" — ") + note);
+              say(msg + QStringLiteral(" — ") + note);
             else
-              statusBar()->showMessage(msg, 6000);
+              say(msg, 6000);
           });
   connect(loader, &TakeLoader::failed, this, &MainWindow::onLoadFailed);
   connect(loader, &TakeLoader::idle, busy_, &QWidget::hide);
@@ -140,7 +142,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   connect(session_, &Session::matchStarted, this, [this](const QString& what) {
     panel_->setRunning(true);
     panel_->setStatus(tr("Matching…"));
-    statusBar()->showMessage(what);
+    say(what);
     updateActions();
   });
   connect(session_, &Session::matchProgress, panel_, &ComparePanel::setProgress);
@@ -157,7 +159,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   });
   connect(session_, &Session::matchDone, this, &MainWindow::matchDone);
   connect(session_, &Session::message, this,
-          [this](const QString& text, int timeout) { statusBar()->showMessage(text, timeout); });
+          [this](const QString& text, int timeout) { say(text, timeout); });
   connect(panel_, &ComparePanel::rankingRowActivated, session_, &Session::showRankedTarget);
   connect(session_->playback(), &Playback::playingChanged, this, [this](bool playing) {
     playButton_->setIcon(
@@ -218,6 +220,14 @@ void MainWindow::buildUi() {
   row->addWidget(timeLabel_);
   row->addWidget(speed_);
   col->addWidget(transport);
+  // What the cursor shows, in words, on its own line (never cut by a status
+  // message): frames count from 0, as in the segment files, with seconds.
+  frameStatus_ = new QLabel(central);
+  frameStatus_->setObjectName(QStringLiteral("frameReadout"));
+  frameStatus_->setContentsMargins(14, 0, 14, 4);
+  frameStatus_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  frameStatus_->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  col->addWidget(frameStatus_);
   setCentralWidget(central);
 
   // Match / Cancel: toolbar and menu share the actions.
@@ -256,13 +266,32 @@ void MainWindow::buildUi() {
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   setCorner(Qt::TopRightCorner, Qt::RightDockWidgetArea);
 
-  frameStatus_ = new QLabel(this);
   busy_ = new QProgressBar(this);
   busy_->setRange(0, 0);  // indeterminate: the reader reports no progress yet
   busy_->setMaximumWidth(120);
   busy_->hide();
   statusBar()->addPermanentWidget(busy_);
-  statusBar()->addPermanentWidget(frameStatus_);
+
+  // Every message, in full, with its time (View > Message log): a status bar
+  // line may be too short for a file name and a reason.
+  messageLog_ = new QPlainTextEdit(this);
+  messageLog_->setObjectName(QStringLiteral("messageLog"));
+  messageLog_->setReadOnly(true);
+  messageLog_->setMaximumBlockCount(2000);
+  auto* logDock = new QDockWidget(tr("Message log"), this);
+  logDock->setObjectName(QStringLiteral("messageLogDock"));
+  logDock->setWidget(messageLog_);
+  addDockWidget(Qt::BottomDockWidgetArea, logDock);
+  logDock->hide();
+}
+
+void MainWindow::say(const QString& text, int timeout_ms) {
+  statusBar()->showMessage(text, timeout_ms);
+  statusBar()->setToolTip(text);
+  if (text.isEmpty() || text == lastLogged_) return;
+  lastLogged_ = text;
+  messageLog_->appendPlainText(QStringLiteral("%1  %2").arg(
+      QTime::currentTime().toString(QStringLiteral("HH:mm:ss")), text));
 }
 
 void MainWindow::buildMenus() {
@@ -313,6 +342,12 @@ void MainWindow::buildMenus() {
   view->setObjectName(QStringLiteral("viewMenu"));
   QAction* reset = view->addAction(tr("&Reset camera"), view_, &SceneView::resetCamera);
   reset->setShortcut(QKeySequence(Qt::Key_R));
+  if (auto* logDock = findChild<QDockWidget*>(QStringLiteral("messageLogDock"))) {
+    QAction* log = logDock->toggleViewAction();
+    log->setObjectName(QStringLiteral("messageLogAction"));
+    log->setStatusTip(tr("Every message of this session, in full"));
+    view->addAction(log);
+  }
 
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(matchAction_);
@@ -396,28 +431,34 @@ void MainWindow::onFramesChanged(qint64 reference, qint64 target) {
 
 QString MainWindow::frameStatus() const {
   if (cursor_->stepCount() == 0) return tr("No takes loaded");
-  QString s = tr("Frame %1 of %2  \u00B7  %3 s")
-                  .arg(cursor_->step() + 1)
-                  .arg(cursor_->stepCount())
-                  .arg(cursor_->time_s(), 0, 'f', 3);
+  QStringList parts;
   switch (cursor_->phase()) {
     case AlignedCursor::Phase::Unaligned:
       break;
     case AlignedCursor::Phase::Before:
-      s += tr("  \u00B7  before the aligned pair");
+      parts << tr("before the aligned pair");
       break;
     case AlignedCursor::Phase::Aligned:
-      s += tr("  \u00B7  aligned, path point %1 of %2")
-               .arg(cursor_->pathIndex() + 1)
-               .arg(cursor_->path().size());
+      parts << tr("aligned point %1 of 0\u2013%2")
+                   .arg(cursor_->pathIndex())
+                   .arg(cursor_->path().size() - 1);
       break;
     case AlignedCursor::Phase::After:
-      s += tr("  \u00B7  after the aligned pair");
+      parts << tr("after the aligned pair");
       break;
   }
-  for (Role r : kRoles)
-    if (cursor_->frame(r) >= 0)
-      s += tr("  \u00B7  %1 frame %2").arg(roleTitle(r).toLower()).arg(cursor_->frame(r) + 1);
+  for (Role r : kRoles) {
+    const TakePtr take = document_->take(r);
+    const qint64 f = cursor_->frame(r);
+    if (take && f >= 0)
+      parts << tr("%1 frame %2 of 0\u2013%3 (%4)")
+                   .arg(roleSubject(r))
+                   .arg(f)
+                   .arg(take->frameCount() - 1)
+                   .arg(secondsText(f, take->rate_hz));
+  }
+  QString s = parts.join(QStringLiteral("  \u00B7  "));
+  if (!s.isEmpty()) s[0] = s[0].toUpper();
   return s;
 }
 
@@ -426,7 +467,7 @@ void MainWindow::onLoadFailed(Role role, const QString& path, const QString& rea
   const QString text =
       tr("MotionDiff could not open \u201C%1\u201D as the %2 take (%3).\n\n%4")
           .arg(QFileInfo(path).fileName(), roleTitle(role).toLower(), roleSubject(role), reason);
-  statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
+  say(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
   emit loadFailed(role, path, text);
   if (reporter_) reporter_(title, text);
 }
@@ -513,13 +554,19 @@ void MainWindow::showDifferencesAtCursor() {
   std::vector<ComparePanel::Row> rows;
   for (const auto& e : d.top(static_cast<size_t>(p), 5))
     rows.push_back({QString::fromStdString(d.names[static_cast<size_t>(e.marker)]), e.mm,
-                    differenceColor(e.mm, d.scale_mm)});
-  panel_->showDifferences(tr("Path point %1 of %2: mean %3 mm%4. Most different:")
-                              .arg(p + 1)
-                              .arg(cursor_->path().size())
-                              .arg(std::lround(d.mean(static_cast<size_t>(p))))
-                              .arg(match->mirrored ? tr(" (novice mirrored)") : QString()),
-                          rows);
+                    differenceColor(e.mm, d.scale_mm),
+                    QString::fromStdString(analysis::markerTitle(d, e.marker))});
+  // Points count from 0, as the difference table's path_index; a mirrored
+  // pair states its rule (analysis/Differences.h).
+  panel_->showDifferences(
+      tr("Aligned point %1 of 0\u2013%2: mean distance %3 mm. Most different:%4")
+          .arg(p)
+          .arg(cursor_->path().size() - 1)
+          .arg(std::lround(d.mean(static_cast<size_t>(p))))
+          .arg(match->mirrored ? tr("\nNovice mirrored: the novice's left is compared with the "
+                                    "expert's right.")
+                               : QString()),
+      rows);
 }
 
 QImage MainWindow::renderWindow() {

@@ -19,6 +19,7 @@ class QComboBox;
 class QDockWidget;
 class QLabel;
 class QMenu;
+class QPlainTextEdit;
 class QProgressBar;
 class QSlider;
 class QToolButton;
@@ -88,7 +89,11 @@ class MainWindow : public QMainWindow {
   // Whole-take matches: DTW band half-width in percent (0: full matrix).
   void setWholeTakeBand(double percent) { session_->setWholeTakeBand(percent); }
   double playSpeed() const;
-  QString frameStatus() const;  // the status bar's permanent frame/time text
+  // The read-out under the timeline: the aligned point and each take's frame
+  // (0-based, as in the segment files) with its time.
+  QString frameStatus() const;
+  // A status-bar message, also kept in full in the message log.
+  void say(const QString& text, int timeout_ms = 0);
 
   // Timelines (MainWindowTimeline.cpp)
   AlignedTimeline* alignedTimeline() const { return alignedTimeline_; }
@@ -169,6 +174,8 @@ class MainWindow : public QMainWindow {
   QLabel* timeLabel_ = nullptr;
   QLabel* frameStatus_ = nullptr;
   QProgressBar* busy_ = nullptr;
+  QPlainTextEdit* messageLog_ = nullptr;
+  QString lastLogged_;
   QAction* playAction_ = nullptr;
   ErrorReporter reporter_;
   ComparePanel* panel_ = nullptr;

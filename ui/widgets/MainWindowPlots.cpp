@@ -64,7 +64,7 @@ void MainWindow::buildPlots() {
     lastDir_ = QFileInfo(path).absolutePath();
     QString error;
     if (write(path, &error))
-      statusBar()->showMessage(tr("Saved %1").arg(QFileInfo(path).fileName()), 6000);
+      say(tr("Saved %1").arg(QFileInfo(path).fileName()), 6000);
     else
       reporter_(title, error);
   };

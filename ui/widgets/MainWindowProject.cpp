@@ -214,7 +214,7 @@ bool MainWindow::openProject(const QString& path) {
       reporter_(
           tr("Could not open the project"),
           tr("MotionDiff could not open the project \u201C%1\u201D.\n\n%2").arg(path, reason(e)));
-    statusBar()->showMessage(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
+    say(tr("Could not open %1").arg(QFileInfo(path).fileName()), 8000);
     return false;
   }
   if (!maybeSave()) return false;

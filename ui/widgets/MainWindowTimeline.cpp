@@ -84,12 +84,11 @@ void MainWindow::buildTimeline() {
     const auto& segs = document_->segments(Role::Reference);
     if (i < 0 || i >= static_cast<int>(segs.size())) return;
     session_->setReferenceMotion(segs[static_cast<size_t>(i)]);
-    statusBar()->showMessage(
-        tr("Reference motion: %1").arg(QString::fromStdString(segs[static_cast<size_t>(i)].label)),
+    say(tr("Reference motion: %1").arg(QString::fromStdString(segs[static_cast<size_t>(i)].label)),
         4000);
   });
   connect(alignedTimeline_, &AlignedTimeline::message, this,
-          [this](const QString& text) { statusBar()->showMessage(text, 5000); });
+          [this](const QString& text) { say(text, 5000); });
 
   // A note near the cursor (±2 frames) shows in the status bar while it is there.
   auto showNote = [this, shown = std::make_shared<QString>()] {
@@ -104,7 +103,7 @@ void MainWindow::buildTimeline() {
     }
     const QString text = parts.join(QStringLiteral("  \u00B7  "));
     if (!text.isEmpty()) {
-      if (statusBar()->currentMessage() != text) statusBar()->showMessage(text);
+      if (statusBar()->currentMessage() != text) say(text);
     } else if (!shown->isEmpty() && statusBar()->currentMessage() == *shown) {
       statusBar()->clearMessage();
     }

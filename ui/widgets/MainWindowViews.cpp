@@ -15,6 +15,7 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QMenu>
 #include <QMenuBar>
 #include <QSignalBlocker>
@@ -135,7 +136,7 @@ void MainWindow::buildViews() {
       syncVideos();
     });
     connect(panel, &VideoPanel::videoFailed, this,
-            [this](const QString& message) { statusBar()->showMessage(message, 8000); });
+            [this](const QString& message) { say(message, 8000); });
     connect(dock, &QDockWidget::visibilityChanged, videos, syncVideos);
   }
   connect(videos, &QAction::toggled, this, [this](bool on) {
@@ -162,15 +163,23 @@ void MainWindow::buildViews() {
         tr("AVI video (*.avi)"));
     if (path.isEmpty()) return;
     if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".avi");
+    // Slow motion shows a dancer what real time hides.
+    bool chosen = false;
+    const QStringList speeds = {tr("1\u00D7 (real time)"), tr("0.75\u00D7"), tr("0.5\u00D7"),
+                                tr("0.25\u00D7")};
+    const QString pick =
+        QInputDialog::getItem(this, tr("Export video"), tr("Speed:"), speeds, 0, false, &chosen);
+    if (!chosen) return;
+    const double speed = 1.0 - 0.25 * speeds.indexOf(pick);
     session_->playback()->stop();  // playback would move the cursor under the export
     QString error;
-    if (!videoExporter_->start(path, 25.0, this, &error)) {
+    if (!videoExporter_->start(path, 25.0, this, &error, speed)) {
       if (reporter_) reporter_(tr("Could not export the video"), error);
       return;
     }
     *fromMenu = true;
     exportVideo->setEnabled(false);
-    statusBar()->showMessage(tr("Exporting %1\u2026").arg(QFileInfo(path).fileName()));
+    say(tr("Exporting %1\u2026").arg(QFileInfo(path).fileName()));
   });
   // A new take or a new match changes the timeline under the export: stop it.
   connect(document_, &TakeDocument::takeChanged, videoExporter_, [this] {
@@ -185,11 +194,11 @@ void MainWindow::buildViews() {
             *fromMenu = false;
             exportVideo->setEnabled(cursor_->stepCount() > 0);
             if (ok) {
-              statusBar()->showMessage(tr("Video export: %1").arg(message), 8000);
+              say(tr("Video export: %1").arg(message), 8000);
             } else if (videoExporter_->wasCancelled()) {
-              statusBar()->showMessage(tr("Video export cancelled"), 4000);
+              say(tr("Video export cancelled"), 4000);
             } else {
-              statusBar()->showMessage(tr("Video export failed: %1").arg(message), 8000);
+              say(tr("Video export failed: %1").arg(message), 8000);
               if (tell && reporter_) reporter_(tr("Could not export the video"), message);
             }
           });

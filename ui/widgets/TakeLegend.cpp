@@ -2,6 +2,7 @@
 
 #include "Theme.h"
 #include "io/Take.h"
+#include "widgets/DisplayText.h"
 
 #include <QHBoxLayout>
 #include <QLabel>
@@ -85,9 +86,11 @@ void TakeLegend::refresh(Role role) {
     detail = QStringLiteral("File \u25B8 Open %1\u2026").arg(roleTitle(role).toLower());
   } else {
     name = QString::fromStdString(e.take->name).toHtmlEscaped();
-    const QString frame =
-        e.frame >= 0 ? QStringLiteral("frame %1 of %2").arg(e.frame + 1).arg(e.take->frameCount())
-                     : QStringLiteral("no frame");
+    // Frames count from 0, as everywhere (FrameText.h).
+    const QString frame = e.frame >= 0 ? QStringLiteral("%1 of 0\u2013%2")
+                                             .arg(frameText(e.frame, e.take->rate_hz))
+                                             .arg(e.take->frameCount() - 1)
+                                       : QStringLiteral("no frame");
     detail = QStringLiteral("%1 \u00B7 %2 of %3 markers \u00B7 %4")
                  .arg(frame)
                  .arg(e.visible)

@@ -1,12 +1,17 @@
 #include "widgets/VideoExport.h"
 
+#include "io/AtomicWrite.h"
 #include "model/AlignedCursor.h"
 #include "view/SceneView.h"
+#include "widgets/DisplayText.h"
 
 #include <QDir>
 #include <QFile>
 #include <QFileInfo>
+#include <QFont>
+#include <QFontMetrics>
 #include <QImage>
+#include <QPainter>
 #include <QProgressDialog>
 #include <QScopedValueRollback>
 #include <QTemporaryFile>
@@ -32,10 +37,12 @@ struct VideoExporter::Run {
   qint64 keepStep = 0;  // the cursor goes back here afterwards
 };
 
-VideoExporter::Plan VideoExporter::plan(const AlignedCursor& cursor, double fps) {
+VideoExporter::Plan VideoExporter::plan(const AlignedCursor& cursor, double fps, double speed) {
   Plan p;
   p.fps = fps;
+  p.speed = speed;
   if (cursor.stepCount() <= 0 || !(fps > 0) || !std::isfinite(fps)) return p;
+  if (!(speed >= kMinSpeed - 1e-12 && speed <= kMaxSpeed + 1e-12)) return p;
   if (cursor.isAligned()) {
     p.firstStep = cursor.stepOfPathIndex(0);
     p.lastStep = cursor.stepOfPathIndex(static_cast<qint64>(cursor.path().size()) - 1);
@@ -45,9 +52,9 @@ VideoExporter::Plan VideoExporter::plan(const AlignedCursor& cursor, double fps)
   }
   p.startTime_s = cursor.playTime(p.firstStep);
   p.endTime_s = cursor.playTime(p.lastStep);
-  // One frame every 1/fps of play time from the first step, up to the last.
+  // One frame every speed/fps of play time from the first step, up to the last.
   const double span = std::max(0.0, p.endTime_s - p.startTime_s);
-  p.frames = static_cast<int>(std::floor(span * fps + 1e-9)) + 1;
+  p.frames = static_cast<int>(std::floor(span * fps / speed + 1e-9)) + 1;
   return p;
 }
 
@@ -67,16 +74,20 @@ VideoExporter::~VideoExporter() {
 
 bool VideoExporter::isRunning() const { return run_ != nullptr; }
 
-bool VideoExporter::start(const QString& path, double fps, QWidget* dialogParent, QString* error) {
+bool VideoExporter::start(const QString& path, double fps, QWidget* dialogParent, QString* error,
+                          double speed) {
   auto fail = [error](const QString& msg) {
     if (error) *error = msg;
     return false;
   };
   if (run_) return fail(tr("a video export is already running"));
-  const Plan p = plan(*cursor_, fps);
+  const Plan p = plan(*cursor_, fps, speed);
   if (p.frames <= 0)
-    return fail(cursor_->stepCount() <= 0 ? tr("nothing to export: no take is loaded")
-                                          : tr("the frame rate must be positive"));
+    return fail(
+        cursor_->stepCount() <= 0 ? tr("nothing to export: no take is loaded")
+        : !(fps > 0)
+            ? tr("the frame rate must be positive")
+            : tr("the speed must be between %1\u00D7 and %2\u00D7").arg(kMinSpeed).arg(kMaxSpeed));
   const QFileInfo target(path);
   if (!target.absoluteDir().exists())
     return fail(tr("the folder of %1 does not exist").arg(QDir::toNativeSeparators(path)));
@@ -109,6 +120,28 @@ bool VideoExporter::start(const QString& path, double fps, QWidget* dialogParent
   return true;
 }
 
+void VideoExporter::stampTimecode(QImage& img, double speed) const {
+  // Bottom left, on a dark band: both takes' times and frames, and the speed.
+  QStringList parts;
+  for (Role r : kRoles) {
+    const qint64 f = cursor_->frame(r);
+    const double rate = cursor_->frameRate(r);
+    if (f >= 0) parts << QStringLiteral("%1 %2").arg(roleSubject(r), frameText(f, rate));
+  }
+  if (speed != 1.0) parts << QStringLiteral("%1\u00D7 speed").arg(speed);
+  const QString text = parts.join(QStringLiteral("  \u00B7  "));
+  QPainter p(&img);
+  QFont font = p.font();
+  font.setPixelSize(std::max(12, img.height() / 32));
+  p.setFont(font);
+  const QFontMetrics fm(font);
+  const QRect box(8, img.height() - fm.height() - 14, fm.horizontalAdvance(text) + 16,
+                  fm.height() + 8);
+  p.fillRect(box, QColor(0, 0, 0, 170));
+  p.setPen(Qt::white);
+  p.drawText(box.adjusted(8, 4, -8, -4), Qt::AlignLeft | Qt::AlignVCenter, text);
+}
+
 void VideoExporter::cancel() {
   if (!run_) return;
   cancelled_ = true;
@@ -121,7 +154,7 @@ void VideoExporter::writeNext() {
   if (!run_ || inTick_) return;
   const QScopedValueRollback<bool> guard(inTick_, true);
   Run& r = *run_;
-  const double t = r.plan.startTime_s + static_cast<double>(r.done) / r.plan.fps;
+  const double t = r.plan.startTime_s + static_cast<double>(r.done) * r.plan.speed / r.plan.fps;
   const qint64 step =
       std::clamp(cursor_->stepAtPlayTime(t + 1e-9), r.plan.firstStep, r.plan.lastStep);
   // Through the cursor, so the view shows exactly what the window does
@@ -152,6 +185,7 @@ void VideoExporter::writeNext() {
       return;
     }
   }
+  stampTimecode(img, r.plan.speed);
   if (img.size() != r.size) {
     if (std::abs(img.width() - r.size.width()) <= 1 &&
         std::abs(img.height() - r.size.height()) <= 1)
@@ -175,17 +209,25 @@ void VideoExporter::stop(bool ok, const QString& message) {
   r->writer.release();
   QString text = message;
   if (ok) {
-    // rename() replaces the target in one step: a reader never sees half a file.
+    // The temporary was private (0600): the video gets a new file's normal
+    // permissions, as every other export. rename() then replaces the target
+    // in one step: a reader never sees half a file.
     std::error_code ec;
-    std::filesystem::rename(r->tmpPath.toStdString(), r->path.toStdString(), ec);
+    try {
+      io::setNewFilePermissions(r->tmpPath.toStdString());
+    } catch (const std::exception&) {
+      ec = std::make_error_code(std::errc::operation_not_permitted);
+    }
+    if (!ec) std::filesystem::rename(r->tmpPath.toStdString(), r->path.toStdString(), ec);
     if (ec) {
       ok = false;
       text = tr("could not move the finished video to %1: %2")
                  .arg(QDir::toNativeSeparators(r->path), QString::fromStdString(ec.message()));
     } else {
-      text = tr("wrote %1 frames (%2 fps) to %3")
+      text = tr("wrote %1 frames (%2 fps%3) to %4")
                  .arg(r->done)
                  .arg(r->plan.fps, 0, 'g', 4)
+                 .arg(r->plan.speed != 1.0 ? tr(", %1\u00D7 speed").arg(r->plan.speed) : QString())
                  .arg(QDir::toNativeSeparators(r->path));
     }
   }

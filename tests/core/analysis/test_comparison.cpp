@@ -203,3 +203,40 @@ TEST(Comparison, RefusesMissingTakesAndRangesAndStopsWhenCancelled) {
   std::atomic<bool> cancel{true};
   EXPECT_THROW(compare(rq, {&cancel, {}}), match::Cancelled);
 }
+
+TEST(Similarity, ReadsTheCostBetweenTheExpertsRepeatAndAnotherFigure) {
+  const SimilarityScale scale{200.0, 600.0, 1, 9};
+  EXPECT_DOUBLE_EQ(similarityOf(200.0, scale).percent, 100.0);
+  EXPECT_DOUBLE_EQ(similarityOf(600.0, scale).percent, 0.0);
+  EXPECT_DOUBLE_EQ(similarityOf(400.0, scale).percent, 50.0);
+  EXPECT_DOUBLE_EQ(similarityOf(100.0, scale).percent, 100.0);  // clamped
+  EXPECT_DOUBLE_EQ(similarityOf(900.0, scale).percent, 0.0);
+  EXPECT_EQ(similarityOf(250.0, scale).band, "very close");
+  EXPECT_EQ(similarityOf(400.0, scale).band, "close");
+  EXPECT_EQ(similarityOf(500.0, scale).band, "different");
+}
+
+TEST(Similarity, IsCalibratedOnTheExpertsOwnTake) {
+  const MatchSettings s = with(Criterion::Distance, 4);
+  const Segment c10 = firstLabelled(expert(), "C-10");
+  const auto scale = similarityScale(expert(), c10, expert().segments, s);
+  ASSERT_TRUE(scale);
+  EXPECT_EQ(scale->repeats, 1);  // 15.csv has C-10 twice
+  EXPECT_EQ(scale->others, static_cast<int>(expert().segments.size()) - 2);
+  EXPECT_LT(scale->repeat, scale->other);
+  // Against itself the expert is as close as can be; the comparison says so.
+  const Comparison self = compare(requestFor(expert(), expert(), s, c10));
+  ASSERT_TRUE(self.similarity);
+  EXPECT_DOUBLE_EQ(self.similarity->percent, 100.0);
+  EXPECT_NE(summaryLine(self).find("similarity 100 % (very close)"), std::string::npos)
+      << summaryLine(self);
+  // The novice lands somewhere on that scale; whole takes have none.
+  const Comparison c = compare(requestFor(expert(), novice(), s, c10));
+  ASSERT_TRUE(c.similarity);
+  EXPECT_DOUBLE_EQ(c.similarity->percent, similarityOf(c.alignment.normalized, *scale).percent);
+  auto whole = requestFor(expert(), novice(), s);
+  whole.cost_matrix_side = 0;
+  EXPECT_FALSE(compare(whole).similarity);
+  // A take with one figure only has nothing to calibrate against.
+  EXPECT_FALSE(similarityScale(expert(), c10, {c10}, s));
+}
