@@ -1,5 +1,9 @@
 #include "features/LocalCost.h"
 
+#include "features/Attention.h"
+#include "features/SegmentCost.h"
+
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
@@ -7,96 +11,198 @@ namespace md::features {
 
 namespace {
 
-std::vector<int> mapIndices(const std::vector<std::string>& r, const std::vector<std::string>& t) {
-  std::vector<int> m(r.size(), -1);
-  if (r == t) {
-    for (size_t k = 0; k < r.size(); ++k) m[k] = static_cast<int>(k);
-    return m;
-  }
-  for (size_t k = 0; k < r.size(); ++k)
-    for (size_t q = 0; q < t.size(); ++q)
-      if (r[k] == t[q]) {
-        m[k] = static_cast<int>(q);
-        break;
-      }
-  return m;
-}
-
-// The cost of one marker into `out` (N x M), `ref` a scratch buffer.
-void fill(const SegmentFeatures& R, const SegmentFeatures& T, Criterion base, int r, int t,
-          Eigen::MatrixXd& out, Eigen::Matrix<double, Eigen::Dynamic, 3>& ref) {
-  const Eigen::Index N = R.frames, M = T.frames;
-  out.resize(N, M);
-  switch (base) {
-    case Criterion::Distance: {
-      ref = R.pos.middleCols<3>(3 * r);  // contiguous columns for the vectorised loop
-      for (Eigen::Index j = 0; j < M; ++j) {
-        const double x = T.pos(j, 3 * t), y = T.pos(j, 3 * t + 1), z = T.pos(j, 3 * t + 2);
-        out.col(j).array() = ((ref.col(0).array() - x).square() +
-                              (ref.col(1).array() - y).square() + (ref.col(2).array() - z).square())
-                                 .sqrt();
-      }
-      break;
-    }
-    case Criterion::Velocity:
-    case Criterion::Acceleration:
-    case Criterion::Angle: {
-      const Eigen::MatrixXd& a = base == Criterion::Velocity       ? R.speed
-                                 : base == Criterion::Acceleration ? R.accel
-                                                                   : R.angle;
-      const Eigen::MatrixXd& b = base == Criterion::Velocity       ? T.speed
-                                 : base == Criterion::Acceleration ? T.accel
-                                                                   : T.angle;
-      for (Eigen::Index j = 0; j < M; ++j) out.col(j).array() = (a.col(r).array() - b(j, t)).abs();
-      break;
-    }
-    default:
-      throw std::invalid_argument("not a per-marker quantity");
-  }
-}
+using Eigen::Index;
 
 const std::vector<std::string>& namesOf(const SegmentFeatures& s, Criterion c) {
   return usesJoints(c) ? s.joint_names : s.marker_names;
 }
 
-int checkedTarget(const SegmentFeatures& R, Criterion c, int index,
-                  const std::vector<int>& target_index) {
-  const auto& names = namesOf(R, c);
-  if (index < 0 || index >= static_cast<int>(names.size()))
-    throw std::invalid_argument(std::string(usesJoints(c) ? "joint" : "marker") + " index " +
-                                std::to_string(index) + " is out of range (" +
-                                std::to_string(names.size()) + ")");
-  const int t = target_index[static_cast<size_t>(index)];
-  if (t < 0)
-    throw std::invalid_argument(std::string(usesJoints(c) ? "joint '" : "marker '") +
-                                names[static_cast<size_t>(index)] +
-                                "' of the reference is missing in the target");
-  return t;
+int components(Criterion base) { return base == Criterion::Distance ? 3 : 1; }
+
+// Component `c` of base quantity `base` of marker (joint) m at frame f.
+double quantity(const SegmentFeatures& s, Criterion base, int m, int c, Index f) {
+  switch (base) {
+    case Criterion::Distance:
+      return s.pos(f, 3 * m + c);
+    case Criterion::Velocity:
+      return s.speed(f, m);
+    case Criterion::Acceleration:
+      return s.accel(f, m);
+    case Criterion::Angle:
+      return s.angle(f, m);
+    default:
+      throw std::invalid_argument("not a per-marker quantity");
+  }
+}
+
+std::vector<LocalCostRows::Resolved> resolve(const SegmentFeatures& R, const SegmentFeatures& T,
+                                             const std::vector<CostTerm>& terms,
+                                             const std::string& target, bool swap) {
+  std::vector<LocalCostRows::Resolved> out;
+  for (const CostTerm& t : terms) {
+    if (t.criterion == Criterion::Combined)
+      throw std::invalid_argument("combined is a sum of criteria, not one term");
+    LocalCostRows::Resolved r{t.criterion, t.weight, {}};
+    const std::vector<int> ti = targetIndices(R, T, t.criterion, t.attention, target);
+    for (size_t k = 0; k < ti.size(); ++k)
+      r.markers.emplace_back(swap ? ti[k] : t.attention[k], swap ? t.attention[k] : ti[k]);
+    out.push_back(std::move(r));
+  }
+  return out;
 }
 
 }  // namespace
 
+std::vector<CostTerm> criterionTerms(const SegmentFeatures& R, const CriterionOptions& options,
+                                     const CriterionScales* scales) {
+  if (options.criterion != Criterion::Combined)
+    return {{options.criterion, selectAttention(R, options.criterion, options), 1.0}};
+  if (!scales) throw std::invalid_argument("the combined criterion needs CriterionScales");
+  if (options.attention.empty() && scales->markers != options.markers)
+    throw std::invalid_argument(
+        "criterion scales were estimated for n = " + std::to_string(scales->markers) +
+        ", not n = " + std::to_string(options.markers));
+  if (options.combined.empty()) throw std::invalid_argument("combined criterion has no terms");
+  std::vector<CostTerm> terms;
+  for (const auto& term : options.combined) {
+    if (term.criterion == Criterion::Combined)
+      throw std::invalid_argument("combined cannot contain itself");
+    if (term.weight == 0.0) continue;
+    terms.push_back({term.criterion, selectAttention(R, term.criterion, options, true),
+                     term.weight / scales->of(term.criterion)});
+  }
+  return terms;
+}
+
+std::vector<int> targetIndices(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c,
+                               const std::vector<int>& attention, const std::string& target) {
+  const bool joints = usesJoints(c);
+  const auto& rn = namesOf(R, c);
+  const auto& tn = namesOf(T, c);
+  std::vector<int> out;
+  out.reserve(attention.size());
+  for (int k : attention) {
+    if (k < 0 || k >= static_cast<int>(rn.size()))
+      throw std::invalid_argument(std::string(joints ? "joint" : "marker") + " index " +
+                                  std::to_string(k) + " is out of range (" +
+                                  std::to_string(rn.size()) + ")");
+    const std::string& name = rn[static_cast<size_t>(k)];
+    int t = -1;
+    if (static_cast<size_t>(k) < tn.size() && tn[static_cast<size_t>(k)] == name) {
+      t = k;  // the usual case: both takes have one marker set
+    } else {
+      for (size_t q = 0; q < tn.size() && t < 0; ++q)
+        if (tn[q] == name) t = static_cast<int>(q);
+    }
+    if (t < 0)
+      throw std::invalid_argument(target + " has no " + (joints ? "joint '" : "marker '") + name +
+                                  "' (an attention " + (joints ? "joint" : "marker") +
+                                  " of the reference)");
+    out.push_back(t);
+  }
+  return out;
+}
+
+LocalCostRows::LocalCostRows(const SegmentFeatures& R, const SegmentFeatures& T,
+                             const std::vector<CostTerm>& terms, const std::string& target) {
+  init(R, T, resolve(R, T, terms, target, false));
+}
+
+LocalCostRows::LocalCostRows(const SegmentFeatures& A, const SegmentFeatures& B,
+                             const std::vector<Resolved>& terms) {
+  init(A, B, terms);
+}
+
+void LocalCostRows::init(const SegmentFeatures& A, const SegmentFeatures& B,
+                         const std::vector<Resolved>& terms) {
+  rows_ = A.frames;
+  cols_ = B.frames;
+  size_t tgtSize = 0;
+  int width = 0;
+  for (const Resolved& t : terms) {
+    const int comps = components(baseQuantity(t.criterion));
+    const int n = static_cast<int>(t.markers.size());
+    tgtSize += static_cast<size_t>(n * comps) * static_cast<size_t>(cols_);
+    width += n * comps;
+  }
+  tgt_.resize(tgtSize);
+  ref_width_ = width;
+  ref_.resize(static_cast<size_t>(rows_) * static_cast<size_t>(width));
+  size_t off = 0;
+  int roff = 0;
+  for (const Resolved& t : terms) {
+    const Criterion base = baseQuantity(t.criterion);
+    const int comps = components(base);
+    detail::KernelTerm kt;
+    kt.comps = comps;
+    kt.variance = isVariance(t.criterion);
+    kt.weight = t.weight;
+    kt.markers = static_cast<int>(t.markers.size());
+    kt.tgt = tgt_.data() + off;
+    kt.tgt_stride = cols_;
+    kt.ref_offset = roff;
+    for (int k = 0; k < kt.markers; ++k) {
+      const auto [a, b] = t.markers[static_cast<size_t>(k)];
+      for (int c = 0; c < comps; ++c) {
+        double* col = tgt_.data() + off + static_cast<size_t>(k * comps + c) * cols_;
+        for (Index j = 0; j < cols_; ++j) col[j] = quantity(B, base, b, c, j);
+        for (Index i = 0; i < rows_; ++i)
+          ref_[static_cast<size_t>(i) * width + roff + k * comps + c] = quantity(A, base, a, c, i);
+      }
+    }
+    off += static_cast<size_t>(kt.markers * comps) * cols_;
+    roff += kt.markers * comps;
+    kterms_.push_back(kt);
+  }
+  kernel_ = detail::rowKernel();
+}
+
+std::size_t LocalCostRows::bytes() const {
+  return (tgt_.size() + ref_.size()) * sizeof(double) + kterms_.size() * sizeof(detail::KernelTerm);
+}
+
+// Separate products and sums, as the row kernel (no FMA).
+#if !defined(__clang__)
+__attribute__((optimize("fp-contract=off")))
+#endif
+double
+markerValue(const SegmentFeatures& R, const SegmentFeatures& T, Criterion base, int r, int t,
+            Index i, Index j) {
+  if (base == Criterion::Distance) {
+    const double dx = T.pos(j, 3 * t) - R.pos(i, 3 * r);
+    const double dy = T.pos(j, 3 * t + 1) - R.pos(i, 3 * r + 1);
+    const double dz = T.pos(j, 3 * t + 2) - R.pos(i, 3 * r + 2);
+    return std::sqrt(dx * dx + dy * dy + dz * dz);
+  }
+  return std::abs(quantity(T, base, t, 0, j) - quantity(R, base, r, 0, i));
+}
+
+Eigen::MatrixXd fullMatrix(const SegmentFeatures& R, const SegmentFeatures& T,
+                           const std::vector<CostTerm>& terms) {
+  // Rows of T against R are the columns of the N x M column-major matrix.
+  const LocalCostRows rows(T, R, resolve(R, T, terms, "the target", true));
+  Eigen::MatrixXd out(R.frames, T.frames);
+  for (Index j = 0; j < T.frames; ++j)
+    if (R.frames > 0) rows.fill(j, 0, R.frames - 1, out.col(j).data());
+  return out;
+}
+
 void markerCost(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c, int index,
                 Eigen::MatrixXd& out) {
   if (c == Criterion::Combined) throw std::invalid_argument("combined has no per-marker cost");
-  const auto map = mapIndices(namesOf(R, c), namesOf(T, c));
-  const int t = checkedTarget(R, c, index, map);
-  Eigen::Matrix<double, Eigen::Dynamic, 3> ref;
-  fill(R, T, baseQuantity(c), index, t, out, ref);
+  out = fullMatrix(R, T, {{baseQuantity(c), {index}, 1.0}});
 }
 
 CostAccumulator::CostAccumulator(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c)
     : R_(R), T_(T), c_(c) {
   if (c == Criterion::Combined)
     throw std::invalid_argument("CostAccumulator: combined is a sum of criteria, not one");
-  target_index_ = mapIndices(namesOf(R, c), namesOf(T, c));
   sum_.setZero(R.frames, T.frames);
   if (isVariance(c)) sq_.setZero(R.frames, T.frames);
 }
 
 void CostAccumulator::add(int index) {
-  const int t = checkedTarget(R_, c_, index, target_index_);
-  fill(R_, T_, baseQuantity(c_), index, t, cell_, ref_);
+  markerCost(R_, T_, c_, index, cell_);
   sum_ += cell_;
   if (isVariance(c_)) sq_.array() += cell_.array().square();
   ++n_;
@@ -127,9 +233,7 @@ Eigen::MatrixXd CostAccumulator::cost() const {
 
 Eigen::MatrixXd localCost(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c,
                           const std::vector<int>& attention) {
-  CostAccumulator acc(R, T, c);
-  acc.add(attention);
-  return acc.cost();
+  return fullMatrix(R, T, {{c, attention, 1.0}});
 }
 
 }  // namespace md::features

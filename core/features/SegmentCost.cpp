@@ -52,12 +52,18 @@ CriterionScales estimateScales(const std::vector<SegmentFeatures>& refs,
   for (const auto& term : options.combined) {
     std::vector<double> cells;
     for (const auto& [a, b] : pairs) {
-      const Eigen::MatrixXd d = localCost(refs[a], refs[b], term.criterion,
-                                          selectAttention(refs[a], term.criterion, options, true));
-      const Eigen::Index n = d.size();
+      // Strided cells of the column-major N x M matrix, computed one at a
+      // time: a whole take's matrix is never built.
+      const LocalCostRows rows(
+          refs[a], refs[b],
+          {{term.criterion, selectAttention(refs[a], term.criterion, options, true), 1.0}});
+      const Eigen::Index N = rows.rows(), n = N * rows.cols();
       const Eigen::Index step = std::max<Eigen::Index>(1, n / std::max(so.cells_per_pair, 1));
-      for (Eigen::Index k = 0; k < n; k += step)
-        if (std::isfinite(d.data()[k])) cells.push_back(d.data()[k]);
+      for (Eigen::Index k = 0; k < n; k += step) {
+        double v;
+        rows.fill(k % N, k / N, k / N, &v);
+        if (std::isfinite(v)) cells.push_back(v);
+      }
     }
     const double m = median(cells);
     s.set(term.criterion, (m > 0 && std::isfinite(m)) ? m : 1.0);
@@ -67,23 +73,7 @@ CriterionScales estimateScales(const std::vector<SegmentFeatures>& refs,
 
 Eigen::MatrixXd segmentCost(const SegmentFeatures& R, const SegmentFeatures& T,
                             const CriterionOptions& options, const CriterionScales* scales) {
-  if (options.criterion != Criterion::Combined)
-    return localCost(R, T, options.criterion, selectAttention(R, options.criterion, options));
-  if (!scales) throw std::invalid_argument("the combined criterion needs CriterionScales");
-  if (options.attention.empty() && scales->markers != options.markers)
-    throw std::invalid_argument(
-        "criterion scales were estimated for n = " + std::to_string(scales->markers) +
-        ", not n = " + std::to_string(options.markers));
-  if (options.combined.empty()) throw std::invalid_argument("combined criterion has no terms");
-  Eigen::MatrixXd total = Eigen::MatrixXd::Zero(R.frames, T.frames);
-  for (const auto& term : options.combined) {
-    if (term.criterion == Criterion::Combined)
-      throw std::invalid_argument("combined cannot contain itself");
-    if (term.weight == 0.0) continue;
-    total += (term.weight / scales->of(term.criterion)) *
-             localCost(R, T, term.criterion, selectAttention(R, term.criterion, options, true));
-  }
-  return total;
+  return fullMatrix(R, T, criterionTerms(R, options, scales));
 }
 
 }  // namespace md::features

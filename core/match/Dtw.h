@@ -16,9 +16,12 @@ namespace md::match {
 struct DtwResult {
   double cost = detail::kInf;        // raw accumulated cost g(N-1, M-1)
   double normalized = detail::kInf;  // cost / normaliser(step, N, M)
-  bool abandoned = false;            // early abandoning stopped it (cost = inf)
 };
 
+// DirectionMatrix: 2 bits per allowed cell, one forward pass. DivideAndConquer
+// (when those do not fit in DtwOptions::path_memory_limit): checkpoint rows
+// of g and small direction blocks, about one more forward pass per level
+// (docs/dtw.md); the same path.
 enum class PathMethod { DirectionMatrix, DivideAndConquer };
 
 // What path recovery will do and the bytes it allocates (peak, estimated from
@@ -36,20 +39,17 @@ struct DtwPathResult {
   PathPlan plan;
 };
 
-// Cost only, two rows of memory (plus one cost row for row fillers).
+// Cost only: a few rows of memory (g rows, plus one strip of cost rows per
+// worker for row fillers).
 DtwResult dtwCost(const CostRef& d, const DtwOptions& opts = {});
 DtwResult dtwCost(const CostView& d, const DtwOptions& opts = {});
-// Early abandoning: gives up (abandoned = true) as soon as every cell of a row
-// has g / normaliser > abandonAbove; exact, since costs are >= 0 and every path
-// crosses every row. A result that is not abandoned is the exact cost.
-DtwResult dtwCostBounded(const CostView& d, double abandonAbove, const DtwOptions& opts = {});
 
 DtwPathResult dtwPath(const CostRef& d, const DtwOptions& opts = {});
 DtwPathResult dtwPath(const CostView& d, const DtwOptions& opts = {});
 
 namespace detail {
 template <class Src>
-DtwResult costImpl(const Src& src, Index n, Index m, const DtwOptions& opts, double abandonNorm);
+DtwResult costImpl(const Src& src, Index n, Index m, const DtwOptions& opts);
 template <class Src>
 DtwPathResult pathImpl(const Src& src, Index n, Index m, const DtwOptions& opts);
 }  // namespace detail
@@ -57,7 +57,7 @@ DtwPathResult pathImpl(const Src& src, Index n, Index m, const DtwOptions& opts)
 // Per-cell functor double f(Index i, Index j), inlined into the recursion.
 template <class F>
 DtwResult dtwCost(Index n, Index m, const F& f, const DtwOptions& opts = {}) {
-  return detail::costImpl(detail::CellRows<F>{&f}, n, m, opts, detail::kInf);
+  return detail::costImpl(detail::CellRows<F>{&f}, n, m, opts);
 }
 template <class F>
 DtwPathResult dtwPath(Index n, Index m, const F& f, const DtwOptions& opts = {}) {

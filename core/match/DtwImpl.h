@@ -30,51 +30,41 @@ inline void checkSize(Index n, Index m) {
   if (n <= 0 || m <= 0) throw std::invalid_argument("dtw: empty sequence");
 }
 
+// The widest row of the band clipped to [rg.j0, rg.j1], over rows i0..i1.
+inline Index widestRow(const Ranges& rg, Index i0, Index i1) {
+  Index w = 0;
+  for (Index i = i0; i <= i1; ++i) w = std::max(w, rg.hi(i) - rg.lo(i) + 1);
+  return w;
+}
+
 template <class Src>
-DtwResult costImpl(const Src& src, Index n, Index m, const DtwOptions& o, double abandonNorm) {
+DtwResult costImpl(const Src& src, Index n, Index m, const DtwOptions& o) {
   checkSize(n, m);
   const double norm = normaliser(o.step, n, m);
   const Band band(n, m, o.band_percent);
   const Ranges rg{&band, 0, m - 1};
-  // Exact early abandoning: costs are >= 0 and every path crosses every row,
-  // so the final g is at least the minimum of any row.
-  auto keepGoing = [&](Index i, const double* g, Index lo, Index hi) {
-    if (abandonNorm == kInf || i == n - 1) return true;
-    double mn = kInf;
-    for (Index j = lo; j <= hi; ++j) mn = std::min(mn, g[j]);
-    return !(mn / norm > abandonNorm);
-  };
-  bool abandoned = false;
   const double raw = withPattern(o.step, [&]<StepPattern P>(PatternTag<P>) -> double {
-    const double* last;
     if constexpr (P != StepPattern::Asymmetric) {
       StripWork wk;
-      wk.reset(0, m - 1, !std::is_same_v<Src, MatrixRows>, false);
+      wk.reset(0, m - 1, Src::kFills, false, stripThreads(o.threads, n, widestRow(rg, 0, n - 1)));
       auto none = [](Index, Index, Index, const std::uint8_t*) {};
-      last = stripForward<P, false>(src, 0, n - 1, rg, wk, none, keepGoing, o.cancel);
-      if (last) return last[m - 1];
+      auto more = [](Index, const double*, Index, Index) { return true; };
+      return stripForward<P, false>(src, 0, n - 1, rg, wk, none, more, o.cancel)[m - 1];
     } else {
       Work wk;
       wk.reset(0, m - 1);
-      auto hook = [&](Index i, const double* g, Index lo, Index hi, const std::uint8_t*) {
-        return keepGoing(i, g, lo, hi);
-      };
-      last = forwardRows<P, false>(src, 0, n - 1, rg, startWeight(P), wk, hook, o.cancel);
-      if (last) return last[m - 1];
+      auto more = [](Index, const double*, Index, Index, const std::uint8_t*) { return true; };
+      return forwardRows<P, false>(src, 0, n - 1, rg, startWeight(P), wk, more, o.cancel)[m - 1];
     }
-    abandoned = true;
-    return kInf;
   });
   DtwResult r;
-  r.abandoned = abandoned;
-  if (!abandoned) {
-    r.cost = raw;
-    r.normalized = raw / norm;
-  }
+  r.cost = raw;
+  r.normalized = raw / norm;
   return r;
 }
 
 // 2-bit directions over the allowed cells of rows i0..i1 (4 cells per byte).
+// Each row starts on a byte, so workers filling different rows never share one.
 class PackedDirs {
  public:
   PackedDirs(const Ranges& rg, Index i0, Index i1) : i0_(i0) {
@@ -85,20 +75,24 @@ class PackedDirs {
     for (std::size_t k = 0; k < rows; ++k) {
       const Index i = i0 + static_cast<Index>(k);
       lo_[k] = rg.lo(i);
-      off_[k + 1] = off_[k] + static_cast<std::size_t>(rg.hi(i) - lo_[k] + 1);
+      const std::size_t cells = static_cast<std::size_t>(std::max<Index>(rg.hi(i) - lo_[k] + 1, 0));
+      off_[k + 1] = off_[k] + (cells + 3) / 4 * 4;
     }
-    bits_.assign((off_[rows] + 3) / 4, 0);
+    bits_.assign(off_[rows] / 4, 0);
+  }
+  static std::size_t bytes(double cells, std::size_t rows) {
+    return static_cast<std::size_t>(cells / 4) + rows * (1 + sizeof(std::size_t) + sizeof(Index));
   }
   void setRow(Index i, Index lo, Index hi, const std::uint8_t* dir) {
-    std::size_t c = off_[static_cast<std::size_t>(i - i0_)];
+    std::uint8_t* b = bits_.data() + off_[static_cast<std::size_t>(i - i0_)] / 4;
     Index j = lo;
-    for (; j <= hi && (c & 3) != 0; ++j, ++c)
-      bits_[c >> 2] |= static_cast<std::uint8_t>(dir[j] << ((c & 3) * 2));
     // Whole bytes: four cells at a time, one plain store each.
-    for (; j + 3 <= hi; j += 4, c += 4)
-      bits_[c >> 2] =
+    for (; j + 3 <= hi; j += 4)
+      *b++ =
           static_cast<std::uint8_t>(dir[j] | dir[j + 1] << 2 | dir[j + 2] << 4 | dir[j + 3] << 6);
-    for (; j <= hi; ++j, ++c) bits_[c >> 2] |= static_cast<std::uint8_t>(dir[j] << ((c & 3) * 2));
+    std::uint8_t last = 0;
+    for (int s = 0; j <= hi; ++j, s += 2) last = static_cast<std::uint8_t>(last | dir[j] << s);
+    if (j > lo && (hi - lo + 1) % 4 != 0) *b = last;
   }
   int get(Index i, Index j) const {
     const std::size_t k = static_cast<std::size_t>(i - i0_);
@@ -119,119 +113,199 @@ inline double allowedCells(const Ranges& rg, Index i0, Index i1) {
   return s;
 }
 
-// Optimal path (i0,j0) -> (i1,j1) with a full direction matrix over the
-// allowed cells; appends it to path and returns its raw cost (kInf if none).
-template <StepPattern P, class Src>
-double solveDirect(const Src& src, Index i0, Index j0, Index i1, Index j1, double startW,
-                   const Band& band, WarpingPath& path, const std::atomic<bool>* cancel) {
-  const Ranges rg{&band, j0, j1};
-  PackedDirs dirs(rg, i0, i1);
-  double cost;
-  if constexpr (P != StepPattern::Asymmetric) {
-    StripWork wk;
-    wk.reset(j0, j1, !std::is_same_v<Src, MatrixRows>, true);
-    auto dirRow = [&](Index i, Index lo, Index hi, const std::uint8_t* dir) {
-      dirs.setRow(i, lo, hi, dir);
-    };
-    auto more = [](Index, const double*, Index, Index) { return true; };
-    cost = stripForward<P, true>(src, i0, i1, rg, wk, dirRow, more, cancel)[j1];
-  } else {
-    Work wk;
-    wk.reset(j0, j1);
-    auto hook = [&](Index i, const double*, Index lo, Index hi, const std::uint8_t* dir) {
-      dirs.setRow(i, lo, hi, dir);
-      return true;
-    };
-    cost = forwardRows<P, true>(src, i0, i1, rg, startW, wk, hook, cancel)[j1];
-  }
-  if (!(cost < kInf)) return kInf;
-  const std::size_t first = path.size();
-  Index i = i1, j = j1;
-  path.emplace_back(i, j);
-  while (i != i0 || j != j0) {
-    const int k = dirs.get(i, j);
-    if constexpr (P == StepPattern::Asymmetric) {
-      i -= 1;
-      j -= k == 0 ? 1 : k == 1 ? 0 : 2;
-    } else {
-      if (k != 2) --i;
-      if (k != 1) --j;
-    }
-    path.emplace_back(i, j);
-  }
-  std::reverse(path.begin() + static_cast<std::ptrdiff_t>(first), path.end());
-  return cost;
-}
-
 inline std::size_t leafCells(const DtwOptions& o) {
-  // A quarter of the budget, at most 16 MiB (64 M cells): the leaves then cost
-  // little next to the passes. A zero budget recurses down to single rows.
+  // A quarter of the budget, at most 16 MiB (64 M cells): a leaf then costs
+  // little next to the passes. At least one strip of 8 rows.
   const std::size_t bytes = std::min<std::size_t>(o.path_memory_limit / 4, 16u << 20);
   return bytes * 4;
 }
 
-// Linear-space path recovery (Hirschberg): split the rows at mid, meet a
-// forward pass from (i0,j0) with a backward pass from (i1,j1), pick the best
-// crossing step from row mid to row mid+1, recurse on both halves.
+// Checkpoint rows one level of divide and conquer may keep: a 32nd of the
+// budget (the levels, a leaf and the buffers then stay well inside it).
+inline std::size_t checkpointBytes(const DtwOptions& o) { return o.path_memory_limit / 32; }
+
+// How divide and conquer cuts `rows` rows of width `width` into blocks: their
+// count and rows per block (a multiple of 8, one strip, so the cost pass has a
+// strip end at every block boundary). blocks == 1: a leaf.
+struct Split {
+  Index blocks = 1, rows = 0;
+};
+inline Split splitRows(Index rows, Index width, double cells, std::size_t leaf,
+                       std::size_t cpBytes) {
+  Split s{1, rows};
+  if (rows <= 8 || cells <= static_cast<double>(leaf)) return s;
+  const Index leafRows = std::max<Index>(
+      8, static_cast<Index>(static_cast<double>(leaf) / std::max<Index>(width, 1)) / 8 * 8);
+  const Index needed = (rows + leafRows - 1) / leafRows;
+  const Index most = std::max<Index>(
+      2, static_cast<Index>(cpBytes / (static_cast<std::size_t>(width) * sizeof(double) + 1)));
+  s.blocks = std::max<Index>(2, std::min(needed, most));
+  s.rows = ((rows + s.blocks - 1) / s.blocks + 7) / 8 * 8;
+  s.blocks = (rows + s.rows - 1) / s.rows;
+  return s;
+}
+
+// Optimal path recovery by directions (2 bits per allowed cell) and, when they
+// do not fit, by divide and conquer over checkpoint rows: a cost-only pass
+// keeps g at the block boundaries; the blocks are then solved last to first,
+// each from its checkpoint with the columns cut at the path's end in the
+// block (recursively when a block's directions still do not fit). Every pass
+// computes each cell exactly as the direction pass does, so both methods give
+// the same path, ties included.
 template <StepPattern P, class Src>
-double solveSplit(const Src& src, Index i0, Index j0, Index i1, Index j1, double startW,
-                  const Band& band, std::size_t leaf, WarpingPath& path,
-                  const std::atomic<bool>* cancel) {
-  const Ranges rg{&band, j0, j1};
-  if (i0 == i1 || allowedCells(rg, i0, i1) <= static_cast<double>(leaf))
-    return solveDirect<P>(src, i0, j0, i1, j1, startW, band, path, cancel);
-  const Index mid = i0 + (i1 - i0) / 2;
-  double best = kInf;
-  Index bj = -1, bj2 = -1;
-  {
-    std::vector<double> fkeep;
-    {
-      const double* F;
-      const Index flo = rg.lo(mid), fhi = rg.hi(mid);
-      if constexpr (P != StepPattern::Asymmetric) {
-        StripWork wf;
-        wf.reset(j0, j1, !std::is_same_v<Src, MatrixRows>, false);
-        auto none = [](Index, Index, Index, const std::uint8_t*) {};
-        auto more = [](Index, const double*, Index, Index) { return true; };
-        F = stripForward<P, false>(src, i0, mid, rg, wf, none, more, cancel);
-        fkeep.assign(F + flo, F + fhi + 1);
-      } else {
-        Work wf;
-        wf.reset(j0, j1);
-        auto noop = [](Index, const double*, Index, Index, const std::uint8_t*) { return true; };
-        F = forwardRows<P, false>(src, i0, mid, rg, startW, wf, noop, cancel);
-        fkeep.assign(F + flo, F + fhi + 1);
+class PathSolver {
+ public:
+  PathSolver(const Src& src, const Band& band, const DtwOptions& o, int threads, WarpingPath& rev)
+      : src_(src),
+        band_(band),
+        o_(o),
+        threads_(threads),
+        leaf_(leafCells(o)),
+        cp_(checkpointBytes(o)),
+        rev_(rev) {}
+
+  // Appends the path from (b, jEnd) back to its start, reversed; returns its
+  // raw cost (kInf when there is none).
+  double solveAll(Index b, Index jEnd, bool direct) {
+    double cost = kInf;
+    if (direct)
+      cost = leafPass(0, b, jEnd, nullptr, nullptr);
+    else
+      trace(0, b, jEnd, nullptr, &cost);
+    return cost;
+  }
+
+ private:
+  // A checkpoint: g of one row on [lo, hi] (+inf elsewhere).
+  struct Row {
+    Index lo = 0, hi = -1;
+    std::vector<double> g;
+  };
+
+  // Forward pass over rows a..b (columns of rg), from `start` (g of row a-1)
+  // or from the path start; saves g of the row before each `cuts` entry
+  // (ascending) into `saved` (strips may end in any order on several
+  // workers: each finds its own slot). Returns g(b, rg.j1).
+  double costPass(Index a, Index b, const Ranges& rg, const Row* start,
+                  const std::vector<Index>& cuts, std::vector<Row>& saved) {
+    auto keep = [&](Index i, const double* g, Index lo, Index hi) {
+      const auto it = std::lower_bound(cuts.begin(), cuts.end(), i + 1);
+      if (it != cuts.end() && *it == i + 1) {
+        Row& r = saved[static_cast<std::size_t>(it - cuts.begin())];
+        r.lo = lo;
+        r.hi = hi;
+        r.g.assign(g + lo, g + hi + 1);
       }
-    }
-    const double* F = fkeep.data() - rg.lo(mid);
-    Work wb;
-    wb.reset(j0, j1);
-    std::vector<double> cost2(wb.cost.size(), 0.0);
-    const double* B = backwardRows<P>(src, mid + 1, i1, rg, wb, cost2, cancel);
-    std::vector<double> rowbuf(wb.cost.size(), 0.0);
-    const Index lo1 = rg.lo(mid + 1), hi1 = rg.hi(mid + 1);
-    const double* d1 = src.row(mid + 1, lo1, hi1, rowbuf.data() - j0);
-    using W = Weights<P>;
-    for (Index j = rg.lo(mid), e = rg.hi(mid); j <= e; ++j) {
-      for (Index dj = 0; dj <= 2; ++dj) {
-        const Index jn = j + dj;
-        if (jn < lo1 || jn > hi1) continue;
-        double w = 1;
-        if constexpr (P == StepPattern::Asymmetric) {
-        } else {
-          if (dj == 2) continue;
-          w = dj == 1 ? W::d : W::v;
-        }
-        const double tot = F[j] + w * d1[jn] + B[jn];
-        if (tot < best) best = tot, bj = j, bj2 = jn;
-      }
+      return true;
+    };
+    if constexpr (P != StepPattern::Asymmetric) {
+      StripWork wk;
+      wk.reset(rg.j0, rg.j1, Src::kFills, false, threads_);
+      load(start, wk.row(0), rg.j1);
+      auto none = [](Index, Index, Index, const std::uint8_t*) {};
+      return stripForward<P, false>(src_, a, b, rg, wk, none, keep, o_.cancel, start != nullptr,
+                                    b)[rg.j1];
+    } else {
+      Work wk;
+      wk.reset(rg.j0, rg.j1);
+      load(start, wk.ga(), rg.j1);
+      auto hook = [&](Index i, const double* g, Index lo, Index hi, const std::uint8_t*) {
+        return keep(i, g, lo, hi);
+      };
+      return forwardRows<P, false>(src_, a, b, rg, startWeight(P), wk, hook, o_.cancel,
+                                   start != nullptr, b)[rg.j1];
     }
   }
-  if (!(best < kInf)) return kInf;
-  solveSplit<P>(src, i0, j0, mid, bj, startW, band, leaf, path, cancel);
-  solveSplit<P>(src, mid + 1, bj2, i1, j1, 0.0, band, leaf, path, cancel);
-  return best;
-}
+
+  // A checkpoint into a fresh (+inf) g row of columns up to j1.
+  static void load(const Row* r, double* g, Index j1) {
+    if (r && r->lo <= j1)
+      std::copy(r->g.begin(), r->g.begin() + (std::min(r->hi, j1) - r->lo + 1), g + r->lo);
+  }
+
+  // Rows a..b with directions from `start` (g of row a-1) or from the path
+  // start, then the path from (b, jEnd) back to row a; *enter: the column
+  // it enters row a - 1 at. Returns g(b, jEnd) (kInf: no path, none traced).
+  double leafPass(Index a, Index b, Index jEnd, const Row* start, Index* enter) {
+    const Ranges rg{&band_, 0, jEnd};
+    PackedDirs dirs(rg, a, b);
+    double cost;
+    if constexpr (P != StepPattern::Asymmetric) {
+      StripWork wk;
+      wk.reset(0, jEnd, Src::kFills, true, threads_);
+      load(start, wk.row(0), jEnd);
+      auto dirRow = [&](Index i, Index lo, Index hi, const std::uint8_t* dir) {
+        dirs.setRow(i, lo, hi, dir);
+      };
+      auto more = [](Index, const double*, Index, Index) { return true; };
+      cost = stripForward<P, true>(src_, a, b, rg, wk, dirRow, more, o_.cancel, start != nullptr,
+                                   b)[jEnd];
+    } else {
+      Work wk;
+      wk.reset(0, jEnd);
+      load(start, wk.ga(), jEnd);
+      auto hook = [&](Index i, const double*, Index lo, Index hi, const std::uint8_t* dir) {
+        dirs.setRow(i, lo, hi, dir);
+        return true;
+      };
+      cost = forwardRows<P, true>(src_, a, b, rg, startWeight(P), wk, hook, o_.cancel,
+                                  start != nullptr, b)[jEnd];
+    }
+    if (!(cost < kInf)) return kInf;
+    Index i = b, j = jEnd;
+    for (;;) {
+      rev_.emplace_back(i, j);
+      if (!start && i == a && j == rg.lo(a)) break;  // the path start
+      const int k = dirs.get(i, j);
+      if constexpr (P == StepPattern::Asymmetric) {
+        i -= 1;
+        j -= k == 0 ? 1 : k == 1 ? 0 : 2;
+      } else {
+        if (k != 2) --i;
+        if (k != 1) --j;
+      }
+      if (i < a) break;
+    }
+    if (enter) *enter = j;
+    return cost;
+  }
+
+  // The path from (b, jEnd) back to row a (from `start`, the g of row a-1,
+  // or the path start); returns the column it enters row a - 1 at. With
+  // `cost` (the top level): also g(b, jEnd), the pass then covering every row.
+  Index trace(Index a, Index b, Index jEnd, const Row* start, double* cost = nullptr) {
+    const Ranges rg{&band_, 0, jEnd};
+    const Split sp = splitRows(b - a + 1, widestRow(rg, a, b), allowedCells(rg, a, b), leaf_, cp_);
+    Index enter = -1;
+    if (sp.blocks <= 1) {
+      const double c = leafPass(a, b, jEnd, start, &enter);
+      if (cost) *cost = c;
+      return enter;
+    }
+    std::vector<Index> cuts;  // first row of each block but the first
+    for (Index q = 1; q < sp.blocks; ++q) cuts.push_back(a + q * sp.rows);
+    std::vector<Row> saved(cuts.size());
+    const double c = costPass(a, cost ? b : cuts.back() - 1, rg, start, cuts, saved);
+    if (cost) {
+      *cost = c;
+      if (!(c < kInf)) return -1;
+    }
+    Index j = jEnd;
+    for (Index q = sp.blocks - 1; q >= 0; --q) {
+      const Index ba = a + q * sp.rows, bb = q == sp.blocks - 1 ? b : ba + sp.rows - 1;
+      j = trace(ba, bb, j, q == 0 ? start : &saved[static_cast<std::size_t>(q - 1)]);
+      if (q > 0) saved.pop_back();  // used: free it before the next block
+    }
+    return j;
+  }
+
+  const Src& src_;
+  const Band& band_;
+  const DtwOptions& o_;
+  int threads_;
+  std::size_t leaf_, cp_;
+  WarpingPath& rev_;
+};
 
 template <class Src>
 DtwPathResult pathImpl(const Src& src, Index n, Index m, const DtwOptions& o) {
@@ -240,16 +314,17 @@ DtwPathResult pathImpl(const Src& src, Index n, Index m, const DtwOptions& o) {
   DtwPathResult r;
   r.plan = planPath(n, m, o);
   r.path.reserve(static_cast<std::size_t>(n + m));
+  const Ranges rg{&band, 0, m - 1};
+  const int threads = stripThreads(o.threads, n, widestRow(rg, 0, n - 1));
   const double raw = withPattern(o.step, [&]<StepPattern P>(PatternTag<P>) {
-    if (r.plan.method == PathMethod::DirectionMatrix)
-      return solveDirect<P>(src, 0, 0, n - 1, m - 1, startWeight(P), band, r.path, o.cancel);
-    return solveSplit<P>(src, 0, 0, n - 1, m - 1, startWeight(P), band, leafCells(o), r.path,
-                         o.cancel);
+    PathSolver<P, Src> solver(src, band, o, threads, r.path);
+    return solver.solveAll(n - 1, m - 1, r.plan.method == PathMethod::DirectionMatrix);
   });
   if (!(raw < kInf)) {
     r.path.clear();
     return r;
   }
+  std::reverse(r.path.begin(), r.path.end());
   r.cost = raw;
   r.normalized = raw / normaliser(o.step, n, m);
   return r;

@@ -11,7 +11,10 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdint>
+#include <exception>
 #include <limits>
+#include <mutex>
+#include <thread>
 #include <type_traits>
 #include <vector>
 
@@ -24,27 +27,39 @@ inline void pollCancel(const std::atomic<bool>* c) {
 }
 
 // Row sources: row(i, lo, hi, scratch) returns p with p[j] = d(i, j) for j in
-// [lo, hi]; scratch is a buffer valid for those j.
+// [lo, hi]; scratch is a buffer valid for those j. kFills: the source writes
+// costs into scratch (part(i, a, b, scratch) fills columns a..b only), so the
+// strip kernel asks for them a tile at a time, just before it needs them.
 struct MatrixRows {
+  static constexpr bool kFills = false;
   const double* data;
   Index stride;
   const double* row(Index i, Index, Index, double*) const { return data + i * stride; }
+  void part(Index, Index, Index, double*) const {}
 };
 
 struct FillRows {
+  static constexpr bool kFills = true;
   const RowFill* fill;
   const double* row(Index i, Index lo, Index hi, double* scratch) const {
-    if (hi >= lo) (*fill)(i, lo, hi, scratch + lo);
+    part(i, lo, hi, scratch);
     return scratch;
+  }
+  void part(Index i, Index a, Index b, double* scratch) const {
+    if (b >= a) (*fill)(i, a, b, scratch + a);
   }
 };
 
 template <class F>
 struct CellRows {
+  static constexpr bool kFills = true;
   const F* f;
   const double* row(Index i, Index lo, Index hi, double* scratch) const {
-    for (Index j = lo; j <= hi; ++j) scratch[j] = (*f)(i, j);
+    part(i, lo, hi, scratch);
     return scratch;
+  }
+  void part(Index i, Index a, Index b, double* scratch) const {
+    for (Index j = a; j <= b; ++j) scratch[j] = (*f)(i, j);
   }
 };
 
@@ -156,46 +171,10 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
   return prev;
 }
 
-// Backward recursion: B(i, j) = cheapest continuation from (i, j) to (i1, j1),
-// excluding d(i, j), each later cell weighted by the step entering it.
-// Computes rows i1 down to istop; returns row istop (b[j], j in [lo, hi]).
-template <StepPattern P, class Src>
-const double* backwardRows(const Src& src, Index istop, Index i1, const Ranges& rg, Work& wk,
-                           std::vector<double>& cost2, const std::atomic<bool>* cancel) {
-  using W = Weights<P>;
-  double* nb = wk.ga();  // row i+1
-  double* cb = wk.gb();  // row i
-  double* sc = wk.scratch();
-  double* sn = cost2.data() - wk.j0;
-  const double* dn = nullptr;  // costs of row i+1
-  Index nlo = 0, nhi = -1;
-  for (Index i = i1; i >= istop; --i) {
-    if ((i1 - i) % 4 == 0) pollCancel(cancel);
-    const Index lo = rg.lo(i), hi = rg.hi(i);
-    const double* dc = src.row(i, lo, hi, sc);
-    for (Index j = hi; j >= lo; --j) {
-      double v = kInf;
-      if (i == i1) {
-        if (j == hi) v = 0;
-      } else if constexpr (P == StepPattern::Asymmetric) {
-        for (Index k = 0; k <= 2; ++k)
-          if (j + k >= nlo && j + k <= nhi) v = std::min(v, nb[j + k] + dn[j + k]);
-      } else {
-        if (j >= nlo && j <= nhi) v = nb[j] + W::v * dn[j];
-        if (j + 1 >= nlo && j + 1 <= nhi) v = std::min(v, nb[j + 1] + W::d * dn[j + 1]);
-      }
-      if constexpr (P != StepPattern::Asymmetric)
-        if (j < hi) v = std::min(v, cb[j + 1] + W::h * dc[j + 1]);
-      cb[j] = v;
-    }
-    std::swap(nb, cb);
-    std::swap(sc, sn);
-    dn = dc;
-    nlo = lo;
-    nhi = hi;
-  }
-  return nb;
-}
+// Steps of the strip kernel between two tile hooks: the cost rows of a row
+// filler are produced a tile at a time just ahead of the recursion (they stay
+// in the first-level cache), and parallel strips synchronise per tile.
+inline constexpr Index kTile = 256;
 
 // Symmetric1/2 forward recursion by skewed strips of K rows: the strip is
 // advanced one anti-diagonal at a time, row r at column t - r. The K cells of
@@ -205,9 +184,10 @@ const double* backwardRows(const Src& src, Index istop, Index i1, const Ranges& 
 // may only visit columns [lo[r], hi[r]] (band / sub-rectangle); outside, g is
 // +inf. prev: g of the row above the strip (+inf outside its range, g[lo-1]
 // included); out receives g of the strip's last row on its range.
-template <StepPattern P, int K, bool Dirs>
+// tile.before(ta, tb) runs before steps ta..tb, tile.after(tb) after them.
+template <StepPattern P, int K, bool Dirs, class Tile>
 void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn,
-               const double* prev, double* out, std::uint8_t* const* dirsIn) {
+               const double* prev, double* out, std::uint8_t* const* dirsIn, Tile& tile) {
   // Local copies: byte stores (directions) may alias anything reachable
   // through a pointer, which would force reloads every step.
   const double* rows[K];
@@ -261,92 +241,252 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
     t1 = std::min(t1, hi[r] + r);
   }
   const Index first = lo[0], last = hi[K - 1] + K - 1;
-  Index t = first;
-  for (; t < t0 && t <= last; ++t) step.template operator()<true>(t);
-  for (; t <= t1; ++t) step.template operator()<false>(t);
-  for (; t <= last; ++t) step.template operator()<true>(t);
+  for (Index ta = first; ta <= last; ta += kTile) {
+    const Index tb = std::min(last, ta + kTile - 1);
+    tile.before(ta, tb);
+    Index t = ta;
+    for (const Index e = std::min(t0 - 1, tb); t <= e; ++t) step.template operator()<true>(t);
+    for (const Index e = std::min(t1, tb); t <= e; ++t) step.template operator()<false>(t);
+    for (; t <= tb; ++t) step.template operator()<true>(t);
+    tile.after(tb);
+  }
 }
 
-// Buffers of the strip recursion over columns [j0, j1]: two g rows with
-// guards, K cost rows (row fillers only) and K direction rows.
+// Buffers of the strip recursion over columns [j0, j1], for `threads`
+// workers: threads + 1 g rows with guards (strip s reads row s and writes row
+// s + 1, modulo), and per worker K cost rows (row fillers only) and K
+// direction rows.
 struct StripWork {
   static constexpr int KMax = 8;
   Index j0 = 0, w = 0;
-  bool flip = false;  // g of the last finished row is in b (else a)
-  std::vector<double> a, b, cost;
+  int threads = 1;
+  int cur = 0;  // the g row holding the last finished row
+  std::vector<std::vector<double>> g;
+  std::vector<double> cost;
   std::vector<std::uint8_t> dir;
-  void reset(Index lo, Index hi, bool needCost, bool needDirs) {
+  void reset(Index lo, Index hi, bool needCost, bool needDirs, int nthreads = 1) {
     j0 = lo;
     w = hi - lo + 1;
-    flip = false;
+    threads = std::max(1, nthreads);
+    cur = 0;
     const std::size_t uw = static_cast<std::size_t>(w);
-    a.assign(uw + 4, kInf);
-    b.assign(uw + 4, kInf);
-    cost.assign(needCost ? KMax * uw : 0, 0.0);
-    dir.assign(needDirs ? KMax * uw : 0, 0);
+    g.assign(static_cast<std::size_t>(threads) + 1, std::vector<double>(uw + 4, kInf));
+    const std::size_t per = KMax * uw * static_cast<std::size_t>(threads);
+    cost.assign(needCost ? per : 0, 0.0);
+    dir.assign(needDirs ? per : 0, 0);
+  }
+  int buffers() const { return threads + 1; }
+  double* row(int b) { return g[static_cast<std::size_t>(b)].data() + 2 - j0; }
+  double* costRow(int worker, int r) {
+    return cost.data() + (static_cast<std::ptrdiff_t>(worker) * KMax + r) * w - j0;
+  }
+  std::uint8_t* dirRow(int worker, int r) {
+    return dir.data() + (static_cast<std::ptrdiff_t>(worker) * KMax + r) * w - j0;
   }
 };
 
-// Forward Symmetric1/2 recursion over rows i0..i1 by strips (resume, iLast:
-// as forwardRows), the path
-// starting at (i0, lo(i0)) with g = startWeight * d there (a virtual g = 0
-// diagonally before it). dirRow(i, lo, hi, dir) receives each row's
-// directions (Dirs; codes as forwardRows). stripEnd(i, g, lo, hi) sees the
-// last row of each strip and returns false to abandon (-> nullptr).
-// Returns the last row's g.
+// How many workers a strip recursion over `rows` x `width` cells should use
+// when `wanted` threads are allowed (0: all cores): parallel strips meet once
+// per tile, so narrow or short problems stay on the calling thread.
+inline int stripThreads(unsigned wanted, Index rows, Index width) {
+  unsigned t = wanted == 0 ? std::max(1u, std::thread::hardware_concurrency()) : wanted;
+  if (width < 8 * kTile || rows < 16 * StripWork::KMax) t = 1;
+  return static_cast<int>(std::min<unsigned>(t, 64));
+}
+
+// The progress of parallel strips: the last column of its last row each strip
+// has finished (max once its guards are written too).
+class StripSync {
+ public:
+  explicit StripSync(std::size_t strips) : done_(strips) {
+    for (auto& d : done_) d.store(kNone, std::memory_order_relaxed);
+  }
+  // Blocks until strip s has finished its last row up to column c.
+  void wait(std::size_t s, Index c) {
+    std::atomic<Index>& d = done_[s];
+    for (int spin = 0; spin < 4000; ++spin)
+      if (d.load(std::memory_order_acquire) >= c) return check();
+    for (Index v; (v = d.load(std::memory_order_acquire)) < c;)
+      d.wait(v, std::memory_order_acquire);
+    check();
+  }
+  void publish(std::size_t s, Index c) {
+    done_[s].store(c, std::memory_order_release);
+    done_[s].notify_all();
+  }
+  // Stops every worker (abandoned, cancelled or failed): waiters wake and
+  // leave by Stopped.
+  void stop() {
+    stopped_.store(true);
+    for (auto& d : done_) {
+      d.store(kAll, std::memory_order_release);
+      d.notify_all();
+    }
+  }
+  bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
+  struct Stopped {};
+  static constexpr Index kNone = std::numeric_limits<Index>::min();
+  static constexpr Index kAll = std::numeric_limits<Index>::max();
+
+ private:
+  void check() const {
+    if (stopped()) throw Stopped{};
+  }
+  std::vector<std::atomic<Index>> done_;
+  std::atomic<bool> stopped_{false};
+};
+
+// Forward Symmetric1/2 recursion over rows i0..i1 by strips, on wk.threads
+// workers (strip s on worker s mod threads, each strip one tile behind the
+// one above it: a wavefront). The path starts at (i0, lo(i0)) with
+// g = startWeight * d there (a virtual g = 0 diagonally before it), or, with
+// resume, continues from the g row wk.row(wk.cur) of row i0 - 1 (+inf outside
+// its range). iLast: the last row of the whole run (guards for the row after
+// i1 when more follow). dirRow(i, lo, hi, dir) receives each row's directions
+// (Dirs; codes as forwardRows); stripEnd(i, g, lo, hi) sees the last row of
+// each strip and returns false to abandon (-> nullptr). With several workers
+// both are called from the workers (for different rows at once), and so is
+// the row source. Returns the last row's g (in wk.row(wk.cur)).
 template <StepPattern P, bool Dirs, class Src, class DirRow, class StripEnd>
 const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg, StripWork& wk,
                            DirRow&& dirRow, StripEnd&& stripEnd, const std::atomic<bool>* cancel,
                            bool resume = false, Index iLast = -1) {
   constexpr int KMax = StripWork::KMax;
-  if (!resume) wk.flip = false;
+  if (!resume) wk.cur = 0;
   if (iLast < 0) iLast = i1;
-  double* prev = (wk.flip ? wk.b.data() : wk.a.data()) + 2 - wk.j0;
-  double* out = (wk.flip ? wk.a.data() : wk.b.data()) + 2 - wk.j0;
-  const Index s0 = rg.lo(i0);
-  if (!resume) prev[s0 - 1] = 0;
-  const double* rows[KMax];
-  std::uint8_t* dirs[KMax];
-  Index lo[KMax], hi[KMax];
+  struct Strip {
+    Index i;
+    int k;
+  };
+  std::vector<Strip> strips;
   for (Index i = i0; i <= i1;) {
-    pollCancel(cancel);
     const Index left = i1 - i + 1;
-    const int K = left >= 8 ? 8 : left >= 4 ? 4 : left >= 2 ? 2 : 1;
+    const int k = left >= 8 ? 8 : left >= 4 ? 4 : left >= 2 ? 2 : 1;
+    strips.push_back({i, k});
+    i += k;
+  }
+  const int nb = wk.buffers(), start = wk.cur;
+  const Index s0 = rg.lo(i0);
+  if (!resume) wk.row(start)[s0 - 1] = 0;
+  const bool parallel = wk.threads > 1 && strips.size() > 1;
+  StripSync sync(parallel ? strips.size() : 0);
+
+  auto buffer = [&](std::size_t s) {
+    return wk.row(static_cast<int>((static_cast<std::size_t>(start) + s) % nb));
+  };
+  // Runs strip s on `worker`; false: abandoned.
+  auto runStrip = [&](std::size_t s, int worker) {
+    const Index i = strips[s].i;
+    const int K = strips[s].k;
+    const double* prev = buffer(s);
+    double* out = buffer(s + 1);
+    double* scratch[KMax];
+    const double* rows[KMax];
+    std::uint8_t* dirs[KMax];
+    Index lo[KMax], hi[KMax];
     for (int r = 0; r < K; ++r) {
       lo[r] = rg.lo(i + r);
       hi[r] = rg.hi(i + r);
-      double* sc = wk.cost.empty() ? nullptr : wk.cost.data() + r * wk.w - wk.j0;
-      rows[r] = src.row(i + r, lo[r], hi[r], sc);
-      dirs[r] = Dirs ? wk.dir.data() + r * wk.w - wk.j0 : nullptr;
+      scratch[r] = Src::kFills ? wk.costRow(worker, r) : nullptr;
+      rows[r] = Src::kFills ? scratch[r] : src.row(i + r, lo[r], hi[r], nullptr);
+      dirs[r] = Dirs ? wk.dirRow(worker, r) : nullptr;
     }
+    // `out` was last written by strip s - nb (another worker): let it finish.
+    if (parallel && s >= static_cast<std::size_t>(nb))
+      sync.wait(s - static_cast<std::size_t>(nb), StripSync::kAll);
+    const Index li = i + K - 1, llo = lo[K - 1], lhi = hi[K - 1];
+    // Guard left of the last row, read by the next strip from its first step.
+    out[llo - 1] = kInf;
+    struct Tile {
+      const Src& src;
+      StripSync* sync;
+      std::size_t s;
+      Index i;
+      int K;
+      const Index* lo;
+      const Index* hi;
+      double* const* scratch;
+      void before(Index ta, Index tb) {
+        // This tile's costs first: they do not depend on the strip above.
+        if constexpr (Src::kFills)
+          for (int r = 0; r < K; ++r)
+            src.part(i + r, std::max(ta - r, lo[r]), std::min(tb - r, hi[r]), scratch[r]);
+        // Row 0 reads the row above at columns up to min(tb, hi[0]).
+        if (sync && s > 0) sync->wait(s - 1, std::min(tb, hi[0]));
+      }
+      void after(Index tb) {
+        if (sync) sync->publish(s, tb - (K - 1));
+      }
+    } tile{src, parallel ? &sync : nullptr, s, i, K, lo, hi, scratch};
     switch (K) {
       case 8:
-        stripRows<P, 8, Dirs>(rows, lo, hi, prev, out, dirs);
+        stripRows<P, 8, Dirs>(rows, lo, hi, prev, out, dirs, tile);
         break;
       case 4:
-        stripRows<P, 4, Dirs>(rows, lo, hi, prev, out, dirs);
+        stripRows<P, 4, Dirs>(rows, lo, hi, prev, out, dirs, tile);
         break;
       case 2:
-        stripRows<P, 2, Dirs>(rows, lo, hi, prev, out, dirs);
+        stripRows<P, 2, Dirs>(rows, lo, hi, prev, out, dirs, tile);
         break;
       default:
-        stripRows<P, 1, Dirs>(rows, lo, hi, prev, out, dirs);
+        stripRows<P, 1, Dirs>(rows, lo, hi, prev, out, dirs, tile);
         break;
     }
-    if (!resume && i == i0) prev[s0 - 1] = kInf;
-    if constexpr (Dirs)
-      for (int r = 0; r < K; ++r) dirRow(i + r, lo[r], hi[r], dirs[r]);
-    const Index li = i + K - 1, llo = lo[K - 1], lhi = hi[K - 1];
-    // Guards: cells the next strip's first row reads but this one did not write.
-    out[llo - 1] = kInf;
+    // Guards right of the last row: cells the next strip reads but this one
+    // did not write.
     if (li < iLast)
       for (Index j = lhi + 1, e = rg.hi(li + 1); j <= e; ++j) out[j] = kInf;
-    std::swap(prev, out);
-    wk.flip = !wk.flip;
-    if (!stripEnd(li, static_cast<const double*>(prev), llo, lhi)) return nullptr;
-    i += K;
+    const bool more = stripEnd(li, static_cast<const double*>(out), llo, lhi);
+    if (parallel) sync.publish(s, StripSync::kAll);
+    if constexpr (Dirs)
+      for (int r = 0; r < K; ++r) dirRow(i + r, lo[r], hi[r], dirs[r]);
+    return more;
+  };
+
+  bool abandoned = false;
+  if (!parallel) {
+    for (std::size_t s = 0; s < strips.size() && !abandoned; ++s) {
+      pollCancel(cancel);
+      abandoned = !runStrip(s, 0);
+    }
+  } else {
+    std::exception_ptr error;
+    std::mutex errorMutex;
+    std::atomic<bool> gaveUp{false};
+    auto work = [&](int worker) {
+      try {
+        for (std::size_t s = static_cast<std::size_t>(worker); s < strips.size();
+             s += static_cast<std::size_t>(wk.threads)) {
+          if (sync.stopped()) return;
+          pollCancel(cancel);
+          if (!runStrip(s, worker)) {
+            gaveUp = true;
+            sync.stop();
+            return;
+          }
+        }
+      } catch (const StripSync::Stopped&) {
+      } catch (...) {
+        {
+          std::lock_guard lock(errorMutex);
+          if (!error) error = std::current_exception();
+        }
+        sync.stop();
+      }
+    };
+    {
+      std::vector<std::jthread> pool;
+      for (int t = 1; t < wk.threads; ++t) pool.emplace_back(work, t);
+      work(0);
+    }
+    if (error) std::rethrow_exception(error);
+    abandoned = gaveUp;
   }
-  return prev;
+  // The virtual start is read by the first strip only.
+  if (!resume) wk.row(start)[s0 - 1] = kInf;
+  if (abandoned) return nullptr;
+  wk.cur = (start + static_cast<int>(strips.size() % nb)) % nb;
+  return wk.row(wk.cur);
 }
 
 }  // namespace md::match::detail

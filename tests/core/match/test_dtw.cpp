@@ -2,7 +2,6 @@
 // memory plan, cancellation.
 #include "BruteForceDtw.h"
 #include "match/Dtw.h"
-#include "match/DtwStream.h"
 
 #include <gtest/gtest.h>
 
@@ -321,38 +320,6 @@ TEST(Dtw, CancellationStopsQuickly) {
   EXPECT_LT(tCost, 100);
   EXPECT_LT(tBand, 100);
   EXPECT_LT(tPath, 100);
-}
-
-}  // namespace
-}  // namespace md::match
-
-namespace md::match {
-namespace {
-
-TEST(DtwStream, PushingRowsEqualsWholeMatrix) {
-  std::mt19937 rng(77);
-  std::uniform_int_distribution<int> size(1, 40);
-  for (int trial = 0; trial < 200; ++trial) {
-    const Index n = trial % 9 == 0 ? 1 : size(rng), m = trial % 13 == 0 ? 1 : size(rng);
-    const CostMatrix d = test::randomCost(rng, n, m, trial % 2 == 0);
-    for (StepPattern p : kPatterns)
-      for (double b : {0.0, 10.0}) {
-        DtwOptions o;
-        o.step = p;
-        o.band_percent = b;
-        DtwStream s(n, m, o);
-        for (Index i = 0; i < n; ++i) {
-          EXPECT_FALSE(s.done());
-          s.push(d.row(i).data());
-        }
-        EXPECT_TRUE(s.done());
-        const double want = dtwCost(d, o).cost;
-        EXPECT_EQ(s.result().cost, want) << toString(p) << " " << n << "x" << m << " band " << b;
-        EXPECT_THROW(s.push(d.row(0).data()), std::logic_error);
-      }
-  }
-  DtwStream early(3, 3);
-  EXPECT_THROW(early.result(), std::logic_error);
 }
 
 }  // namespace
