@@ -5,11 +5,17 @@
 #include "features/Attention.h"
 #include "features/LocalCost.h"
 #include "features/SegmentFeatures.h"
+#include "match/Band.h"
 #include "match/Cancelled.h"
 #include "match/Dtw.h"
 
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
 #include <memory>
+#include <mutex>
 #include <stdexcept>
+#include <thread>
 
 namespace md::analysis {
 
@@ -28,12 +34,95 @@ void requireInside(const PreparedTake& p, const Segment& s) {
                                 std::to_string(p.take.frameCount() - 1) + ")");
 }
 
+namespace {
+
+match::DtwOptions alignDtw(const MatchSettings& settings, const AlignControl& control) {
+  match::DtwOptions dtw = settings.dtw;
+  if (control.cancel) dtw.cancel = control.cancel;
+  dtw.threads = control.threads;
+  dtw.path_memory_limit = std::min(dtw.path_memory_limit, kAlignPathBudget);
+  return dtw;
+}
+
+std::string megabytes(double bytes) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.0f MB", bytes / 1e6);
+  return buf;
+}
+
+// Calls step() `count` times as the DTW's first pass reaches rows (q/count) N,
+// q = 1..count; thread-safe (the DTW's workers fill rows at once).
+class RowProgress {
+ public:
+  RowProgress(const std::function<void()>& step, int count, match::Index rows)
+      : step_(step), count_(step ? count : 0), rows_(rows) {}
+  void reached(match::Index i) {
+    if (count_ == 0) return;
+    match::Index seen = furthest_.load(std::memory_order_relaxed);
+    while (i > seen && !furthest_.compare_exchange_weak(seen, i)) {
+    }
+    if (i <= seen) return;
+    std::lock_guard lock(m_);
+    while (done_ < count_ && (i + 1) * count_ >= (done_ + 1) * rows_) {
+      ++done_;
+      step_();
+    }
+  }
+
+ private:
+  const std::function<void()>& step_;
+  int count_;
+  match::Index rows_;
+  std::atomic<match::Index> furthest_{-1};
+  std::mutex m_;
+  int done_ = 0;
+};
+
+}  // namespace
+
+AlignEstimate estimateAlignment(int64_t referenceFrames, int64_t targetFrames,
+                                const MatchSettings& settings, const AlignControl& control) {
+  const match::DtwOptions dtw = alignDtw(settings, control);
+  const match::Band band(referenceFrames, targetFrames, dtw.band_percent);
+  const match::PathPlan plan = match::planPath(referenceFrames, targetFrames, dtw);
+  AlignEstimate e;
+  e.cells = band.cells();
+  e.path_bytes = plan.bytes;
+  e.divide_and_conquer = plan.method == match::PathMethod::DivideAndConquer;
+  // The copies of the attention columns: at most every marker's positions.
+  e.cost_bytes = static_cast<std::size_t>(referenceFrames + targetFrames) * 3 *
+                 static_cast<std::size_t>(std::max(settings.criterion.markers, 1)) * sizeof(double);
+  const unsigned workers =
+      dtw.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : dtw.threads;
+  // Divide and conquer adds about one cost pass per level (one or two).
+  e.seconds = e.cells * (e.divide_and_conquer ? 2.0 : 1.0) / kNominalCellsPerSecond / workers;
+  return e;
+}
+
 Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                 const PreparedTake& target, const Segment& targetRange,
                 const MatchSettings& settings, const AlignControl& control) {
   using features::Criterion;
   requireInside(reference, referenceRange);
   requireInside(target, targetRange);
+  // Refused before anything is computed: the sizes alone decide.
+  const AlignEstimate est =
+      estimateAlignment(referenceRange.length(), targetRange.length(), settings, control);
+  if (control.max_cells > 0 && est.cells > control.max_cells) {
+    char band[40] = "no band";
+    if (settings.dtw.band_percent > 0)
+      std::snprintf(band, sizeof band, "a %g %% band", settings.dtw.band_percent);
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "aligning %lld x %lld frames with %s would visit %.3g DTW cells (limit %.3g): "
+                  "about %.0f s and %s; give a narrower band (e.g. 10 %%) or shorter ranges",
+                  static_cast<long long>(referenceRange.length()),
+                  static_cast<long long>(targetRange.length()), band, est.cells, control.max_cells,
+                  est.seconds,
+                  megabytes(static_cast<double>(est.path_bytes + est.cost_bytes)).c_str());
+    throw std::invalid_argument(reference.file.string() + " against " + target.file.string() +
+                                ": " + buf);
+  }
   auto poll = [&] {
     if (control.cancel && control.cancel->load()) throw match::Cancelled();
   };
@@ -45,19 +134,21 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                                            targetRange.end, settings.features);
   poll();
   const auto& opts = settings.criterion;
-  match::DtwOptions dtw = settings.dtw;
-  if (control.cancel) dtw.cancel = control.cancel;
+  const features::LocalCostRows rows = detail::localCostRows(R, T, opts, target.file.string());
+  poll();
 
-  match::DtwPathResult res;
-  detail::withLocalCosts(
-      R, T, opts, target.file.string(), poll,
-      [&] {
-        if (control.step) control.step();
-      },
-      [&](const double* data) {
-        const Eigen::Map<const match::CostMatrix> local(data, R.frames, T.frames);
-        res = match::dtwPath(match::CostRef(local), dtw);
+  // Progress ticks: one per attention marker, as the first pass advances.
+  const Criterion shown = opts.criterion == Criterion::Combined
+                              ? Criterion::Distance
+                              : features::baseQuantity(opts.criterion);
+  const std::vector<int> idx = features::selectAttention(R, shown, opts, true);
+  RowProgress progress(control.step, static_cast<int>(idx.size()), R.frames);
+  const match::CostView costs = match::CostView::rowFiller(
+      R.frames, T.frames, [&](match::Index i, match::Index j0, match::Index j1, double* out) {
+        rows.fill(i, j0, j1, out);
+        progress.reached(i);
       });
+  const match::DtwPathResult res = match::dtwPath(costs, alignDtw(settings, control));
 
   Alignment a;
   a.criterion = opts.criterion;
@@ -67,23 +158,18 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   a.normalized = res.normalized;
   a.path = std::move(res.path);
 
-  // Per-marker differences: combined shows the distance markers (the
-  // quantity a coach reads most directly); the others their own quantity.
-  const Criterion shown = opts.criterion == Criterion::Combined
-                              ? Criterion::Distance
-                              : features::baseQuantity(opts.criterion);
-  auto idx = features::selectAttention(R, shown, opts, true);
+  // Per-marker differences along the path only: combined shows the distance
+  // markers (the quantity a coach reads most directly); the others their own.
   const auto& names = features::usesJoints(shown) ? R.joint_names : R.marker_names;
-  Eigen::MatrixXd m;
-  for (int k : idx) {
-    a.markers.push_back(names.at(static_cast<size_t>(k)));
+  const std::vector<int> tIdx = features::targetIndices(R, T, shown, idx, target.file.string());
+  for (size_t k = 0; k < idx.size(); ++k) {
+    a.markers.push_back(names.at(static_cast<size_t>(idx[k])));
     if (!control.per_marker) continue;
-    features::markerCost(R, T, shown, k, m);
     std::vector<double> along;
     along.reserve(a.path.size());
-    for (auto [i, j] : a.path) along.push_back(m(i, j));
+    for (auto [i, j] : a.path)
+      along.push_back(features::markerValue(R, T, shown, idx[k], tIdx[k], i, j));
     a.per_marker.push_back(std::move(along));
-    poll();
   }
   return a;
 }

@@ -9,6 +9,8 @@
 #include "segment/Segment.h"
 
 #include <atomic>
+#include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
 #include <vector>
@@ -27,15 +29,44 @@ struct Alignment {
   std::vector<std::vector<double>> per_marker;
 };
 
-// For long alignments (whole takes): cancellation, progress, and whether to
-// compute per_marker (one N x M matrix per attention marker).
+// For long alignments (whole takes): cancellation, progress, whether to
+// compute per_marker (along the path only: O(path x markers)), threads, and
+// the largest alignment to attempt.
 struct AlignControl {
-  const std::atomic<bool>* cancel = nullptr;  // polled between markers and inside the DTW
+  const std::atomic<bool>* cancel = nullptr;  // polled inside the DTW, every few rows
   bool per_marker = true;
-  std::function<void()> step;  // called after each attention marker's costs are added
+  // Progress: called once per attention marker (n times, evenly over the
+  // DTW's first pass), from its worker threads but never concurrently.
+  std::function<void()> step;
+  // Workers of the DTW (parallel strips): 0 = all cores, 1 = the calling thread.
+  unsigned threads = 0;
+  // Alignments visiting more DTW cells than this (N x M, or the band's area)
+  // are refused: 1e10 cells is about half a minute on two cores (two
+  // 100,000-frame takes without a band; two 20-minute 200 Hz takes with a
+  // 10 % band). 0: no limit.
+  double max_cells = 1e10;
 };
 
-// Throws std::invalid_argument for ranges outside the takes, match::Cancelled
+// How much an alignment costs before it runs: DTW cells (the band's area),
+// the path recovery's method and bytes, the local costs' bytes, and the time
+// at a nominal rate.
+struct AlignEstimate {
+  double cells = 0;
+  std::size_t path_bytes = 0, cost_bytes = 0;
+  bool divide_and_conquer = false;
+  double seconds = 0;  // at kNominalCellsPerSecond per worker
+};
+inline constexpr double kNominalCellsPerSecond = 2e8;
+// The path is kept as directions while they need at most this (or
+// settings.dtw.path_memory_limit if smaller), else divide and conquer: the
+// directions of a whole take would otherwise outweigh the takes themselves.
+inline constexpr std::size_t kAlignPathBudget = std::size_t{256} << 20;
+AlignEstimate estimateAlignment(int64_t referenceFrames, int64_t targetFrames,
+                                const MatchSettings& settings, const AlignControl& control = {});
+
+// Throws std::invalid_argument for ranges outside the takes or an alignment
+// over more than control.max_cells cells (the message names the frames, the
+// band, the cells, the memory and the time it would need), match::Cancelled
 // when control.cancel is raised.
 Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                 const PreparedTake& target, const Segment& targetRange,

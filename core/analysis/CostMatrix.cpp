@@ -2,7 +2,7 @@
 
 #include "analysis/Alignment.h"
 
-#include "features/Attention.h"
+#include "features/LocalCost.h"
 #include "match/Cancelled.h"
 
 #include <Eigen/Core>
@@ -17,91 +17,22 @@ namespace md::analysis {
 
 namespace {
 
-using Eigen::ArrayXd;
 using Eigen::Index;
 using features::Criterion;
 
-// One criterion (not Combined) over its attention set, a row at a time:
-// d(i, j) for every target frame j, the same per-marker quantity and the same
-// sum / population variance as features::CostAccumulator.
-class RowCriterion {
- public:
-  RowCriterion(const features::SegmentFeatures& R, const features::SegmentFeatures& T, Criterion c,
-               const std::vector<int>& attention, double weight)
-      : R_(R), c_(c), base_(features::baseQuantity(c)), weight_(weight) {
-    const bool joints = features::usesJoints(c);
-    const auto& names = joints ? R.joint_names : R.marker_names;
-    const auto M = static_cast<Index>(T.frames);
-    for (int k : attention) {
-      if (k < 0 || k >= static_cast<int>(names.size()))
-        throw std::invalid_argument("attention index " + std::to_string(k) + " is out of range");
-      const std::string& name = names[static_cast<size_t>(k)];
-      const int kt = joints ? T.jointIndex(name) : T.markerIndex(name);
-      if (kt < 0)
-        throw std::invalid_argument(std::string(joints ? "joint '" : "marker '") + name +
-                                    "' of the reference is missing in the target");
-      ref_.push_back(k);
-      // Contiguous copies of the target's columns: the row loop is vectorised over j.
-      Column col;
-      if (base_ == Criterion::Distance) {
-        col.x = T.pos.col(3 * kt).array();
-        col.y = T.pos.col(3 * kt + 1).array();
-        col.z = T.pos.col(3 * kt + 2).array();
-      } else {
-        col.x = quantity(T).col(kt).array();
-      }
-      tgt_.push_back(std::move(col));
-    }
-    sum_.resize(M);
-    sq_.resize(M);
-    cell_.resize(M);
+// The frames of a block sampled when the matrix is too large to compute
+// whole: up to `per` evenly spread over the block.
+std::vector<Index> sampleFrames(Index frames, int blocks, Index per) {
+  std::vector<Index> out;
+  for (int b = 0; b < blocks; ++b) {
+    // Block b holds frames f with floor(f * blocks / frames) == b.
+    const Index first = (static_cast<Index>(b) * frames + blocks - 1) / blocks;
+    const Index last = (static_cast<Index>(b + 1) * frames + blocks - 1) / blocks - 1;
+    const Index len = last - first + 1, k = std::min(per, len);
+    for (Index q = 0; q < k; ++q) out.push_back(first + (2 * q + 1) * len / (2 * k));
   }
-
-  // out += weight * d(i, .)
-  void addRow(Index i, ArrayXd& out) {
-    sum_.setZero();
-    if (features::isVariance(c_)) sq_.setZero();
-    for (size_t k = 0; k < ref_.size(); ++k) {
-      const Column& t = tgt_[k];
-      const int r = ref_[k];
-      if (base_ == Criterion::Distance) {
-        const double x = R_.pos(i, 3 * r), y = R_.pos(i, 3 * r + 1), z = R_.pos(i, 3 * r + 2);
-        cell_ = ((t.x - x).square() + (t.y - y).square() + (t.z - z).square()).sqrt();
-      } else {
-        cell_ = (t.x - quantity(R_)(i, r)).abs();
-      }
-      sum_ += cell_;
-      if (features::isVariance(c_)) sq_ += cell_.square();
-    }
-    const auto n = static_cast<double>(ref_.size());
-    if (n == 0) return;  // no attention: zero cost, as CostAccumulator
-    if (features::isVariance(c_)) {
-      cell_ = sq_ / n - (sum_ / n).square();
-      // Clamp round-off below zero; NaN (a marker with no data) stays NaN.
-      cell_ = (cell_ < 0.0).select(0.0, cell_);
-      out += weight_ * cell_;
-    } else {
-      out += weight_ * sum_;
-    }
-  }
-
- private:
-  struct Column {
-    ArrayXd x, y, z;
-  };
-  const Eigen::MatrixXd& quantity(const features::SegmentFeatures& s) const {
-    return base_ == Criterion::Velocity       ? s.speed
-           : base_ == Criterion::Acceleration ? s.accel
-                                              : s.angle;
-  }
-
-  const features::SegmentFeatures& R_;
-  Criterion c_, base_;
-  double weight_;
-  std::vector<int> ref_;
-  std::vector<Column> tgt_;
-  ArrayXd sum_, sq_, cell_;
-};
+  return out;
+}
 
 }  // namespace
 
@@ -115,24 +46,8 @@ ReducedCostMatrix reducedCostMatrix(const features::SegmentFeatures& R,
                                 std::to_string(options.max_side));
   if (R.frames < 1 || T.frames < 1)
     throw std::invalid_argument("cost matrix: both ranges need at least one frame");
-
-  // The terms of the criterion, weighted as features::segmentCost adds them.
-  std::vector<RowCriterion> terms;
-  if (opts.criterion == Criterion::Combined) {
-    if (!scales) throw std::invalid_argument("the combined criterion needs CriterionScales");
-    if (opts.combined.empty()) throw std::invalid_argument("combined criterion has no terms");
-    for (const auto& term : opts.combined) {
-      if (term.criterion == Criterion::Combined)
-        throw std::invalid_argument("combined cannot contain itself");
-      if (term.weight == 0.0) continue;
-      terms.emplace_back(R, T, term.criterion,
-                         features::selectAttention(R, term.criterion, opts, true),
-                         term.weight / scales->of(term.criterion));
-    }
-  } else {
-    terms.emplace_back(R, T, opts.criterion, features::selectAttention(R, opts.criterion, opts),
-                       1.0);
-  }
+  // The same local costs as align()'s DTW, a row at a time.
+  const features::LocalCostRows costs(R, T, features::criterionTerms(R, opts, scales));
 
   ReducedCostMatrix out;
   out.ref_frames = R.frames;
@@ -142,21 +57,38 @@ ReducedCostMatrix reducedCostMatrix(const features::SegmentFeatures& R,
   const auto cells = static_cast<size_t>(out.rows) * static_cast<size_t>(out.cols);
   std::vector<double> sum(cells, 0.0);
   std::vector<int> count(cells, 0);
-  std::vector<int> colOf(static_cast<size_t>(T.frames));
-  for (int64_t j = 0; j < T.frames; ++j) colOf[static_cast<size_t>(j)] = out.colOf(j);
-
-  ArrayXd row(T.frames);
-  for (Index i = 0; i < R.frames; ++i) {
+  auto add = [&](size_t base, int col, double v) {
+    if (!std::isfinite(v)) return;
+    sum[base + static_cast<size_t>(col)] += v;
+    ++count[base + static_cast<size_t>(col)];
+  };
+  auto poll = [&] {
     if (options.cancel && options.cancel->load()) throw match::Cancelled();
-    row.setZero();
-    for (auto& t : terms) t.addRow(i, row);
-    const size_t base = static_cast<size_t>(out.rowOf(i)) * static_cast<size_t>(out.cols);
-    for (Index j = 0; j < T.frames; ++j) {
-      const double v = row(j);
-      if (!std::isfinite(v)) continue;
-      const size_t c = base + static_cast<size_t>(colOf[static_cast<size_t>(j)]);
-      sum[c] += v;
-      ++count[c];
+  };
+
+  if (static_cast<double>(R.frames) * T.frames <= options.exact_cells) {
+    std::vector<int> colOf(static_cast<size_t>(T.frames));
+    for (int64_t j = 0; j < T.frames; ++j) colOf[static_cast<size_t>(j)] = out.colOf(j);
+    std::vector<double> row(static_cast<size_t>(T.frames));
+    for (Index i = 0; i < R.frames; ++i) {
+      poll();
+      costs.fill(i, 0, T.frames - 1, row.data());
+      const size_t base = static_cast<size_t>(out.rowOf(i)) * static_cast<size_t>(out.cols);
+      for (Index j = 0; j < T.frames; ++j) add(base, colOf[static_cast<size_t>(j)], row[j]);
+    }
+  } else {
+    // Too large to compute every cell: each block's mean over an evenly
+    // spread grid of its frames (at most samples x samples).
+    const std::vector<Index> is = sampleFrames(R.frames, out.rows, options.samples);
+    const std::vector<Index> js = sampleFrames(T.frames, out.cols, options.samples);
+    for (Index i : is) {
+      poll();
+      const size_t base = static_cast<size_t>(out.rowOf(i)) * static_cast<size_t>(out.cols);
+      for (Index j : js) {
+        double v;
+        costs.fill(i, j, j, &v);
+        add(base, out.colOf(j), v);
+      }
     }
   }
 
@@ -195,7 +127,8 @@ ReducedCostMatrix reducedCostMatrix(const PreparedTake& reference, const Segment
   const auto T = features::computeFeatures(target.take, target.model, targetRange.start,
                                            targetRange.end, settings.features);
   if (settings.criterion.criterion == Criterion::Combined) {
-    const features::CriterionScales scales = features::estimateScales({R}, settings.criterion);
+    const features::CriterionScales scales =
+        features::estimateScales(std::vector{&R}, settings.criterion);
     return reducedCostMatrix(R, T, settings.criterion, options, &scales);
   }
   return reducedCostMatrix(R, T, settings.criterion, options);

@@ -2,7 +2,9 @@
 // criterion's d(i, j) (exactly what the DTW of align() accumulated) for every
 // reference frame i x target frame j of the two aligned ranges, reduced to at
 // most `max_side` cells per axis by averaging blocks of frames. Computed one
-// reference row at a time, so a whole take's N x M matrix is never held.
+// reference row at a time, so a whole take's N x M matrix is never held; above
+// `exact_cells` cells, each block averages an evenly spread grid of at most
+// samples x samples of its cells (two whole takes would otherwise take minutes).
 #pragma once
 
 #include "analysis/MatchSettings.h"
@@ -39,6 +41,8 @@ struct ReducedCostMatrix {
 struct CostMatrixOptions {
   int max_side = 512;                         // cells per axis at most (>= 1)
   const std::atomic<bool>* cancel = nullptr;  // polled per reference row
+  double exact_cells = 1 << 26;               // N x M up to this: every cell (about 0.1-0.3 s)
+  int64_t samples = 8;                        // frames per block and axis beyond it
 };
 
 // From features already computed: R's ranking picks the attention, as in

@@ -1,5 +1,6 @@
 #include "analysis/Identification.h"
 
+#include "analysis/detail/LocalCosts.h"
 #include "analysis/detail/Parallel.h"
 #include "features/Attention.h"
 #include "features/LocalCost.h"
@@ -111,11 +112,88 @@ Pool buildPool(const std::vector<PreparedTake>& references,
 
 bool isCancelled(const RunControl& c) { return c.cancel && c.cancel->load(); }
 
-// DTW over a column-major Eigen cost matrix (as features produce it).
-double dtwNormalized(const Eigen::MatrixXd& cost, const match::DtwOptions& opts) {
-  match::CostMatrix rm = cost;
-  return match::dtwCost(match::CostRef(rm), opts).normalized;
+// The normalised DTW cost of R against T under `terms`, costs computed a row
+// at a time inside the recursion.
+double dtwNormalized(const SegmentFeatures& R, const SegmentFeatures& T,
+                     const std::vector<features::CostTerm>& terms, const std::string& target,
+                     const match::DtwOptions& opts) {
+  const features::LocalCostRows rows(R, T, terms, target);
+  return match::dtwCost(detail::costView(rows), opts).normalized;
 }
+
+// The nested top-n costs of one pair: each ranked marker's x_k(i, j) once
+// (k-major rows), then for every n the sum or population variance over the
+// first n, by the row kernel's arithmetic (two passes, no FMA), so a sweep row
+// equals identify() with that n bit for bit.
+class NestedCosts {
+ public:
+  // Whether `markers` per-marker matrices of R x T fit the memory allowed.
+  static bool fits(const SegmentFeatures& R, const SegmentFeatures& T, int markers) {
+    return static_cast<double>(markers) * R.frames * T.frames <= kMaxValues;
+  }
+  NestedCosts(const SegmentFeatures& R, const SegmentFeatures& T, Criterion base,
+              const std::vector<int>& ranked, const std::string& target)
+      : n_(R.frames), m_(T.frames), k_(static_cast<int>(ranked.size())) {
+    x_.resize(static_cast<size_t>(k_) * static_cast<size_t>(n_) * static_cast<size_t>(m_));
+    for (int k = 0; k < k_; ++k) {
+      const features::LocalCostRows one(R, T, {{base, {ranked[static_cast<size_t>(k)]}, 1.0}},
+                                        target);
+      for (Eigen::Index i = 0; i < n_; ++i) one.fill(i, 0, m_ - 1, at(k, i));
+    }
+  }
+  // The DTW's row filler for the first n markers (variance: population variance).
+  match::CostView view(int n, bool variance) const {
+    return match::CostView::rowFiller(
+        n_, m_, [this, n, variance](match::Index i, match::Index j0, match::Index j1, double* out) {
+          row(n, variance, i, j0, j1, out);
+        });
+  }
+
+ private:
+  static constexpr double kMaxValues = 16e6;  // 128 MB of doubles per pair
+  const double* at(int k, Eigen::Index i) const {
+    return x_.data() + (static_cast<size_t>(k) * static_cast<size_t>(n_) + static_cast<size_t>(i)) *
+                           static_cast<size_t>(m_);
+  }
+  double* at(int k, Eigen::Index i) {
+    return x_.data() + (static_cast<size_t>(k) * static_cast<size_t>(n_) + static_cast<size_t>(i)) *
+                           static_cast<size_t>(m_);
+  }
+#if !defined(__clang__)
+  __attribute__((optimize("fp-contract=off")))
+#endif
+  void
+  row(int n, bool variance, Eigen::Index i, Eigen::Index j0, Eigen::Index j1, double* out) const {
+    const Eigen::Index len = j1 - j0 + 1;
+    for (Eigen::Index j = 0; j < len; ++j) out[j] = 0.0;
+    for (int k = 0; k < n; ++k) {
+      const double* x = at(k, i) + j0;
+      for (Eigen::Index j = 0; j < len; ++j) out[j] += x[j];
+    }
+    if (!variance || n == 0) return;
+    const double count = n;
+    double mean[kChunk], s2[kChunk];
+    for (Eigen::Index c0 = 0; c0 < len; c0 += kChunk) {
+      const Eigen::Index cl = std::min<Eigen::Index>(kChunk, len - c0);
+      for (Eigen::Index j = 0; j < cl; ++j) {
+        mean[j] = out[c0 + j] / count;
+        s2[j] = 0.0;
+      }
+      for (int k = 0; k < n; ++k) {
+        const double* x = at(k, i) + j0 + c0;
+        for (Eigen::Index j = 0; j < cl; ++j) {
+          const double d = x[j] - mean[j];
+          s2[j] += d * d;
+        }
+      }
+      for (Eigen::Index j = 0; j < cl; ++j) out[c0 + j] = s2[j] / count;
+    }
+  }
+  static constexpr Eigen::Index kChunk = 256;
+  Eigen::Index n_, m_;
+  int k_;
+  std::vector<double> x_;
+};
 
 std::vector<std::string> attentionNames(const SegmentFeatures& R, Criterion c,
                                         const std::vector<int>& idx) {
@@ -187,6 +265,7 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
   }
   match::DtwOptions dtw = settings.dtw;
   dtw.cancel = control.cancel;
+  dtw.threads = 1;  // the pairs run in parallel
 
   const size_t R = pool.refs.size(), T = pool.targets.size();
   CostTable costs(R, std::vector<double>(T, std::nan(""))), reflected = costs;
@@ -199,13 +278,13 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
     if (c != Criterion::Combined)
       attention[r] = attentionNames(ref, c, features::selectAttention(ref, c, settings.criterion));
     try {
+      const std::vector<features::CostTerm> terms =
+          features::criterionTerms(ref, settings.criterion, scales.get());
       for (size_t t = 0; t < T; ++t) {
         if (pool.sameClip(r, t)) continue;
         if (isCancelled(control)) throw match::Cancelled();
         auto cost = [&](size_t item) {
-          return dtwNormalized(
-              features::segmentCost(ref, pool.items[item].f, settings.criterion, scales.get()),
-              dtw);
+          return dtwNormalized(ref, pool.items[item].f, terms, pool.items[item].id.file, dtw);
         };
         costs[r][t] = cost(pool.targets[t]);
         if (!pool.twins.empty()) reflected[r][t] = cost(pool.twins[t]);
@@ -273,6 +352,7 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
 
   match::DtwOptions dtw = settings.dtw;
   dtw.cancel = control.cancel;
+  dtw.threads = 1;  // the jobs run in parallel
   ProgressCounter progress(control, R * criteria.size());
   std::atomic<bool> cancelled{false};
   detail::parallelFor(R * criteria.size(), control.threads, [&](size_t job) {
@@ -280,7 +360,6 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
     const Criterion c = criteria[job % criteria.size()];
     const auto& ref = pool.items[pool.refs[r]].f;
     try {
-      Eigen::MatrixXd local;
       std::vector<int> rank;
       if (c != Criterion::Combined) rank = features::ranking(ref, c);
       for (size_t t = 0; t < T; ++t) {
@@ -290,7 +369,7 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
         std::vector<size_t> versions = {pool.targets[t]};
         if (!pool.twins.empty()) versions.push_back(pool.twins[t]);
         for (size_t v = 0; v < versions.size(); ++v) {
-          const auto& tgt = pool.items[versions[v]].f;
+          const auto& item = pool.items[versions[v]];
           auto keep = [&](int row, double cost) { (v ? reflected : costs)[row][r][t] = cost; };
           if (c == Criterion::Combined) {
             for (int n = 1; n <= max_markers; ++n) {
@@ -299,20 +378,25 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
               o.markers = n;
               o.attention.clear();
               keep(rowOf(c, n),
-                   dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw));
+                   dtwNormalized(ref, item.f, features::criterionTerms(ref, o, scales[n].get()),
+                                 item.id.file, dtw));
             }
             continue;
           }
-          // Nested top-n lists: add one marker at a time and read the cost after each.
-          features::CostAccumulator acc(ref, tgt, c);
+          // Nested top-n lists: each marker's costs once, read after each n.
           const int limit = std::min<int>(max_markers, static_cast<int>(rank.size()));
-          for (int n = 1; n <= limit; ++n) {
-            acc.add(rank[n - 1]);
-            int row = rowOf(c, n);
-            if (row < 0) continue;
-            acc.cost(local);
-            keep(row, dtwNormalized(local, dtw));
+          const std::vector<int> top(rank.begin(), rank.begin() + limit);
+          if (!NestedCosts::fits(ref, item.f, limit)) {
+            for (int n = 1; n <= limit; ++n)
+              if (int row = rowOf(c, n); row >= 0)
+                keep(row, dtwNormalized(ref, item.f, {{c, features::topN(rank, n), 1.0}},
+                                        item.id.file, dtw));
+            continue;
           }
+          const NestedCosts nested(ref, item.f, features::baseQuantity(c), top, item.id.file);
+          for (int n = 1; n <= limit; ++n)
+            if (int row = rowOf(c, n); row >= 0)
+              keep(row, match::dtwCost(nested.view(n, features::isVariance(c)), dtw).normalized);
         }
       }
     } catch (const match::Cancelled&) {

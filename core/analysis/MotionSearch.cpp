@@ -34,13 +34,12 @@ std::vector<Occurrence> searchOne(const PreparedTake& reference, const Segment& 
   so.k = options.k;
   so.with_paths = false;  // each span is aligned again below, as segment pairs are
   so.dtw.cancel = options.cancel;
-  const auto& opts = settings.criterion;
-  std::vector<match::SubsequenceMatch> found;
-  detail::withLocalCosts(
-      R, T, opts, target.file.string(), poll, [] {},
-      [&](const double* data) {
-        found = match::subsequenceDtw(match::CostView::raw(data, R.frames, T.frames, T.frames), so);
-      });
+  // The reference against the whole take, a row at a time: O(M) memory.
+  const features::LocalCostRows rows =
+      detail::localCostRows(R, T, settings.criterion, target.file.string());
+  poll();
+  const std::vector<match::SubsequenceMatch> found =
+      match::subsequenceDtw(detail::costView(rows), so);
 
   std::vector<Occurrence> out;
   out.reserve(found.size());

@@ -35,6 +35,13 @@ void CriterionScales::set(Criterion c, double s) { scale[slot(c)] = s; }
 
 CriterionScales estimateScales(const std::vector<SegmentFeatures>& refs,
                                const CriterionOptions& options, const ScaleOptions& so) {
+  std::vector<const SegmentFeatures*> p;
+  for (const auto& r : refs) p.push_back(&r);
+  return estimateScales(p, options, so);
+}
+
+CriterionScales estimateScales(const std::vector<const SegmentFeatures*>& refs,
+                               const CriterionOptions& options, const ScaleOptions& so) {
   if (refs.empty()) throw std::invalid_argument("estimateScales: no reference segments");
   std::vector<std::pair<size_t, size_t>> pairs;
   for (size_t a = 0; a < refs.size(); ++a)
@@ -55,8 +62,8 @@ CriterionScales estimateScales(const std::vector<SegmentFeatures>& refs,
       // Strided cells of the column-major N x M matrix, computed one at a
       // time: a whole take's matrix is never built.
       const LocalCostRows rows(
-          refs[a], refs[b],
-          {{term.criterion, selectAttention(refs[a], term.criterion, options, true), 1.0}});
+          *refs[a], *refs[b],
+          {{term.criterion, selectAttention(*refs[a], term.criterion, options, true), 1.0}});
       const Eigen::Index N = rows.rows(), n = N * rows.cols();
       const Eigen::Index step = std::max<Eigen::Index>(1, n / std::max(so.cells_per_pair, 1));
       for (Eigen::Index k = 0; k < n; k += step) {

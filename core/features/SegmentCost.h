@@ -35,6 +35,9 @@ struct ScaleOptions {
 // references.
 CriterionScales estimateScales(const std::vector<SegmentFeatures>& references,
                                const CriterionOptions& options, const ScaleOptions& so = {});
+// The same from features held elsewhere (no copies: a whole take's are large).
+CriterionScales estimateScales(const std::vector<const SegmentFeatures*>& references,
+                               const CriterionOptions& options, const ScaleOptions& so = {});
 
 // N x M local costs of R (reference, whose ranking picks the attention) against T.
 // Combined needs `scales` (std::invalid_argument otherwise, or when they were
