@@ -10,6 +10,7 @@
 // BM_ReadC3d:    readC3d end to end (load + decode).
 // BM_PeakMemory: one readC3d / decodeC3d with the peak resident set (VmHWM)
 //                reset before it; reports the growth vs the positions' size.
+#include "BenchSupport.h"
 #include "io/C3dReader.h"
 #include "io/C3dWriter.h"
 #include "io/detail/FileBytes.h"
@@ -20,6 +21,7 @@
 #include <unistd.h>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -60,6 +62,8 @@ md::Take syntheticTake(int64_t frames, int markers) {
 }
 
 // The benchmark's files, made once; the temporary directory goes at exit.
+// With MD_BENCH_C3D_KEEP=FILE the large take is written to FILE (when absent)
+// and kept, for timing whole commands on it (docs/performance.md).
 struct Files {
   fs::path dir;
   fs::path large;
@@ -67,8 +71,9 @@ struct Files {
   Files() {
     dir = fs::temp_directory_path() / ("motiondiff-bench-c3d-" + std::to_string(::getpid()));
     fs::create_directories(dir);
-    large = dir / "large_float.c3d";
-    md::io::writeC3d(syntheticTake(kFrames, kMarkers), large);
+    const char* keep = std::getenv("MD_BENCH_C3D_KEEP");
+    large = keep && *keep ? fs::path(keep) : dir / "large_float.c3d";
+    if (!fs::exists(large)) md::io::writeC3d(syntheticTake(kFrames, kMarkers), large);
     const fs::path d = fs::path(MD_SHARED_DATA) / "choreonet/c3d/15.c3d";
     if (fs::exists(d)) dance = d;
   }
@@ -128,23 +133,8 @@ void BM_ReadC3d(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * size);
 }
 
-// kB from a "Name:   123 kB" line of /proc/self/status.
-double statusMB(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::string k = std::string(key) + ":";
-  while (std::getline(in, line))
-    if (line.rfind(k, 0) == 0) return std::stod(line.substr(k.size())) / 1024.0;
-  return -1;
-}
-
-// Resets VmHWM to the current resident set (Linux >= 4.0).
-bool resetPeak() {
-  std::ofstream out("/proc/self/clear_refs");
-  out << "5";
-  out.flush();
-  return static_cast<bool>(out);
-}
+using md::bench::resetPeak;
+using md::bench::statusMB;
 
 // range(0): file; range(1): 0 = readC3d (file -> Take), 1 = decodeC3d (bytes -> Take).
 void BM_PeakMemory(benchmark::State& state) {
@@ -155,9 +145,8 @@ void BM_PeakMemory(benchmark::State& state) {
   if (decodeOnly) bytes = md::io::detail::readFileBytes(path);
   double grown = 0, decoded = 0;
   for (auto _ : state) {
-    // Hand freed heap pages back first: otherwise memory that earlier
-    // benchmarks freed (still resident) would be reused unseen.
-    ::malloc_trim(0);
+    // resetPeak hands freed heap pages back first: otherwise memory that
+    // earlier benchmarks freed (still resident) would be reused unseen.
     if (!resetPeak()) {
       state.SkipWithError("cannot reset VmHWM (/proc/self/clear_refs)");
       return;

@@ -1,23 +1,38 @@
-// DTW engine figures (docs/dtw.md): recursion cells/s with a precomputed cost
-// matrix, path recovery, local-cost matrices for n = 1, 2, 4, 8 markers, and
-// the paper-sized identification experiment.
+// DTW engine figures (docs/performance.md, "DTW"): the bare recursion over a
+// precomputed matrix; the recursion with every criterion's local cost
+// computed in the loop (features::LocalCostRows, n = 1, 8, 41 markers) and the
+// cost rows alone; each instruction set of the row kernel; path recovery; a
+// squared-Euclidean cost over D dimensions for the side-by-side comparison
+// with dtaidistance's C DTW; and the paper-sized identification experiment.
+#include "BenchSupport.h"
+#include "features/Criterion.h"
+#include "features/LocalCost.h"
+#include "features/SegmentFeatures.h"
+#include "features/detail/CostKernels.h"
 #include "match/Dtw.h"
-#include "match/DtwStream.h"
-#include "match/LocalCost.h"
-#include "match/Ranking.h"
 
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <random>
+#include <string>
 #include <thread>
 #include <vector>
 
 namespace {
 
 using namespace md::match;
+using md::features::Criterion;
+using md::features::SegmentFeatures;
+
+void setCells(benchmark::State& st, double cellsPerIter) {
+  st.counters["cells/s"] = benchmark::Counter(cellsPerIter * static_cast<double>(st.iterations()),
+                                              benchmark::Counter::kIsRate);
+  st.counters["load"] = md::bench::loadAverage();
+}
 
 CostMatrix randomMatrix(Index n, Index m, unsigned seed) {
   std::mt19937 rng(seed);
@@ -28,10 +43,7 @@ CostMatrix randomMatrix(Index n, Index m, unsigned seed) {
   return d;
 }
 
-void setCells(benchmark::State& st, double cellsPerIter) {
-  st.counters["cells/s"] = benchmark::Counter(cellsPerIter * static_cast<double>(st.iterations()),
-                                              benchmark::Counter::kIsRate);
-}
+// ---- The bare recursion (costs read from a matrix) ----
 
 void BM_DtwCost(benchmark::State& st) {
   const Index n = st.range(0);
@@ -60,164 +72,252 @@ void BM_DtwPath(benchmark::State& st) {
   const Index n = st.range(0);
   const CostMatrix d = randomMatrix(n, n, 3);
   DtwOptions o;
-  if (st.range(1)) o.path_memory_limit = 1 << 16;  // force divide and conquer
+  if (st.range(1)) o.path_memory_limit = 1 << 20;  // forces divide and conquer
   for (auto _ : st) benchmark::DoNotOptimize(dtwPath(d, o).cost);
   setCells(st, static_cast<double>(n * n));
   st.SetLabel(st.range(1) ? "divide-and-conquer" : "direction matrix");
 }
 BENCHMARK(BM_DtwPath)->ArgsProduct({{400, 2000}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
-Trajectories smoothTraj(Index frames, int markers, unsigned seed) {
+// ---- Local costs computed in the loop ----
+
+// Smooth random-walk features of `markers` markers and as many joints, as
+// computeFeatures would give (waist-frame mm, |v| in mm/s, |a| in mm/s^2,
+// angles in degrees).
+SegmentFeatures syntheticFeatures(Index frames, int markers, unsigned seed) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0, 1);
-  Trajectories t(frames, 3 * markers);
+  SegmentFeatures s;
+  s.frames = static_cast<int>(frames);
+  s.markers = s.joints = markers;
+  s.rate_hz = 200;
+  s.last = frames - 1;
+  s.pos.resize(frames, 3 * markers);
+  s.speed.resize(frames, markers);
+  s.accel.resize(frames, markers);
+  s.angle.resize(frames, markers);
   Eigen::RowVectorXd p = Eigen::RowVectorXd::Zero(3 * markers), v = p;
+  Eigen::RowVectorXd th = Eigen::RowVectorXd::Constant(markers, 90.0);
   for (Index i = 0; i < frames; ++i) {
-    for (Index c = 0; c < t.cols(); ++c) {
+    for (Index c = 0; c < 3 * markers; ++c) {
       v[c] = 0.95 * v[c] + g(rng);
       p[c] += v[c];
     }
-    t.row(i) = p;
+    for (Index k = 0; k < markers; ++k) th[k] = std::clamp(th[k] + g(rng), 0.0, 180.0);
+    s.pos.row(i) = p;
+    s.angle.row(i) = th;
   }
-  return t;
-}
-
-void BM_LocalCostMatrix(benchmark::State& st) {
-  const int nm = static_cast<int>(st.range(0));
-  const Index n = 400;
-  const Trajectories a = smoothTraj(n, nm, 1), b = smoothTraj(n, nm, 2);
-  for (auto _ : st) benchmark::DoNotOptimize(markerDistanceMatrix(a, b).data());
-  setCells(st, static_cast<double>(n * n));
-}
-BENCHMARK(BM_LocalCostMatrix)->Arg(1)->Arg(2)->Arg(4)->Arg(8)->Unit(benchmark::kMicrosecond);
-
-// Cost computed on the fly by the templated cell functor inside the DTW.
-template <int NM>
-void BM_DtwMarkerFunctor(benchmark::State& st) {
-  const Index n = 400;
-  const Trajectories a = smoothTraj(n, NM, 1), b = smoothTraj(n, NM, 2);
-  const auto f = markerDistance<NM>(a, b);
-  for (auto _ : st) benchmark::DoNotOptimize(dtwCost(n, n, f).cost);
-  setCells(st, static_cast<double>(n * n));
-}
-BENCHMARK(BM_DtwMarkerFunctor<1>)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_DtwMarkerFunctor<8>)->Unit(benchmark::kMicrosecond);
-
-// The paper's experiment at full size: 20 reference x 20 target segments of
-// 400 frames, 8 attention markers, six criteria (distance, distance
-// variance, velocity, acceleration, angle, angle variance), n = 1..8 with
-// nested top-n marker lists: each marker's cost row is computed once per pair
-// and criterion and added to running sums (and sums of squares, for the
-// variances), which feed one DtwStream per n, row by row: no N x M matrix
-// is stored or re-read.
-// 20 x 20 x 6 x 8 = 19,200 DTWs of 400 x 400 = 3.1e9 cells, on all cores.
-struct Segment {
-  Trajectories pos;       // 400 x 24
-  Eigen::MatrixXd speed;  // 400 x 8 (|v| per marker)
-  Eigen::MatrixXd accel;  // 400 x 8
-  Eigen::MatrixXd angle;  // 400 x 8
-};
-
-Segment makeSegment(unsigned seed) {
-  Segment s;
-  const Index n = 400;
-  s.pos = smoothTraj(n, 8, seed);
-  s.speed.resize(n, 8);
-  s.accel.resize(n, 8);
-  s.angle.resize(n, 8);
-  for (Index i = 0; i < n; ++i)
-    for (int m = 0; m < 8; ++m) {
-      const Index a = std::max<Index>(i - 1, 0), b = std::min<Index>(i + 1, n - 1);
-      const Eigen::Vector3d v =
-          (s.pos.row(b).segment<3>(3 * m) - s.pos.row(a).segment<3>(3 * m)).transpose();
-      s.speed(i, m) = v.norm();
-      s.angle(i, m) = std::fmod(std::abs(s.pos(i, 3 * m)), 180.0);
+  for (Index i = 0; i < frames; ++i)
+    for (int k = 0; k < markers; ++k) {
+      const Index a = std::max<Index>(i - 1, 0), b = std::min<Index>(i + 1, frames - 1);
+      s.speed(i, k) = (s.pos.row(b).segment<3>(3 * k) - s.pos.row(a).segment<3>(3 * k)).norm();
+      s.accel(i, k) = (s.pos.row(b).segment<3>(3 * k) - 2 * s.pos.row(i).segment<3>(3 * k) +
+                       s.pos.row(a).segment<3>(3 * k))
+                          .norm();
     }
-  for (Index i = 0; i < n; ++i)
-    for (int m = 0; m < 8; ++m)
-      s.accel(i, m) = std::abs(s.speed(std::min<Index>(i + 1, n - 1), m) - s.speed(i, m));
+  for (int k = 0; k < markers; ++k) {
+    char name[16];  // (not "M" + to_string: GCC 12's false -Wrestrict, bug 105329)
+    std::snprintf(name, sizeof name, "M%d", k);
+    s.marker_names.push_back(name);
+    std::snprintf(name, sizeof name, "J%d", k);
+    s.joint_names.push_back(name);
+  }
   return s;
 }
 
+constexpr int kMarkers = 41;  // the Cha-cha takes' marker count
+
+const SegmentFeatures& features(int which) {
+  static const SegmentFeatures a = syntheticFeatures(2000, kMarkers, 11),
+                               b = syntheticFeatures(2000, kMarkers, 12);
+  return which == 0 ? a : b;
+}
+
+std::vector<int> firstN(int n) {
+  std::vector<int> v(static_cast<size_t>(n));
+  for (int k = 0; k < n; ++k) v[static_cast<size_t>(k)] = k;
+  return v;
+}
+
+CostView view(const md::features::LocalCostRows& rows) {
+  return CostView::rowFiller(
+      rows.rows(), rows.cols(),
+      [&rows](Index i, Index j0, Index j1, double* out) { rows.fill(i, j0, j1, out); });
+}
+
+// range(0): criterion (kBaseCriteria index, 6 = combined), range(1): n.
+std::vector<md::features::CostTerm> termsFor(int criterion, int n) {
+  if (criterion < 6) return {{md::features::kBaseCriteria[criterion], firstN(n), 1.0}};
+  // Combined: distance, velocity, acceleration, angle (weights as unit scales).
+  return {{Criterion::Distance, firstN(n), 1.0 / 300},
+          {Criterion::Velocity, firstN(n), 1.0 / 500},
+          {Criterion::Acceleration, firstN(n), 1.0 / 5000},
+          {Criterion::Angle, firstN(n), 1.0 / 20}};
+}
+
+std::string criterionLabel(int criterion) {
+  return criterion < 6
+             ? std::string(md::features::criterionName(md::features::kBaseCriteria[criterion]))
+             : "combined";
+}
+
+// The DTW (Symmetric2, no band, one thread) with the local cost in the loop.
+void BM_CostInLoop(benchmark::State& st) {
+  const int c = static_cast<int>(st.range(0)), n = static_cast<int>(st.range(1));
+  const md::features::LocalCostRows rows(features(0), features(1), termsFor(c, n));
+  const Index N = rows.rows(), M = rows.cols();
+  for (auto _ : st) benchmark::DoNotOptimize(dtwCost(view(rows)).cost);
+  setCells(st, static_cast<double>(N * M));
+  st.SetLabel(criterionLabel(c) + " n=" + std::to_string(n) + " " +
+              std::string(md::features::detail::isaName(md::features::detail::bestIsa())));
+}
+BENCHMARK(BM_CostInLoop)
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {1, 8, 41}})
+    ->Unit(benchmark::kMillisecond);
+
+// The cost rows alone (what the recursion adds to them is the difference).
+void BM_CostRows(benchmark::State& st) {
+  const int c = static_cast<int>(st.range(0)), n = static_cast<int>(st.range(1));
+  const md::features::LocalCostRows rows(features(0), features(1), termsFor(c, n));
+  const Index N = rows.rows(), M = rows.cols();
+  std::vector<double> out(static_cast<size_t>(M));
+  for (auto _ : st) {
+    for (Index i = 0; i < N; ++i) rows.fill(i, 0, M - 1, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  setCells(st, static_cast<double>(N * M));
+  st.SetLabel(criterionLabel(c) + " n=" + std::to_string(n));
+}
+BENCHMARK(BM_CostRows)
+    ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {1, 8, 41}})
+    ->Unit(benchmark::kMillisecond);
+
+// The path (directions, or divide and conquer under a 1 MiB budget) with the
+// cost in the loop: range(0) criterion as BM_CostInLoop, n = 8.
+void BM_PathInLoop(benchmark::State& st) {
+  const int c = static_cast<int>(st.range(0));
+  const md::features::LocalCostRows rows(features(0), features(1), termsFor(c, 8));
+  DtwOptions o;
+  if (st.range(1)) o.path_memory_limit = 1 << 20;
+  for (auto _ : st) benchmark::DoNotOptimize(dtwPath(view(rows), o).cost);
+  setCells(st, static_cast<double>(rows.rows() * rows.cols()));
+  st.SetLabel(criterionLabel(c) + " n=8, " +
+              (st.range(1) ? "divide and conquer" : "direction matrix"));
+}
+BENCHMARK(BM_PathInLoop)->ArgsProduct({{0, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
+
+// Distance n = 8 in the loop with each instruction set of the row kernel.
+void BM_CostInLoopIsa(benchmark::State& st) {
+  const auto isas = md::features::detail::availableIsas();
+  if (static_cast<size_t>(st.range(0)) >= isas.size()) {
+    st.SkipWithError("instruction set not available on this machine");
+    return;
+  }
+  const auto isa = isas[static_cast<size_t>(st.range(0))];
+  md::features::LocalCostRows rows(features(0), features(1), termsFor(0, 8));
+  rows.useIsa(isa);
+  for (auto _ : st) benchmark::DoNotOptimize(dtwCost(view(rows)).cost);
+  setCells(st, static_cast<double>(rows.rows() * rows.cols()));
+  st.SetLabel(std::string(md::features::detail::isaName(isa)));
+}
+BENCHMARK(BM_CostInLoopIsa)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
+
+// Two workers on one DTW (parallel strips), distance n = 8, 10 % band on
+// 20,000 x 20,000 (wall time: use --benchmark_filter and compare with 1).
+void BM_CostInLoopThreads(benchmark::State& st) {
+  static const SegmentFeatures a = syntheticFeatures(20000, 8, 21),
+                               b = syntheticFeatures(20000, 8, 22);
+  const md::features::LocalCostRows rows(a, b, {{Criterion::Distance, firstN(8), 1.0}});
+  DtwOptions o;
+  o.band_percent = 10;
+  o.threads = static_cast<unsigned>(st.range(0));
+  for (auto _ : st) benchmark::DoNotOptimize(dtwCost(view(rows), o).cost);
+  setCells(st, Band(20000, 20000, 10).cells());
+  st.SetLabel(std::to_string(st.range(0)) + " worker(s)");
+}
+BENCHMARK(BM_CostInLoopThreads)
+    ->Arg(1)
+    ->Arg(2)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->MinTime(1);
+
+// ---- Side by side with dtaidistance (docs/performance.md) ----
+
+// d(i, j) = sum over D dimensions of (a_d(i) - b_d(j))^2, the squared
+// Euclidean inner distance of dtaidistance's dtw_distance_ndim, vectorised
+// over j from a component-major copy of b (one clone per instruction set).
+struct SquaredEuclid {
+  int dims;
+  std::vector<double> a;   // row-major: a[i * dims + d]
+  std::vector<double> bt;  // component-major: bt[d * m + j]
+  Index m;
+  __attribute__((target_clones("avx512f", "avx2", "default"))) void fill(Index i, Index j0,
+                                                                         Index j1,
+                                                                         double* out) const {
+    const Index len = j1 - j0 + 1;
+    const double* ai = a.data() + i * dims;
+    for (Index j = 0; j < len; ++j) out[j] = 0.0;
+    for (int d = 0; d < dims; ++d) {
+      const double x = ai[d];
+      const double* b = bt.data() + d * m + j0;
+      for (Index j = 0; j < len; ++j) {
+        const double t = b[j] - x;
+        out[j] += t * t;
+      }
+    }
+  }
+};
+
+void BM_SquaredEuclidean(benchmark::State& st) {
+  const int dims = static_cast<int>(st.range(0));
+  const Index n = 2000;
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> u(0, 1);
+  SquaredEuclid se{dims, std::vector<double>(static_cast<size_t>(n * dims)),
+                   std::vector<double>(static_cast<size_t>(n * dims)), n};
+  for (double& x : se.a) x = u(rng);
+  for (double& x : se.bt) x = u(rng);
+  const CostView v = CostView::rowFiller(
+      n, n, [&se](Index i, Index j0, Index j1, double* out) { se.fill(i, j0, j1, out); });
+  DtwOptions o;
+  o.step = StepPattern::Symmetric1;  // dtaidistance's recursion
+  for (auto _ : st) benchmark::DoNotOptimize(dtwCost(v, o).cost);
+  setCells(st, static_cast<double>(n * n));
+  st.SetLabel("D=" + std::to_string(dims));
+}
+BENCHMARK(BM_SquaredEuclidean)
+    ->Arg(1)
+    ->Arg(3)
+    ->Arg(8)
+    ->Arg(12)
+    ->Arg(24)
+    ->Unit(benchmark::kMillisecond);
+
+// ---- The paper's experiment at full size ----
+
+// 20 reference x 20 target segments of 400 frames, 8 attention markers, six
+// criteria, n = 1..8: 19,200 DTWs of 400 x 400 = 3.1e9 cells, each with its
+// local cost in the loop, as identify() runs them, on all cores.
 void BM_PaperExperiment(benchmark::State& st) {
   const int segs = 20, markers = 8;
-  const Index n = 400;
-  std::vector<Segment> ref, tgt;
-  for (int k = 0; k < segs; ++k) ref.push_back(makeSegment(100 + k));
-  for (int k = 0; k < segs; ++k) tgt.push_back(makeSegment(200 + k));
+  std::vector<SegmentFeatures> ref, tgt;
+  for (int k = 0; k < segs; ++k) ref.push_back(syntheticFeatures(400, markers, 100 + k));
+  for (int k = 0; k < segs; ++k) tgt.push_back(syntheticFeatures(400, markers, 200 + k));
   const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
   double checksum = 0;
   for (auto _ : st) {
     std::atomic<int> next{0};
     std::vector<double> sums(threads, 0.0);
     auto work = [&](unsigned w) {
-      std::vector<double> one(n), s1(n), s2(n), var(n);
-      Trajectories tk(n, 3);
-      // One criterion group: per reference row i, perMarker(k, i, out) gives
-      // marker k's cost row; the running sums over k = 0..n-1 feed the
-      // streams of n = 1..8 (and of the variance when wanted).
-      auto group = [&](bool withVariance, auto&& perMarker) {
-        std::vector<DtwStream> sum, vars;
-        for (int k = 0; k < markers; ++k) {
-          sum.emplace_back(n, n);
-          if (withVariance) vars.emplace_back(n, n);
-        }
-        for (Index i = 0; i < n; ++i) {
-          std::fill(s1.begin(), s1.end(), 0.0);
-          std::fill(s2.begin(), s2.end(), 0.0);
-          for (int k = 0; k < markers; ++k) {
-            perMarker(k, i, one.data());
-            if (withVariance) {
-              for (Index j = 0; j < n; ++j) {
-                s1[j] += one[j];
-                s2[j] += one[j] * one[j];
-              }
-            } else {
-              for (Index j = 0; j < n; ++j) s1[j] += one[j];
-            }
-            sum[k].push(s1.data());
-            if (withVariance) {
-              const double inv = 1.0 / (k + 1);
-              for (Index j = 0; j < n; ++j) {
-                const double m1 = s1[j] * inv;
-                var[j] = std::max(s2[j] * inv - m1 * m1, 0.0);
-              }
-              vars[k].push(var.data());
-            }
-          }
-        }
-        double s = 0;
-        for (auto& x : sum) s += x.result().normalized;
-        for (auto& x : vars) s += x.result().normalized;
-        return s;
-      };
       for (int pair; (pair = next.fetch_add(1)) < segs * segs;) {
-        const Segment& r = ref[static_cast<std::size_t>(pair / segs)];
-        const Segment& t = tgt[static_cast<std::size_t>(pair % segs)];
-        // Marker k's Euclidean distances, on the fly (the view copies the
-        // target; rks keeps the reference columns alive).
-        std::vector<CostView> dist;
-        std::vector<Trajectories> rks;
-        rks.reserve(markers);
-        for (int k = 0; k < markers; ++k) {
-          rks.push_back(r.pos.middleCols(3 * k, 3));
-          tk = t.pos.middleCols(3 * k, 3);
-          dist.push_back(markerDistanceView(rks.back(), tk));
-        }
-        auto absDiff = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
-          return [&a, &b](int k, Index i, double* out) {
-            const double ri = a(i, k);
-            const double* tv = b.col(k).data();
-            for (Index j = 0; j < b.rows(); ++j) out[j] = std::abs(tv[j] - ri);
-          };
-        };
-        double s = group(true, [&](int k, Index i, double* out) {
-          dist[static_cast<std::size_t>(k)].fill(i, 0, n - 1, out);
-        });
-        s += group(false, absDiff(r.speed, t.speed));
-        s += group(false, absDiff(r.accel, t.accel));
-        s += group(true, absDiff(r.angle, t.angle));
-        sums[w] += s;
+        const SegmentFeatures& r = ref[static_cast<size_t>(pair / segs)];
+        const SegmentFeatures& t = tgt[static_cast<size_t>(pair % segs)];
+        for (Criterion c : md::features::kBaseCriteria)
+          for (int n = 1; n <= markers; ++n) {
+            const md::features::LocalCostRows rows(r, t, {{c, firstN(n), 1.0}});
+            sums[w] += dtwCost(view(rows)).normalized;
+          }
       }
     };
     {
@@ -231,6 +331,7 @@ void BM_PaperExperiment(benchmark::State& st) {
   st.counters["dtws"] = 19200;
   st.counters["dtw_cells/s"] = benchmark::Counter(
       19200.0 * 160000.0 * static_cast<double>(st.iterations()), benchmark::Counter::kIsRate);
+  st.counters["load"] = md::bench::loadAverage();
 }
 BENCHMARK(BM_PaperExperiment)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
 

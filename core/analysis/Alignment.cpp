@@ -4,6 +4,7 @@
 
 #include "features/Attention.h"
 #include "features/LocalCost.h"
+#include "features/SegmentCost.h"
 #include "features/SegmentFeatures.h"
 #include "match/Band.h"
 #include "match/Cancelled.h"
@@ -126,22 +127,62 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   auto poll = [&] {
     if (control.cancel && control.cancel->load()) throw match::Cancelled();
   };
-
-  const auto R = features::computeFeatures(reference.take, reference.model, referenceRange.start,
-                                           referenceRange.end, settings.features);
-  poll();
-  const auto T = features::computeFeatures(target.take, target.model, targetRange.start,
-                                           targetRange.end, settings.features);
-  poll();
   const auto& opts = settings.criterion;
-  const features::LocalCostRows rows = detail::localCostRows(R, T, opts, target.file.string());
-  poll();
-
-  // Progress ticks: one per attention marker, as the first pass advances.
+  // Per-marker differences: combined shows the distance markers (the
+  // quantity a coach reads most directly); the others their own quantity.
   const Criterion shown = opts.criterion == Criterion::Combined
                               ? Criterion::Distance
                               : features::baseQuantity(opts.criterion);
-  const std::vector<int> idx = features::selectAttention(R, shown, opts, true);
+
+  // The reference's features, then only the markers and joints the costs and
+  // the differences use: a whole take's features are large, and the target's
+  // are computed next.
+  std::vector<features::CostTerm> terms;
+  std::vector<int> idx;  // the shown markers, indices into R below
+  features::SegmentFeatures R;
+  {
+    const auto full =
+        features::computeFeatures(reference.take, reference.model, referenceRange.start,
+                                  referenceRange.end, settings.features);
+    poll();
+    if (opts.criterion == Criterion::Combined) {
+      const features::CriterionScales scales = features::estimateScales(std::vector{&full}, opts);
+      terms = features::criterionTerms(full, opts, &scales);
+    } else {
+      terms = features::criterionTerms(full, opts);
+    }
+    idx = features::selectAttention(full, shown, opts, true);
+    std::vector<int> markers, joints;
+    // Index k of `full` -> its place in the subset (added on first use).
+    auto place = [](std::vector<int>& kept, int k) {
+      const auto it = std::find(kept.begin(), kept.end(), k);
+      if (it != kept.end()) return static_cast<int>(it - kept.begin());
+      kept.push_back(k);
+      return static_cast<int>(kept.size()) - 1;
+    };
+    for (auto& t : terms)
+      for (int& k : t.attention) k = place(features::usesJoints(t.criterion) ? joints : markers, k);
+    for (int& k : idx) k = place(features::usesJoints(shown) ? joints : markers, k);
+    R = detail::subsetFeatures(full, markers, joints);
+  }
+  features::SegmentFeatures T;
+  {
+    const auto full = features::computeFeatures(target.take, target.model, targetRange.start,
+                                                targetRange.end, settings.features);
+    poll();
+    // The same markers and joints by name, in R's order.
+    std::vector<int> markers(static_cast<size_t>(R.markers)), joints(static_cast<size_t>(R.joints));
+    for (int k = 0; k < R.markers; ++k) markers[static_cast<size_t>(k)] = k;
+    for (int k = 0; k < R.joints; ++k) joints[static_cast<size_t>(k)] = k;
+    const std::string file = target.file.string();
+    T = detail::subsetFeatures(full,
+                               features::targetIndices(R, full, Criterion::Distance, markers, file),
+                               features::targetIndices(R, full, Criterion::Angle, joints, file));
+  }
+  const features::LocalCostRows rows(R, T, terms, target.file.string());
+  poll();
+
+  // Progress ticks: one per attention marker, as the first pass advances.
   RowProgress progress(control.step, static_cast<int>(idx.size()), R.frames);
   const match::CostView costs = match::CostView::rowFiller(
       R.frames, T.frames, [&](match::Index i, match::Index j0, match::Index j1, double* out) {
@@ -158,17 +199,14 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   a.normalized = res.normalized;
   a.path = std::move(res.path);
 
-  // Per-marker differences along the path only: combined shows the distance
-  // markers (the quantity a coach reads most directly); the others their own.
+  // Per-marker differences along the path only (T holds R's markers in R's order).
   const auto& names = features::usesJoints(shown) ? R.joint_names : R.marker_names;
-  const std::vector<int> tIdx = features::targetIndices(R, T, shown, idx, target.file.string());
-  for (size_t k = 0; k < idx.size(); ++k) {
-    a.markers.push_back(names.at(static_cast<size_t>(idx[k])));
+  for (int k : idx) {
+    a.markers.push_back(names.at(static_cast<size_t>(k)));
     if (!control.per_marker) continue;
     std::vector<double> along;
     along.reserve(a.path.size());
-    for (auto [i, j] : a.path)
-      along.push_back(features::markerValue(R, T, shown, idx[k], tIdx[k], i, j));
+    for (auto [i, j] : a.path) along.push_back(features::markerValue(R, T, shown, k, k, i, j));
     a.per_marker.push_back(std::move(along));
   }
   return a;

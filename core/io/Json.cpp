@@ -335,6 +335,14 @@ void writeNumber(std::string& out, double d) {
     return;
   }
   char buf[32];
+  // Integral values (frame counts, indices) as integers: shortest round-trip
+  // form would write 100000 as 1e+05. Below 2^53 every integer is exact.
+  if (d == std::trunc(d) && std::abs(d) < 9007199254740992.0) {
+    auto [p, ec] = std::to_chars(buf, buf + sizeof buf, static_cast<int64_t>(d));
+    if (d == 0 && std::signbit(d)) out += '-';  // -0.0 stays -0
+    out.append(buf, p);
+    return;
+  }
   auto [p, ec] = std::to_chars(buf, buf + sizeof buf, d);
   out.append(buf, p);
 }

@@ -120,9 +120,11 @@ inline std::size_t leafCells(const DtwOptions& o) {
   return bytes * 4;
 }
 
-// Checkpoint rows one level of divide and conquer may keep: a 32nd of the
-// budget (the levels, a leaf and the buffers then stay well inside it).
-inline std::size_t checkpointBytes(const DtwOptions& o) { return o.path_memory_limit / 32; }
+// Checkpoint rows one level of divide and conquer may keep: a 16th of the
+// budget. One level (a cost pass, then the blocks with directions) covers a
+// band as wide as a 10 % band on two 10-minute takes within 256 MiB; a second
+// level (one more cost pass) only whole matrices of that size.
+inline std::size_t checkpointBytes(const DtwOptions& o) { return o.path_memory_limit / 16; }
 
 // How divide and conquer cuts `rows` rows of width `width` into blocks: their
 // count and rows per block (a multiple of 8, one strip, so the cost pass has a
@@ -260,9 +262,11 @@ class PathSolver {
       if constexpr (P == StepPattern::Asymmetric) {
         i -= 1;
         j -= k == 0 ? 1 : k == 1 ? 0 : 2;
+      } else if (k & 2) {  // strip kernel codes: bit 1 horizontal, else bit 0 vertical
+        --j;
       } else {
-        if (k != 2) --i;
-        if (k != 1) --j;
+        --i;
+        if (!(k & 1)) --j;
       }
       if (i < a) break;
     }

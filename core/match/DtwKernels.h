@@ -98,19 +98,19 @@ struct Work {
   std::uint8_t* dirs() { return dir.data() - j0; }
 };
 
-// Forward recursion over rows i0..i1, the path starting at (i0, lo(i0)) with
-// value startW * d(i0, lo(i0)). Direction codes (Dirs): Symmetric*: 0 diagonal,
-// 1 vertical (i-1, j), 2 horizontal (i, j-1); Asymmetric: 0 (i-1, j-1),
-// 1 (i-1, j), 2 (i-1, j-2). After each row hook(i, g, lo, hi, dir) runs;
-// returning false abandons (the function then returns nullptr). Returns the
-// last row (g[j] for j in [lo(i1), hi(i1)]).
+// Asymmetric forward recursion over rows i0..i1 (no horizontal step: each row
+// is one vectorisable loop), the path starting at (i0, lo(i0)) with value
+// startW * d(i0, lo(i0)). Direction codes (Dirs): 0 (i-1, j-1), 1 (i-1, j),
+// 2 (i-1, j-2). After each row hook(i, g, lo, hi, dir) runs; returning false
+// abandons (the function then returns nullptr). Returns the last row (g[j]
+// for j in [lo(i1), hi(i1)]).
 // resume: continue a run whose earlier rows were computed by earlier calls
 // (the path started before i0); iLast: last row of the whole run.
 template <StepPattern P, bool Dirs, class Src, class Hook>
 const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, double startW,
                           Work& wk, Hook&& hook, const std::atomic<bool>* cancel,
                           bool resume = false, Index iLast = -1) {
-  using W = Weights<P>;
+  static_assert(P == StepPattern::Asymmetric, "Symmetric1/2 run by strips (stripForward)");
   if (!resume) wk.flip = false;
   if (iLast < 0) iLast = i1;
   const Index iStart = resume ? -1 : i0;
@@ -128,14 +128,10 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
       cur[lo] = startW * d[lo];
       if constexpr (Dirs) dir[lo] = 0;
       for (Index j = lo + 1; j <= hi; ++j) {
-        if constexpr (P == StepPattern::Asymmetric) {
-          cur[j] = kInf;
-        } else {
-          cur[j] = cur[j - 1] + W::h * d[j];
-        }
+        cur[j] = kInf;
         if constexpr (Dirs) dir[j] = 2;
       }
-    } else if constexpr (P == StepPattern::Asymmetric) {
+    } else {
       for (Index j = lo; j <= hi; ++j) {
         const double a = prev[j - 1], b = prev[j], c = prev[j - 2];
         double m = a;
@@ -144,21 +140,6 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
         if (c < m) m = c, k = 2;
         cur[j] = d[j] + m;
         if constexpr (Dirs) dir[j] = k;
-      }
-    } else {
-      // Vertical and diagonal moves depend only on the previous row: a
-      // vectorisable pass, then the serial horizontal pass.
-      for (Index j = lo; j <= hi; ++j) {
-        const double dv = prev[j] + W::v * d[j], dd = prev[j - 1] + W::d * d[j];
-        cur[j] = dd <= dv ? dd : dv;
-        if constexpr (Dirs) dir[j] = dd <= dv ? 0 : 1;
-      }
-      for (Index j = lo + 1; j <= hi; ++j) {
-        const double hz = cur[j - 1] + W::h * d[j];
-        if (hz < cur[j]) {
-          cur[j] = hz;
-          if constexpr (Dirs) dir[j] = 2;
-        }
       }
     }
     if (i < iLast)  // cells the next row reads but this row did not write
@@ -217,9 +198,10 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
       if constexpr (Dirs) {
         // Values by min (no blends), the code by flag arithmetic (no
         // branches: random costs would mispredict half the time).
+        // Bit 0: vertical beats diagonal; bit 1: horizontal beats both.
         const double mm = std::min(up, a);  // equal values: either code is right
-        const unsigned dg = a <= up, hz = v1[r] < mm;
-        dirs[r][c] = static_cast<std::uint8_t>((hz << 1) | (~hz & ~dg & 1u));
+        const unsigned vt = a > up, hz = v1[r] < mm;
+        dirs[r][c] = static_cast<std::uint8_t>(vt | hz << 1);
         n[r] = d + std::min(mm, v1[r]);
       } else {
         n[r] = d + std::min(std::min(up, a), v1[r]);
@@ -301,26 +283,30 @@ class StripSync {
   explicit StripSync(std::size_t strips) : done_(strips) {
     for (auto& d : done_) d.store(kNone, std::memory_order_relaxed);
   }
-  // Blocks until strip s has finished its last row up to column c.
+  // Blocks until strip s has finished its last row up to column c: spins a
+  // little (the strip above is usually one tile ahead), then sleeps.
   void wait(std::size_t s, Index c) {
     std::atomic<Index>& d = done_[s];
     for (int spin = 0; spin < 4000; ++spin)
       if (d.load(std::memory_order_acquire) >= c) return check();
-    for (Index v; (v = d.load(std::memory_order_acquire)) < c;)
-      d.wait(v, std::memory_order_acquire);
+    sleepers_.fetch_add(1);  // seq_cst: publish() sees it, or wait() sees the new value
+    for (Index v; (v = d.load()) < c;) d.wait(v);
+    sleepers_.fetch_sub(1);
     check();
   }
+  // Wakes sleepers only when there are some: a wake is a system call, and
+  // strips publish once per tile.
   void publish(std::size_t s, Index c) {
-    done_[s].store(c, std::memory_order_release);
-    done_[s].notify_all();
+    done_[s].store(c);
+    if (sleepers_.load() > 0) done_[s].notify_all();
   }
   // Stops every worker (abandoned, cancelled or failed): waiters wake and
   // leave by Stopped.
   void stop() {
     stopped_.store(true);
     for (auto& d : done_) {
-      d.store(kAll, std::memory_order_release);
-      d.notify_all();
+      d.store(kAll);
+      if (sleepers_.load() > 0) d.notify_all();
     }
   }
   bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
@@ -333,6 +319,7 @@ class StripSync {
     if (stopped()) throw Stopped{};
   }
   std::vector<std::atomic<Index>> done_;
+  std::atomic<int> sleepers_{0};
   std::atomic<bool> stopped_{false};
 };
 
@@ -343,7 +330,8 @@ class StripSync {
 // resume, continues from the g row wk.row(wk.cur) of row i0 - 1 (+inf outside
 // its range). iLast: the last row of the whole run (guards for the row after
 // i1 when more follow). dirRow(i, lo, hi, dir) receives each row's directions
-// (Dirs; codes as forwardRows); stripEnd(i, g, lo, hi) sees the last row of
+// (Dirs; bit 1: horizontal (i, j-1), else bit 0: vertical (i-1, j), else
+// diagonal); stripEnd(i, g, lo, hi) sees the last row of
 // each strip and returns false to abandon (-> nullptr). With several workers
 // both are called from the workers (for different rows at once), and so is
 // the row source. Returns the last row's g (in wk.row(wk.cur)).

@@ -10,6 +10,7 @@
 #include "match/CostSource.h"
 
 #include <string>
+#include <vector>
 
 namespace md::analysis::detail {
 
@@ -23,5 +24,12 @@ features::LocalCostRows localCostRows(const features::SegmentFeatures& R,
 
 // A row filler over `rows` (which must outlive it); thread-safe.
 match::CostView costView(const features::LocalCostRows& rows);
+
+// The features of `s` for the given markers and joints only (indices into s,
+// in that order): what a whole take's alignment keeps while the other take's
+// features are computed.
+features::SegmentFeatures subsetFeatures(const features::SegmentFeatures& s,
+                                         const std::vector<int>& markers,
+                                         const std::vector<int>& joints);
 
 }  // namespace md::analysis::detail

@@ -4,20 +4,32 @@
 // No FMA anywhere: products and sums round as in the scalar definition, so
 // every instruction set gives the same bits.
 
-// x_k for one vector of columns: |a - b(j)| for C == 1, the Euclidean norm of
-// a - b(j) for C == 3.
+// x_k for one vector of columns from the broadcast reference values a[]:
+// |a - b(j)| for C == 1, the Euclidean norm of a - b(j) for C == 3.
 template <int C, bool Partial>
-MD_KERNEL inline V::T markerValue(const KernelTerm& t, int k, const double* r, std::ptrdiff_t j,
-                                  int n) {
-  const double* b = t.tgt + static_cast<std::ptrdiff_t>(k) * C * t.tgt_stride + j;
+MD_KERNEL inline V::T markerValue(const double* b, std::ptrdiff_t stride, const V::T* a, int n) {
   if constexpr (C == 1) {
-    return V::abs(V::sub(V::template load<Partial>(b, n), V::set1(r[k])));
+    return V::abs(V::sub(V::template load<Partial>(b, n), a[0]));
   } else {
-    const V::T dx = V::sub(V::template load<Partial>(b, n), V::set1(r[3 * k]));
-    const V::T dy = V::sub(V::template load<Partial>(b + t.tgt_stride, n), V::set1(r[3 * k + 1]));
-    const V::T dz =
-        V::sub(V::template load<Partial>(b + 2 * t.tgt_stride, n), V::set1(r[3 * k + 2]));
+    const V::T dx = V::sub(V::template load<Partial>(b, n), a[0]);
+    const V::T dy = V::sub(V::template load<Partial>(b + stride, n), a[1]);
+    const V::T dz = V::sub(V::template load<Partial>(b + 2 * stride, n), a[2]);
     return V::sqrt(V::add(V::add(V::mul(dx, dx), V::mul(dy, dy)), V::mul(dz, dz)));
+  }
+}
+
+// Sum over the term's markers for U vectors of columns from j (U == 1 when
+// Partial): the reference values are broadcast once per marker for all U.
+template <int C, int U, bool Partial>
+MD_KERNEL inline void termSum(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n,
+                              V::T* s) {
+  for (int u = 0; u < U; ++u) s[u] = V::zero();
+  for (int k = 0; k < t.markers; ++k) {
+    V::T a[C];
+    for (int c = 0; c < C; ++c) a[c] = V::set1(r[C * k + c]);
+    const double* b = t.tgt + static_cast<std::ptrdiff_t>(k) * C * t.tgt_stride + j;
+    for (int u = 0; u < U; ++u)
+      s[u] = V::add(s[u], markerValue<C, Partial>(b + u * V::W, t.tgt_stride, a, n));
   }
 }
 
@@ -25,20 +37,26 @@ MD_KERNEL inline V::T markerValue(const KernelTerm& t, int k, const double* r, s
 // variance; beyond, the second pass recomputes them.
 constexpr int kKeep = 64;
 
+// x_k of marker k of the term, one vector of columns from j.
 template <int C, bool Partial>
-MD_KERNEL inline V::T termCost(const KernelTerm& t, const double* ref, std::ptrdiff_t j, int n) {
+MD_KERNEL inline V::T termValue(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n,
+                                int k) {
+  V::T a[C];
+  for (int c = 0; c < C; ++c) a[c] = V::set1(r[C * k + c]);
+  return markerValue<C, Partial>(t.tgt + static_cast<std::ptrdiff_t>(k) * C * t.tgt_stride + j,
+                                 t.tgt_stride, a, n);
+}
+
+// Population variance over the term's markers, one vector of columns.
+template <int C, bool Partial>
+MD_KERNEL inline V::T termVariance(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n) {
   const int K = t.markers;
-  const double* r = ref + t.ref_offset;
   V::T s1 = V::zero();
-  if (!t.variance) {
-    for (int k = 0; k < K; ++k) s1 = V::add(s1, markerValue<C, Partial>(t, k, r, j, n));
-    return s1;
-  }
   if (K == 0) return s1;
   V::T xs[kKeep];
   const bool keep = K <= kKeep;
   for (int k = 0; k < K; ++k) {
-    const V::T x = markerValue<C, Partial>(t, k, r, j, n);
+    const V::T x = termValue<C, Partial>(t, r, j, n, k);
     if (keep) xs[k] = x;
     s1 = V::add(s1, x);
   }
@@ -46,32 +64,44 @@ MD_KERNEL inline V::T termCost(const KernelTerm& t, const double* ref, std::ptrd
   const V::T mean = V::div(s1, count);
   V::T s2 = V::zero();
   for (int k = 0; k < K; ++k) {
-    const V::T d = V::sub(keep ? xs[k] : markerValue<C, Partial>(t, k, r, j, n), mean);
+    const V::T d = V::sub(keep ? xs[k] : termValue<C, Partial>(t, r, j, n, k), mean);
     s2 = V::add(s2, V::mul(d, d));
   }
   return V::div(s2, count);
 }
 
-template <bool Partial>
+// U vectors of columns from j (U == 1 when Partial, n columns then).
+template <int U, bool Partial>
 MD_KERNEL inline void block(const KernelTerm* terms, int nterms, const double* ref,
                             std::ptrdiff_t j, int n, double* out) {
-  V::T total = V::zero();
+  V::T total[U], c[U];
+  for (int u = 0; u < U; ++u) total[u] = V::zero();
   for (int q = 0; q < nterms; ++q) {
     const KernelTerm& t = terms[q];
-    const V::T c =
-        t.comps == 3 ? termCost<3, Partial>(t, ref, j, n) : termCost<1, Partial>(t, ref, j, n);
+    const double* r = ref + t.ref_offset;
+    if (t.variance) {
+      for (int u = 0; u < U; ++u)
+        c[u] = t.comps == 3 ? termVariance<3, Partial>(t, r, j + u * V::W, n)
+                            : termVariance<1, Partial>(t, r, j + u * V::W, n);
+    } else if (t.comps == 3) {
+      termSum<3, U, Partial>(t, r, j, n, c);
+    } else {
+      termSum<1, U, Partial>(t, r, j, n, c);
+    }
     // A single term of weight 1 is its cost exactly (no 0 + 1 * c rounding).
-    if (nterms == 1 && t.weight == 1.0)
-      total = c;
-    else
-      total = V::add(total, V::mul(V::set1(t.weight), c));
+    for (int u = 0; u < U; ++u)
+      total[u] = nterms == 1 && t.weight == 1.0 ? c[u]
+                                                : V::add(total[u], V::mul(V::set1(t.weight), c[u]));
   }
-  V::template store<Partial>(out, total, n);
+  for (int u = 0; u < U; ++u) V::template store<Partial>(out + u * V::W, total[u], n);
 }
 
 MD_KERNEL void fillRow(const KernelTerm* terms, int nterms, const double* ref, std::ptrdiff_t j0,
                        std::ptrdiff_t len, double* out) {
+  constexpr int U = 4;  // vectors per step: broadcasts shared, four sums in flight
   std::ptrdiff_t j = 0;
-  for (; j + V::W <= len; j += V::W) block<false>(terms, nterms, ref, j0 + j, V::W, out + j);
-  if (j < len) block<true>(terms, nterms, ref, j0 + j, static_cast<int>(len - j), out + j);
+  for (; j + U * V::W <= len; j += U * V::W)
+    block<U, false>(terms, nterms, ref, j0 + j, V::W, out + j);
+  for (; j + V::W <= len; j += V::W) block<1, false>(terms, nterms, ref, j0 + j, V::W, out + j);
+  if (j < len) block<1, true>(terms, nterms, ref, j0 + j, static_cast<int>(len - j), out + j);
 }
