@@ -122,8 +122,13 @@ int run(const std::vector<std::string>& args) {
     std::cerr << "motiondiff-cli info: " << msg << "\n";  // one line: file and problem
     return md::cli::kRefused;
   }
-  std::vector<int64_t> gaps;
-  for (int m = 0; m < take.markerCount(); ++m) gaps.push_back(take.gapCount(m));
+  // Gap frames per marker in one pass over the frames (validity is frame-major:
+  // a column at a time would stride through it once per marker).
+  std::vector<int64_t> gaps(static_cast<size_t>(take.markerCount()), 0);
+  for (int64_t f = 0; f < take.frameCount() && take.markerCount() > 0; ++f) {
+    const bool* v = take.valid.row(f).data();
+    for (int m = 0; m < take.markerCount(); ++m) gaps[static_cast<size_t>(m)] += !v[m];
+  }
   std::cout << (asJson ? json(take, gaps) : text(take, gaps));
   return md::cli::kOk;
 }

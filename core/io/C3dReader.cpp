@@ -5,6 +5,7 @@
 #include "io/detail/C3dBinary.h"
 #include "io/detail/C3dParameters.h"
 #include "io/detail/FileBytes.h"
+#include "io/detail/HugePages.h"
 
 #include <algorithm>
 #include <cctype>
@@ -480,6 +481,8 @@ Take decode(const ByteSource& file, const std::filesystem::path& path) {
   // Every entry is written by the decoder, so skip Take::resize's NaN fill.
   t.positions.resize(frames, 3 * static_cast<Eigen::Index>(points));
   t.valid.resize(frames, points);
+  detail::adviseHugePages(t.positions.data(), static_cast<size_t>(t.positions.size()) * 8);
+  detail::adviseHugePages(t.valid.data(), static_cast<size_t>(t.valid.size()));
   // In chunks of whole frames (about 1 MB), each through file.view().
   const int64_t chunk = frameBytes > 0 ? std::max<int64_t>(1, (1 << 20) / frameBytes) : frames;
   for (int64_t f0 = 0; f0 < frames; f0 += chunk) {
