@@ -171,12 +171,12 @@ class NestedCosts {
       for (Eigen::Index j = 0; j < len; ++j) out[j] += x[j];
     }
     if (!variance || n == 0) return;
-    const double count = n;
+    const double inv = 1.0 / n;
     double mean[kChunk], s2[kChunk];
     for (Eigen::Index c0 = 0; c0 < len; c0 += kChunk) {
       const Eigen::Index cl = std::min<Eigen::Index>(kChunk, len - c0);
       for (Eigen::Index j = 0; j < cl; ++j) {
-        mean[j] = out[c0 + j] / count;
+        mean[j] = out[c0 + j] * inv;
         s2[j] = 0.0;
       }
       for (int k = 0; k < n; ++k) {
@@ -186,7 +186,7 @@ class NestedCosts {
           s2[j] += d * d;
         }
       }
-      for (Eigen::Index j = 0; j < cl; ++j) out[c0 + j] = s2[j] / count;
+      for (Eigen::Index j = 0; j < cl; ++j) out[c0 + j] = s2[j] * inv;
     }
   }
   static constexpr Eigen::Index kChunk = 256;

@@ -35,39 +35,50 @@ MD_KERNEL inline void termSum(const KernelTerm& t, const double* r, std::ptrdiff
 
 // Up to this many markers keep their x_k between the two passes of the
 // variance; beyond, the second pass recomputes them.
-constexpr int kKeep = 64;
+constexpr int kKeep = 32;
 
-// x_k of marker k of the term, one vector of columns from j.
-template <int C, bool Partial>
-MD_KERNEL inline V::T termValue(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n,
-                                int k) {
+// x_k of marker k of the term for U vectors of columns from j.
+template <int C, int U, bool Partial>
+MD_KERNEL inline void termValues(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n,
+                                 int k, V::T* x) {
   V::T a[C];
   for (int c = 0; c < C; ++c) a[c] = V::set1(r[C * k + c]);
-  return markerValue<C, Partial>(t.tgt + static_cast<std::ptrdiff_t>(k) * C * t.tgt_stride + j,
-                                 t.tgt_stride, a, n);
+  const double* b = t.tgt + static_cast<std::ptrdiff_t>(k) * C * t.tgt_stride + j;
+  for (int u = 0; u < U; ++u) x[u] = markerValue<C, Partial>(b + u * V::W, t.tgt_stride, a, n);
 }
 
-// Population variance over the term's markers, one vector of columns.
-template <int C, bool Partial>
-MD_KERNEL inline V::T termVariance(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n) {
+// Population variance over the term's markers for U vectors of columns:
+// mean = sum / K, then the mean of the squared deviations (both as a product
+// with 1 / K).
+template <int C, int U, bool Partial>
+MD_KERNEL inline void termVariance(const KernelTerm& t, const double* r, std::ptrdiff_t j, int n,
+                                   V::T* out) {
   const int K = t.markers;
-  V::T s1 = V::zero();
-  if (K == 0) return s1;
-  V::T xs[kKeep];
+  for (int u = 0; u < U; ++u) out[u] = V::zero();
+  if (K == 0) return;
+  V::T xs[kKeep][U], x[U], s1[U], mean[U];
   const bool keep = K <= kKeep;
+  for (int u = 0; u < U; ++u) s1[u] = V::zero();
   for (int k = 0; k < K; ++k) {
-    const V::T x = termValue<C, Partial>(t, r, j, n, k);
-    if (keep) xs[k] = x;
-    s1 = V::add(s1, x);
+    termValues<C, U, Partial>(t, r, j, n, k, x);
+    for (int u = 0; u < U; ++u) {
+      if (keep) xs[k][u] = x[u];
+      s1[u] = V::add(s1[u], x[u]);
+    }
   }
-  const V::T count = V::set1(static_cast<double>(K));
-  const V::T mean = V::div(s1, count);
-  V::T s2 = V::zero();
+  const V::T inv = V::set1(1.0 / K);
+  for (int u = 0; u < U; ++u) mean[u] = V::mul(s1[u], inv);
   for (int k = 0; k < K; ++k) {
-    const V::T d = V::sub(keep ? xs[k] : termValue<C, Partial>(t, r, j, n, k), mean);
-    s2 = V::add(s2, V::mul(d, d));
+    if (keep)
+      for (int u = 0; u < U; ++u) x[u] = xs[k][u];
+    else
+      termValues<C, U, Partial>(t, r, j, n, k, x);
+    for (int u = 0; u < U; ++u) {
+      const V::T d = V::sub(x[u], mean[u]);
+      out[u] = V::add(out[u], V::mul(d, d));
+    }
   }
-  return V::div(s2, count);
+  for (int u = 0; u < U; ++u) out[u] = V::mul(out[u], inv);
 }
 
 // U vectors of columns from j (U == 1 when Partial, n columns then).
@@ -80,9 +91,10 @@ MD_KERNEL inline void block(const KernelTerm* terms, int nterms, const double* r
     const KernelTerm& t = terms[q];
     const double* r = ref + t.ref_offset;
     if (t.variance) {
-      for (int u = 0; u < U; ++u)
-        c[u] = t.comps == 3 ? termVariance<3, Partial>(t, r, j + u * V::W, n)
-                            : termVariance<1, Partial>(t, r, j + u * V::W, n);
+      if (t.comps == 3)
+        termVariance<3, U, Partial>(t, r, j, n, c);
+      else
+        termVariance<1, U, Partial>(t, r, j, n, c);
     } else if (t.comps == 3) {
       termSum<3, U, Partial>(t, r, j, n, c);
     } else {
@@ -90,8 +102,8 @@ MD_KERNEL inline void block(const KernelTerm* terms, int nterms, const double* r
     }
     // A single term of weight 1 is its cost exactly (no 0 + 1 * c rounding).
     for (int u = 0; u < U; ++u)
-      total[u] = nterms == 1 && t.weight == 1.0 ? c[u]
-                                                : V::add(total[u], V::mul(V::set1(t.weight), c[u]));
+      total[u] =
+          nterms == 1 && t.weight == 1.0 ? c[u] : V::add(total[u], V::mul(V::set1(t.weight), c[u]));
   }
   for (int u = 0; u < U; ++u) V::template store<Partial>(out + u * V::W, total[u], n);
 }

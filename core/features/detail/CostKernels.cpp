@@ -40,7 +40,6 @@ struct V {
   MD_KERNEL static T add(T a, T b) { return _mm_add_pd(a, b); }
   MD_KERNEL static T sub(T a, T b) { return _mm_sub_pd(a, b); }
   MD_KERNEL static T mul(T a, T b) { return _mm_mul_pd(a, b); }
-  MD_KERNEL static T div(T a, T b) { return _mm_div_pd(a, b); }
   MD_KERNEL static T sqrt(T a) { return _mm_sqrt_pd(a); }
   MD_KERNEL static T abs(T a) { return _mm_andnot_pd(_mm_set1_pd(-0.0), a); }
 };
@@ -75,7 +74,6 @@ struct V {
   MD_KERNEL static T add(T a, T b) { return _mm256_add_pd(a, b); }
   MD_KERNEL static T sub(T a, T b) { return _mm256_sub_pd(a, b); }
   MD_KERNEL static T mul(T a, T b) { return _mm256_mul_pd(a, b); }
-  MD_KERNEL static T div(T a, T b) { return _mm256_div_pd(a, b); }
   MD_KERNEL static T sqrt(T a) { return _mm256_sqrt_pd(a); }
   MD_KERNEL static T abs(T a) { return _mm256_andnot_pd(_mm256_set1_pd(-0.0), a); }
 };
@@ -108,7 +106,6 @@ struct V {
   MD_KERNEL static T add(T a, T b) { return _mm512_add_pd(a, b); }
   MD_KERNEL static T sub(T a, T b) { return _mm512_sub_pd(a, b); }
   MD_KERNEL static T mul(T a, T b) { return _mm512_mul_pd(a, b); }
-  MD_KERNEL static T div(T a, T b) { return _mm512_div_pd(a, b); }
   // The masked form: GCC 12 warns about the undefined pass-through of the plain one.
   MD_KERNEL static T sqrt(T a) { return _mm512_maskz_sqrt_pd(static_cast<__mmask8>(0xFF), a); }
   MD_KERNEL static T abs(T a) { return _mm512_andnot_pd(_mm512_set1_pd(-0.0), a); }
