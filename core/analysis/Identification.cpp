@@ -121,78 +121,73 @@ double dtwNormalized(const SegmentFeatures& R, const SegmentFeatures& T,
   return match::dtwCost(detail::costView(rows), opts).normalized;
 }
 
-// The nested top-n costs of one pair: each ranked marker's x_k(i, j) once
-// (k-major rows), then for every n the sum or population variance over the
-// first n, by the row kernel's arithmetic (two passes, no FMA), so a sweep row
-// equals identify() with that n bit for bit.
+// The nested top-n costs of one pair: each ranked marker's x_k(i, j) once per
+// row, then for every n its cost matrix (sum, or population variance over the
+// first n) by the row kernel's arithmetic (sums in marker order, two passes),
+// so a sweep row equals identify() with that n bit for bit on the project's
+// build. Segments are short: n matrices of N x M fit, and the DTWs then read
+// them directly.
 class NestedCosts {
  public:
-  // Whether `markers` per-marker matrices of R x T fit the memory allowed.
+  // Whether `markers` cost matrices of R x T fit the memory allowed.
   static bool fits(const SegmentFeatures& R, const SegmentFeatures& T, int markers) {
     return static_cast<double>(markers) * R.frames * T.frames <= kMaxValues;
   }
-  NestedCosts(const SegmentFeatures& R, const SegmentFeatures& T, Criterion base,
+  NestedCosts(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c,
               const std::vector<int>& ranked, const std::string& target)
-      : n_(R.frames), m_(T.frames), k_(static_cast<int>(ranked.size())) {
-    x_.resize(static_cast<size_t>(k_) * static_cast<size_t>(n_) * static_cast<size_t>(m_));
-    for (int k = 0; k < k_; ++k) {
-      const features::LocalCostRows one(R, T, {{base, {ranked[static_cast<size_t>(k)]}, 1.0}},
-                                        target);
-      for (Eigen::Index i = 0; i < n_; ++i) one.fill(i, 0, m_ - 1, at(k, i));
+      : n_(R.frames),
+        m_(T.frames),
+        k_(static_cast<int>(ranked.size())),
+        cells_(static_cast<size_t>(n_) * static_cast<size_t>(m_)),
+        costs_(new double[cells_ * static_cast<size_t>(k_)]) {
+    std::vector<features::LocalCostRows> one;
+    for (int k = 0; k < k_; ++k)
+      one.emplace_back(R, T,
+                       std::vector<features::CostTerm>{
+                           {features::baseQuantity(c), {ranked[static_cast<size_t>(k)]}, 1.0}},
+                       target);
+    const size_t M = static_cast<size_t>(m_);
+    std::vector<double> x(static_cast<size_t>(k_) * M), sum(M), mean(M), dev(M);
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      for (int k = 0; k < k_; ++k) one[static_cast<size_t>(k)].fill(i, 0, m_ - 1, &x[k * M]);
+      std::fill(sum.begin(), sum.end(), 0.0);
+      for (int n = 1; n <= k_; ++n) {
+        const double* xn = &x[static_cast<size_t>(n - 1) * M];
+        for (size_t j = 0; j < M; ++j) sum[j] += xn[j];
+        double* out = row(n, i);
+        if (!features::isVariance(c)) {
+          std::copy(sum.begin(), sum.end(), out);
+          continue;
+        }
+        const double inv = 1.0 / n;
+        for (size_t j = 0; j < M; ++j) {
+          mean[j] = sum[j] * inv;
+          dev[j] = 0.0;
+        }
+        for (int k = 0; k < n; ++k) {
+          const double* xk = &x[static_cast<size_t>(k) * M];
+          for (size_t j = 0; j < M; ++j) {
+            const double d = xk[j] - mean[j];
+            dev[j] += d * d;
+          }
+        }
+        for (size_t j = 0; j < M; ++j) out[j] = dev[j] * inv;
+      }
     }
   }
-  // The DTW's row filler for the first n markers (variance: population variance).
-  match::CostView view(int n, bool variance) const {
-    return match::CostView::rowFiller(
-        n_, m_, [this, n, variance](match::Index i, match::Index j0, match::Index j1, double* out) {
-          row(n, variance, i, j0, j1, out);
-        });
-  }
+  // The cost matrix of the first n markers, for the DTW.
+  match::CostView view(int n) const { return match::CostView::raw(row(n, 0), n_, m_, m_); }
 
  private:
   static constexpr double kMaxValues = 16e6;  // 128 MB of doubles per pair
-  const double* at(int k, Eigen::Index i) const {
-    return x_.data() + (static_cast<size_t>(k) * static_cast<size_t>(n_) + static_cast<size_t>(i)) *
-                           static_cast<size_t>(m_);
+  double* row(int n, Eigen::Index i) const {
+    return costs_.get() + static_cast<size_t>(n - 1) * cells_ +
+           static_cast<size_t>(i) * static_cast<size_t>(m_);
   }
-  double* at(int k, Eigen::Index i) {
-    return x_.data() + (static_cast<size_t>(k) * static_cast<size_t>(n_) + static_cast<size_t>(i)) *
-                           static_cast<size_t>(m_);
-  }
-#if !defined(__clang__)
-  __attribute__((optimize("fp-contract=off")))
-#endif
-  void
-  row(int n, bool variance, Eigen::Index i, Eigen::Index j0, Eigen::Index j1, double* out) const {
-    const Eigen::Index len = j1 - j0 + 1;
-    for (Eigen::Index j = 0; j < len; ++j) out[j] = 0.0;
-    for (int k = 0; k < n; ++k) {
-      const double* x = at(k, i) + j0;
-      for (Eigen::Index j = 0; j < len; ++j) out[j] += x[j];
-    }
-    if (!variance || n == 0) return;
-    const double inv = 1.0 / n;
-    double mean[kChunk], s2[kChunk];
-    for (Eigen::Index c0 = 0; c0 < len; c0 += kChunk) {
-      const Eigen::Index cl = std::min<Eigen::Index>(kChunk, len - c0);
-      for (Eigen::Index j = 0; j < cl; ++j) {
-        mean[j] = out[c0 + j] * inv;
-        s2[j] = 0.0;
-      }
-      for (int k = 0; k < n; ++k) {
-        const double* x = at(k, i) + j0 + c0;
-        for (Eigen::Index j = 0; j < cl; ++j) {
-          const double d = x[j] - mean[j];
-          s2[j] += d * d;
-        }
-      }
-      for (Eigen::Index j = 0; j < cl; ++j) out[c0 + j] = s2[j] * inv;
-    }
-  }
-  static constexpr Eigen::Index kChunk = 256;
   Eigen::Index n_, m_;
   int k_;
-  std::vector<double> x_;
+  size_t cells_;
+  std::unique_ptr<double[]> costs_;  // not value-initialised: every cell is written
 };
 
 std::vector<std::string> attentionNames(const SegmentFeatures& R, Criterion c,
@@ -393,10 +388,10 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
                                         item.id.file, dtw));
             continue;
           }
-          const NestedCosts nested(ref, item.f, features::baseQuantity(c), top, item.id.file);
+          const NestedCosts nested(ref, item.f, c, top, item.id.file);
           for (int n = 1; n <= limit; ++n)
             if (int row = rowOf(c, n); row >= 0)
-              keep(row, match::dtwCost(nested.view(n, features::isVariance(c)), dtw).normalized);
+              keep(row, match::dtwCost(nested.view(n), dtw).normalized);
         }
       }
     } catch (const match::Cancelled&) {
