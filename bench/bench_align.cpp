@@ -6,7 +6,8 @@
 // both takes loaded.
 //
 // range(0): tenths of a minute per take (5 .. 100); range(1): 0 = the default criterion
-// (acceleration, n = 8), 1 = distance, n = 8. For memory against N run one
+// (acceleration, n = 8), 1 = distance, n = 8; range(2): DTW workers (0: all
+// cores, 1: one, for the CPU time of one core). For memory against N run one
 // length per process: --benchmark_filter='WholeTakes/100/'.
 #include "BenchSupport.h"
 #include "analysis/Alignment.h"
@@ -87,6 +88,7 @@ void BM_WholeTakes(benchmark::State& st) {
   if (st.range(1) == 1) s.criterion.criterion = features::Criterion::Distance;
   analysis::AlignControl control;
   control.per_marker = true;
+  control.threads = static_cast<unsigned>(st.range(2));
   double grown = 0, cost = 0, before = 0, cpu = 0;
   size_t pathLength = 0;
   const analysis::AlignEstimate est = analysis::estimateAlignment(frames, frames, s, control);
@@ -115,11 +117,14 @@ void BM_WholeTakes(benchmark::State& st) {
   st.counters["path"] = static_cast<double>(pathLength);
   st.counters["load"] = md::bench::loadAverage();
   st.SetLabel(std::string(st.range(1) == 1 ? "distance n=8" : "acceleration n=8") +
+              (st.range(2) == 1 ? ", 1 worker" : ", all cores") +
               (est.divide_and_conquer ? ", divide and conquer" : ", directions") + ", cost " +
               std::to_string(cost));
 }
 BENCHMARK(BM_WholeTakes)
-    ->ArgsProduct({{5, 25, 50, 100}, {0, 1}})
+    ->ArgsProduct({{5, 25, 50, 100}, {0, 1}, {0}})
+    ->Args({100, 0, 1})
+    ->Args({100, 1, 1})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->Iterations(1);
