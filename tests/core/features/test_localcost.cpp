@@ -1,3 +1,4 @@
+#include "RandomFeatures.h"
 #include "features/Attention.h"
 #include "features/Criterion.h"
 #include "features/LocalCost.h"
@@ -10,32 +11,9 @@
 
 using namespace md::features;
 
-namespace {
+using test::randomFeatures;
 
-// Small random features: positions in +-1000 mm, speeds, accelerations, angles.
-SegmentFeatures randomFeatures(int frames, int markers, int joints, unsigned seed) {
-  std::mt19937 g(seed);
-  std::uniform_real_distribution<double> u(-1000, 1000), pos(0, 1);
-  SegmentFeatures s;
-  s.frames = frames;
-  s.markers = markers;
-  s.joints = joints;
-  s.rate_hz = 80;
-  s.last = frames - 1;
-  s.pos.resize(frames, 3 * markers);
-  s.speed.resize(frames, markers);
-  s.accel.resize(frames, markers);
-  s.angle.resize(frames, joints);
-  for (Eigen::Index i = 0; i < s.pos.size(); ++i) s.pos.data()[i] = u(g);
-  for (Eigen::Index i = 0; i < s.speed.size(); ++i) s.speed.data()[i] = 3000 * pos(g);
-  for (Eigen::Index i = 0; i < s.accel.size(); ++i) s.accel.data()[i] = 50000 * pos(g);
-  for (Eigen::Index i = 0; i < s.angle.size(); ++i) s.angle.data()[i] = 180 * pos(g);
-  for (int m = 0; m < markers; ++m)
-    s.marker_names.push_back(std::string(1, 'M').append(std::to_string(m)));
-  for (int j = 0; j < joints; ++j)
-    s.joint_names.push_back(std::string(1, 'J').append(std::to_string(j)));
-  return s;
-}
+namespace {
 
 // The per-marker quantity x_m(i, j) by definition, with plain loops.
 double quantity(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c, int m, int i,

@@ -15,6 +15,8 @@
 namespace md::match::test {
 
 inline constexpr double kInf = std::numeric_limits<double>::infinity();
+inline constexpr StepPattern kPatterns[] = {StepPattern::Symmetric2, StepPattern::Symmetric1,
+                                            StepPattern::Asymmetric};
 
 // g(N-1, M-1); band may be null (all cells allowed).
 inline double bruteDtw(const Eigen::MatrixXd& d, StepPattern p, const Band* band = nullptr) {

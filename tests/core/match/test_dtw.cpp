@@ -19,8 +19,7 @@ using test::bruteDtw;
 using test::kInf;
 using test::randomCost;
 
-constexpr StepPattern kPatterns[] = {StepPattern::Symmetric2, StepPattern::Symmetric1,
-                                     StepPattern::Asymmetric};
+using test::kPatterns;
 
 void expectNear(double a, double b, const std::string& what) {
   if (a == kInf || b == kInf) {

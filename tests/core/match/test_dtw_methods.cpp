@@ -18,8 +18,7 @@ using test::bruteDtw;
 using test::kInf;
 using test::randomCost;
 
-constexpr StepPattern kPatterns[] = {StepPattern::Symmetric2, StepPattern::Symmetric1,
-                                     StepPattern::Asymmetric};
+using test::kPatterns;
 
 std::string name(StepPattern p, Index n, Index m, double band) {
   return std::string(toString(p)) + " " + std::to_string(n) + "x" + std::to_string(m) + " band " +
