@@ -13,6 +13,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <immintrin.h>
+
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -246,26 +248,52 @@ BENCHMARK(BM_CostInLoopThreads)
 
 // d(i, j) = sum over D dimensions of (a_d(i) - b_d(j))^2, the squared
 // Euclidean inner distance of dtaidistance's dtw_distance_ndim, vectorised
-// over j from a component-major copy of b (one clone per instruction set).
+// over j from a component-major copy of b: 32 columns at a time in registers
+// over the dimensions (AVX-512 when the machine has it, else plain loops).
 struct SquaredEuclid {
   int dims;
   std::vector<double> a;   // row-major: a[i * dims + d]
   std::vector<double> bt;  // component-major: bt[d * m + j]
   Index m;
-  __attribute__((target_clones("avx512f", "avx2", "default"))) void fill(Index i, Index j0,
-                                                                         Index j1,
-                                                                         double* out) const {
+  bool wide = md::features::detail::bestIsa() == md::features::detail::Isa::Avx512;
+
+  void fill(Index i, Index j0, Index j1, double* out) const {
     const Index len = j1 - j0 + 1;
     const double* ai = a.data() + i * dims;
-    for (Index j = 0; j < len; ++j) out[j] = 0.0;
-    for (int d = 0; d < dims; ++d) {
-      const double x = ai[d];
-      const double* b = bt.data() + d * m + j0;
-      for (Index j = 0; j < len; ++j) {
-        const double t = b[j] - x;
-        out[j] += t * t;
+    Index j = wide ? fill512(ai, j0, len, out) : 0;
+    for (; j < len; ++j) {
+      double acc = 0;
+      for (int d = 0; d < dims; ++d) {
+        const double t = bt[static_cast<size_t>(d * m + j0 + j)] - ai[d];
+        acc += t * t;
       }
+      out[j] = acc;
     }
+  }
+  // Whole blocks of 32 columns; returns how many columns it wrote.
+  __attribute__((target("avx512f"))) Index fill512(const double* ai, Index j0, Index len,
+                                                   double* out) const {
+    Index j = 0;
+    for (; j + 32 <= len; j += 32) {
+      __m512d s0 = _mm512_setzero_pd(), s1 = s0, s2 = s0, s3 = s0;
+      for (int d = 0; d < dims; ++d) {
+        const __m512d x = _mm512_set1_pd(ai[d]);
+        const double* b = bt.data() + d * m + j0 + j;
+        const __m512d t0 = _mm512_sub_pd(_mm512_loadu_pd(b), x);
+        const __m512d t1 = _mm512_sub_pd(_mm512_loadu_pd(b + 8), x);
+        const __m512d t2 = _mm512_sub_pd(_mm512_loadu_pd(b + 16), x);
+        const __m512d t3 = _mm512_sub_pd(_mm512_loadu_pd(b + 24), x);
+        s0 = _mm512_fmadd_pd(t0, t0, s0);
+        s1 = _mm512_fmadd_pd(t1, t1, s1);
+        s2 = _mm512_fmadd_pd(t2, t2, s2);
+        s3 = _mm512_fmadd_pd(t3, t3, s3);
+      }
+      _mm512_storeu_pd(out + j, s0);
+      _mm512_storeu_pd(out + j + 8, s1);
+      _mm512_storeu_pd(out + j + 16, s2);
+      _mm512_storeu_pd(out + j + 24, s3);
+    }
+    return j;
   }
 };
 
