@@ -224,6 +224,38 @@ void BM_CostInLoopIsa(benchmark::State& st) {
 }
 BENCHMARK(BM_CostInLoopIsa)->DenseRange(0, 2)->Unit(benchmark::kMillisecond);
 
+// The bound of distance n = 8 on this machine: eight double-precision square
+// roots per cell and nothing else (AVX-512 when available, else SSE2), over
+// rows of 2000 in the first-level cache.
+__attribute__((target("avx512f"))) void sqrt8x512(const double* x, Index m, double* out) {
+  for (Index j = 0; j + 8 <= m; j += 8) {
+    __m512d s = _mm512_setzero_pd();
+    for (int k = 0; k < 8; ++k)
+      s = _mm512_add_pd(s, _mm512_maskz_sqrt_pd(0xFF, _mm512_loadu_pd(x + k * m + j)));
+    _mm512_storeu_pd(out + j, s);
+  }
+}
+void sqrt8x128(const double* x, Index m, double* out) {
+  for (Index j = 0; j + 2 <= m; j += 2) {
+    __m128d s = _mm_setzero_pd();
+    for (int k = 0; k < 8; ++k) s = _mm_add_pd(s, _mm_sqrt_pd(_mm_loadu_pd(x + k * m + j)));
+    _mm_storeu_pd(out + j, s);
+  }
+}
+void BM_SquareRootsOnly(benchmark::State& st) {
+  const Index m = 2000;
+  std::vector<double> x(static_cast<size_t>(8 * m)), out(static_cast<size_t>(m));
+  for (size_t k = 0; k < x.size(); ++k) x[k] = 1.0 + static_cast<double>(k % 977);
+  const bool wide = md::features::detail::bestIsa() == md::features::detail::Isa::Avx512;
+  for (auto _ : st) {
+    for (Index i = 0; i < 2000; ++i) (wide ? sqrt8x512 : sqrt8x128)(x.data(), m, out.data());
+    benchmark::DoNotOptimize(out.data());
+  }
+  setCells(st, 2000.0 * static_cast<double>(m));
+  st.SetLabel(wide ? "8 sqrt per cell, avx512" : "8 sqrt per cell, sse2");
+}
+BENCHMARK(BM_SquareRootsOnly)->Unit(benchmark::kMillisecond);
+
 // Two workers on one DTW (parallel strips), distance n = 8, 10 % band on
 // 20,000 x 20,000 (wall time: use --benchmark_filter and compare with 1).
 void BM_CostInLoopThreads(benchmark::State& st) {
