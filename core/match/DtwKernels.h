@@ -283,6 +283,7 @@ class StripSync {
   explicit StripSync(std::size_t strips) : done_(strips) {
     for (auto& d : done_) d.store(kNone, std::memory_order_relaxed);
   }
+  bool ready(std::size_t s, Index c) const { return done_[s].load(std::memory_order_acquire) >= c; }
   // Blocks until strip s has finished its last row up to column c: spins a
   // little (the strip above is usually one tile ahead), then sleeps.
   void wait(std::size_t s, Index c) {
@@ -394,18 +395,32 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
       const Index* lo;
       const Index* hi;
       double* const* scratch;
-      void before(Index ta, Index tb) {
-        // This tile's costs first: they do not depend on the strip above.
+      Index filled[KMax];  // row r's costs are in scratch up to column filled[r]
+      // Costs of every step up to t (row r: columns up to t - r).
+      void fillTo(Index t) {
         if constexpr (Src::kFills)
           for (int r = 0; r < K; ++r)
-            src.part(i + r, std::max(ta - r, lo[r]), std::min(tb - r, hi[r]), scratch[r]);
-        // Row 0 reads the row above at columns up to min(tb, hi[0]).
-        if (sync && s > 0) sync->wait(s - 1, std::min(tb, hi[0]));
+            if (const Index b = std::min(t - r, hi[r]); b > filled[r]) {
+              src.part(i + r, filled[r] + 1, b, scratch[r]);
+              filled[r] = b;
+            }
+      }
+      void before(Index, Index tb) {
+        // This tile's costs first: they do not depend on the strip above.
+        fillTo(tb);
+        if (!sync || s == 0) return;
+        // Row 0 reads the row above at columns up to min(tb, hi[0]). While it
+        // is not there yet, the next tiles' costs are useful work.
+        const Index need = std::min(tb, hi[0]), last = hi[K - 1] + K - 1;
+        for (Index ahead = tb; Src::kFills && ahead < last && !sync->ready(s - 1, need);)
+          fillTo(ahead = std::min(last, ahead + kTile));
+        sync->wait(s - 1, need);
       }
       void after(Index tb) {
         if (sync) sync->publish(s, tb - (K - 1));
       }
-    } tile{src, parallel ? &sync : nullptr, s, i, K, lo, hi, scratch};
+    } tile{src, parallel ? &sync : nullptr, s, i, K, lo, hi, scratch, {}};
+    for (int r = 0; r < K; ++r) tile.filled[r] = lo[r] - 1;
     switch (K) {
       case 8:
         stripRows<P, 8, Dirs>(rows, lo, hi, prev, out, dirs, tile);
