@@ -67,7 +67,12 @@ DtwResult costImpl(const Src& src, Index n, Index m, const DtwOptions& o) {
 // Each row starts on a byte, so workers filling different rows never share one.
 class PackedDirs {
  public:
-  PackedDirs(const Ranges& rg, Index i0, Index i1) : i0_(i0) {
+  PackedDirs() = default;
+  PackedDirs(const Ranges& rg, Index i0, Index i1) { reset(rg, i0, i1); }
+  // Every byte of a row is written by setRow: a reused PackedDirs keeps its
+  // memory and needs no clearing.
+  void reset(const Ranges& rg, Index i0, Index i1) {
+    i0_ = i0;
     const std::size_t rows = static_cast<std::size_t>(i1 - i0 + 1);
     off_.resize(rows + 1);
     lo_.resize(rows);
@@ -78,7 +83,7 @@ class PackedDirs {
       const std::size_t cells = static_cast<std::size_t>(std::max<Index>(rg.hi(i) - lo_[k] + 1, 0));
       off_[k + 1] = off_[k] + (cells + 3) / 4 * 4;
     }
-    bits_.assign(off_[rows] / 4, 0);
+    bits_.resize(off_[rows] / 4);
   }
   static std::size_t bytes(double cells, std::size_t rows) {
     return static_cast<std::size_t>(cells / 4) + rows * (1 + sizeof(std::size_t) + sizeof(Index));
@@ -101,7 +106,7 @@ class PackedDirs {
   }
 
  private:
-  Index i0_;
+  Index i0_ = 0;
   std::vector<std::size_t> off_;
   std::vector<Index> lo_;
   std::vector<std::uint8_t> bits_;
@@ -201,14 +206,14 @@ class PathSolver {
       return true;
     };
     if constexpr (P != StepPattern::Asymmetric) {
-      StripWork wk;
+      StripWork& wk = strip_;
       wk.reset(rg.j0, rg.j1, Src::kFills, false, threads_);
       load(start, wk.row(0), rg.j1);
       auto none = [](Index, Index, Index, const std::uint8_t*) {};
       return stripForward<P, false>(src_, a, b, rg, wk, none, keep, o_.cancel, start != nullptr,
                                     b)[rg.j1];
     } else {
-      Work wk;
+      Work& wk = rows_;
       wk.reset(rg.j0, rg.j1);
       load(start, wk.ga(), rg.j1);
       auto hook = [&](Index i, const double* g, Index lo, Index hi, const std::uint8_t*) {
@@ -230,10 +235,11 @@ class PathSolver {
   // it enters row a - 1 at. Returns g(b, jEnd) (kInf: no path, none traced).
   double leafPass(Index a, Index b, Index jEnd, const Row* start, Index* enter) {
     const Ranges rg{&band_, 0, jEnd};
-    PackedDirs dirs(rg, a, b);
+    PackedDirs& dirs = dirs_;
+    dirs.reset(rg, a, b);
     double cost;
     if constexpr (P != StepPattern::Asymmetric) {
-      StripWork wk;
+      StripWork& wk = strip_;
       wk.reset(0, jEnd, Src::kFills, true, threads_);
       load(start, wk.row(0), jEnd);
       auto dirRow = [&](Index i, Index lo, Index hi, const std::uint8_t* dir) {
@@ -243,7 +249,7 @@ class PathSolver {
       cost = stripForward<P, true>(src_, a, b, rg, wk, dirRow, more, o_.cancel, start != nullptr,
                                    b)[jEnd];
     } else {
-      Work wk;
+      Work& wk = rows_;
       wk.reset(0, jEnd);
       load(start, wk.ga(), jEnd);
       auto hook = [&](Index i, const double*, Index lo, Index hi, const std::uint8_t* dir) {
@@ -309,6 +315,10 @@ class PathSolver {
   int threads_;
   std::size_t leaf_, cp_;
   WarpingPath& rev_;
+  // Buffers reused by every pass and block (fresh pages cost a fault each).
+  StripWork strip_;
+  Work rows_;
+  PackedDirs dirs_;
 };
 
 template <class Src>

@@ -252,7 +252,10 @@ struct StripWork {
     threads = std::max(1, nthreads);
     cur = 0;
     const std::size_t uw = static_cast<std::size_t>(w);
-    g.assign(static_cast<std::size_t>(threads) + 1, std::vector<double>(uw + 4, kInf));
+    // assign() keeps a buffer's memory when it is large enough: a reused
+    // StripWork (divide and conquer's blocks) touches no fresh pages.
+    g.resize(static_cast<std::size_t>(threads) + 1);
+    for (auto& r : g) r.assign(uw + 4, kInf);
     const std::size_t per = KMax * uw * static_cast<std::size_t>(threads);
     cost.assign(needCost ? per : 0, 0.0);
     dir.assign(needDirs ? per : 0, 0);
