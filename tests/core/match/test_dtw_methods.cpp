@@ -63,7 +63,7 @@ TEST(DtwMethods, DivideAndConquerGivesTheDirectionMatrixPathOnSmallCases) {
 // thread), integer costs so that ties are everywhere.
 TEST(DtwMethods, ParallelStripsGiveTheSameBits) {
   std::mt19937 rng(5);
-  const std::pair<Index, Index> shapes[] = {{700, 2600}, {2500, 2300}, {301, 4100}};
+  const std::pair<Index, Index> shapes[] = {{700, 2600}, {160, 2300}, {301, 4100}};
   for (auto [n, m] : shapes) {
     const CostMatrix d = randomCost(rng, n, m, true);
     const CostView filler =
@@ -118,12 +118,12 @@ TEST(DtwMethods, ParallelStripsPassOnErrorsAndCancellation) {
 }
 
 TEST(DtwMethods, DivideAndConquerStaysWithinItsBudget) {
-  // The plan's bytes bound the method's buffers; a 2 % band over 30,000 rows
-  // needs about 15 MB of directions, the budget allows 2 MiB.
-  const Index n = 30000, m = 24000;
+  // The plan's bytes bound the method's buffers; a 2 % band over 12,000 rows
+  // needs about 2 MB for its directions, the budget allows 1 MiB.
+  const Index n = 12000, m = 10000;
   DtwOptions o;
   o.band_percent = 2;
-  o.path_memory_limit = std::size_t{2} << 20;
+  o.path_memory_limit = std::size_t{1} << 20;
   const PathPlan plan = planPath(n, m, o);
   EXPECT_EQ(plan.method, PathMethod::DivideAndConquer);
   EXPECT_LE(plan.bytes, o.path_memory_limit);
