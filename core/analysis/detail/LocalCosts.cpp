@@ -1,5 +1,6 @@
 #include "analysis/detail/LocalCosts.h"
 
+#include "features/Attention.h"
 #include "features/SegmentCost.h"
 
 namespace md::analysis::detail {
@@ -19,6 +20,31 @@ match::CostView costView(const features::LocalCostRows& rows) {
   return match::CostView::rowFiller(rows.rows(), rows.cols(),
                                     [&rows](match::Index i, match::Index j0, match::Index j1,
                                             double* out) { rows.fill(i, j0, j1, out); });
+}
+
+void withLocalCosts(const features::SegmentFeatures& R, const features::SegmentFeatures& T,
+                    const features::CriterionOptions& opts, const std::string& targetFile,
+                    const std::function<void()>& poll, const std::function<void()>& afterMarker,
+                    const std::function<void(const double* data)>& use) {
+  const features::LocalCostRows rows = localCostRows(R, T, opts, targetFile);
+  const Eigen::Index n = rows.rows(), m = rows.cols();
+  const int ticks =
+      static_cast<int>(features::selectAttention(
+                           R,
+                           features::baseQuantity(opts.criterion == features::Criterion::Combined
+                                                      ? features::Criterion::Distance
+                                                      : opts.criterion),
+                           opts, true)
+                           .size());
+  match::CostMatrix local(n, m);
+  int done = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    if (i % 64 == 0) poll();
+    rows.fill(i, 0, m - 1, local.row(i).data());
+    for (; done < ticks && (i + 1) * ticks >= (done + 1) * n; ++done) afterMarker();
+  }
+  poll();
+  use(local.data());
 }
 
 features::SegmentFeatures subsetFeatures(const features::SegmentFeatures& s,

@@ -9,6 +9,7 @@
 #include "features/SegmentFeatures.h"
 #include "match/CostSource.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,16 @@ features::LocalCostRows localCostRows(const features::SegmentFeatures& R,
 
 // A row filler over `rows` (which must outlive it); thread-safe.
 match::CostView costView(const features::LocalCostRows& rows);
+
+// The whole N x M matrix of localCostRows(), for callers that ask for it
+// explicitly (prefer costView: no N x M buffer): handed to `use` as row-major
+// memory (stride M) that lives only for the call. `poll` is called every few
+// rows (it may throw to cancel), `afterMarker` once per attention marker as
+// the rows progress (progress).
+void withLocalCosts(const features::SegmentFeatures& R, const features::SegmentFeatures& T,
+                    const features::CriterionOptions& opts, const std::string& targetFile,
+                    const std::function<void()>& poll, const std::function<void()>& afterMarker,
+                    const std::function<void(const double* data)>& use);
 
 // The features of `s` for the given markers and joints only (indices into s,
 // in that order): what a whole take's alignment keeps while the other take's
