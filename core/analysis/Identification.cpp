@@ -1,5 +1,6 @@
 #include "analysis/Identification.h"
 
+#include "analysis/detail/LocalCosts.h"
 #include "analysis/detail/Parallel.h"
 #include "features/Attention.h"
 #include "features/LocalCost.h"
@@ -111,11 +112,83 @@ Pool buildPool(const std::vector<PreparedTake>& references,
 
 bool isCancelled(const RunControl& c) { return c.cancel && c.cancel->load(); }
 
-// DTW over a column-major Eigen cost matrix (as features produce it).
-double dtwNormalized(const Eigen::MatrixXd& cost, const match::DtwOptions& opts) {
-  match::CostMatrix rm = cost;
-  return match::dtwCost(match::CostRef(rm), opts).normalized;
+// The normalised DTW cost of R against T under `terms`, costs computed a row
+// at a time inside the recursion.
+double dtwNormalized(const SegmentFeatures& R, const SegmentFeatures& T,
+                     const std::vector<features::CostTerm>& terms, const std::string& target,
+                     const match::DtwOptions& opts) {
+  const features::LocalCostRows rows(R, T, terms, target);
+  return match::dtwCost(detail::costView(rows), opts).normalized;
 }
+
+// The nested top-n costs of one pair: each ranked marker's x_k(i, j) once per
+// row, then for every n its cost matrix (sum, or population variance over the
+// first n) by the row kernel's arithmetic (sums in marker order, two passes),
+// so a sweep row equals identify() with that n bit for bit on the project's
+// build. Segments are short: n matrices of N x M fit, and the DTWs then read
+// them directly.
+class NestedCosts {
+ public:
+  // Whether `markers` cost matrices of R x T fit the memory allowed.
+  static bool fits(const SegmentFeatures& R, const SegmentFeatures& T, int markers) {
+    return static_cast<double>(markers) * R.frames * T.frames <= kMaxValues;
+  }
+  NestedCosts(const SegmentFeatures& R, const SegmentFeatures& T, Criterion c,
+              const std::vector<int>& ranked, const std::string& target)
+      : n_(R.frames),
+        m_(T.frames),
+        k_(static_cast<int>(ranked.size())),
+        cells_(static_cast<size_t>(n_) * static_cast<size_t>(m_)),
+        costs_(new double[cells_ * static_cast<size_t>(k_)]) {
+    std::vector<features::LocalCostRows> one;
+    for (int k = 0; k < k_; ++k)
+      one.emplace_back(R, T,
+                       std::vector<features::CostTerm>{
+                           {features::baseQuantity(c), {ranked[static_cast<size_t>(k)]}, 1.0}},
+                       target);
+    const size_t M = static_cast<size_t>(m_);
+    std::vector<double> x(static_cast<size_t>(k_) * M), sum(M), mean(M), dev(M);
+    for (Eigen::Index i = 0; i < n_; ++i) {
+      for (int k = 0; k < k_; ++k) one[static_cast<size_t>(k)].fill(i, 0, m_ - 1, &x[k * M]);
+      std::fill(sum.begin(), sum.end(), 0.0);
+      for (int n = 1; n <= k_; ++n) {
+        const double* xn = &x[static_cast<size_t>(n - 1) * M];
+        for (size_t j = 0; j < M; ++j) sum[j] += xn[j];
+        double* out = row(n, i);
+        if (!features::isVariance(c)) {
+          std::copy(sum.begin(), sum.end(), out);
+          continue;
+        }
+        const double inv = 1.0 / n;
+        for (size_t j = 0; j < M; ++j) {
+          mean[j] = sum[j] * inv;
+          dev[j] = 0.0;
+        }
+        for (int k = 0; k < n; ++k) {
+          const double* xk = &x[static_cast<size_t>(k) * M];
+          for (size_t j = 0; j < M; ++j) {
+            const double d = xk[j] - mean[j];
+            dev[j] += d * d;
+          }
+        }
+        for (size_t j = 0; j < M; ++j) out[j] = dev[j] * inv;
+      }
+    }
+  }
+  // The cost matrix of the first n markers, for the DTW.
+  match::CostView view(int n) const { return match::CostView::raw(row(n, 0), n_, m_, m_); }
+
+ private:
+  static constexpr double kMaxValues = 16e6;  // 128 MB of doubles per pair
+  double* row(int n, Eigen::Index i) const {
+    return costs_.get() + static_cast<size_t>(n - 1) * cells_ +
+           static_cast<size_t>(i) * static_cast<size_t>(m_);
+  }
+  Eigen::Index n_, m_;
+  int k_;
+  size_t cells_;
+  std::unique_ptr<double[]> costs_;  // not value-initialised: every cell is written
+};
 
 std::vector<std::string> attentionNames(const SegmentFeatures& R, Criterion c,
                                         const std::vector<int>& idx) {
@@ -187,6 +260,7 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
   }
   match::DtwOptions dtw = settings.dtw;
   dtw.cancel = control.cancel;
+  dtw.threads = 1;  // the pairs run in parallel
 
   const size_t R = pool.refs.size(), T = pool.targets.size();
   CostTable costs(R, std::vector<double>(T, std::nan(""))), reflected = costs;
@@ -199,13 +273,13 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
     if (c != Criterion::Combined)
       attention[r] = attentionNames(ref, c, features::selectAttention(ref, c, settings.criterion));
     try {
+      const std::vector<features::CostTerm> terms =
+          features::criterionTerms(ref, settings.criterion, scales.get());
       for (size_t t = 0; t < T; ++t) {
         if (pool.sameClip(r, t)) continue;
         if (isCancelled(control)) throw match::Cancelled();
         auto cost = [&](size_t item) {
-          return dtwNormalized(
-              features::segmentCost(ref, pool.items[item].f, settings.criterion, scales.get()),
-              dtw);
+          return dtwNormalized(ref, pool.items[item].f, terms, pool.items[item].id.file, dtw);
         };
         costs[r][t] = cost(pool.targets[t]);
         if (!pool.twins.empty()) reflected[r][t] = cost(pool.twins[t]);
@@ -273,6 +347,7 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
 
   match::DtwOptions dtw = settings.dtw;
   dtw.cancel = control.cancel;
+  dtw.threads = 1;  // the jobs run in parallel
   ProgressCounter progress(control, R * criteria.size());
   std::atomic<bool> cancelled{false};
   detail::parallelFor(R * criteria.size(), control.threads, [&](size_t job) {
@@ -280,7 +355,6 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
     const Criterion c = criteria[job % criteria.size()];
     const auto& ref = pool.items[pool.refs[r]].f;
     try {
-      Eigen::MatrixXd local;
       std::vector<int> rank;
       if (c != Criterion::Combined) rank = features::ranking(ref, c);
       for (size_t t = 0; t < T; ++t) {
@@ -290,7 +364,7 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
         std::vector<size_t> versions = {pool.targets[t]};
         if (!pool.twins.empty()) versions.push_back(pool.twins[t]);
         for (size_t v = 0; v < versions.size(); ++v) {
-          const auto& tgt = pool.items[versions[v]].f;
+          const auto& item = pool.items[versions[v]];
           auto keep = [&](int row, double cost) { (v ? reflected : costs)[row][r][t] = cost; };
           if (c == Criterion::Combined) {
             for (int n = 1; n <= max_markers; ++n) {
@@ -299,20 +373,25 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
               o.markers = n;
               o.attention.clear();
               keep(rowOf(c, n),
-                   dtwNormalized(features::segmentCost(ref, tgt, o, scales[n].get()), dtw));
+                   dtwNormalized(ref, item.f, features::criterionTerms(ref, o, scales[n].get()),
+                                 item.id.file, dtw));
             }
             continue;
           }
-          // Nested top-n lists: add one marker at a time and read the cost after each.
-          features::CostAccumulator acc(ref, tgt, c);
+          // Nested top-n lists: each marker's costs once, read after each n.
           const int limit = std::min<int>(max_markers, static_cast<int>(rank.size()));
-          for (int n = 1; n <= limit; ++n) {
-            acc.add(rank[n - 1]);
-            int row = rowOf(c, n);
-            if (row < 0) continue;
-            acc.cost(local);
-            keep(row, dtwNormalized(local, dtw));
+          const std::vector<int> top(rank.begin(), rank.begin() + limit);
+          if (!NestedCosts::fits(ref, item.f, limit)) {
+            for (int n = 1; n <= limit; ++n)
+              if (int row = rowOf(c, n); row >= 0)
+                keep(row, dtwNormalized(ref, item.f, {{c, features::topN(rank, n), 1.0}},
+                                        item.id.file, dtw));
+            continue;
           }
+          const NestedCosts nested(ref, item.f, c, top, item.id.file);
+          for (int n = 1; n <= limit; ++n)
+            if (int row = rowOf(c, n); row >= 0)
+              keep(row, match::dtwCost(nested.view(n), dtw).normalized);
         }
       }
     } catch (const match::Cancelled&) {
