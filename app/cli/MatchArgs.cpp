@@ -31,7 +31,7 @@ std::string weightsText(const std::vector<features::CombinedTerm>& terms) {
 std::vector<std::string> matchValuedOptions() {
   return {"criterion",   "markers", "marker-list",   "cutoff",      "filter-order",
           "band",        "step",    "skip-label",    "spike-speed", "max-gap",
-          "waist-frame", "mirror",  "mirror-choice", "weights"};
+          "waist-frame", "mirror",  "mirror-choice", "weights",     "marker-set"};
 }
 
 std::vector<std::string> matchFlagOptions() {
@@ -71,7 +71,8 @@ std::string matchOptionsUsage() {
     << "  --normalize-size     scale every take to a standard body size\n"
     << "  --no-level           skip the waist frame's tilt correction\n"
     << "  --waist-frame F      levelling posture frame (default: first valid of each segment)\n"
-    << "  --skip-label L       leave segments labelled L out (repeatable)\n";
+    << "  --skip-label L       leave segments labelled L out (repeatable)\n"
+    << "  --marker-set FILE    a marker-set file tried before the built-in sets\n";
   return o.str();
 }
 
@@ -172,6 +173,7 @@ analysis::MatchSettings matchSettings(const Args& a) {
   if (a.flag("no-level")) s.features.waist.level = false;
   if (auto f = a.value("waist-frame"))
     s.features.waist.reference_frame = a.integer("waist-frame", -1);
+  if (auto f = a.value("marker-set")) s.marker_set_file = *f;
   return s;
 }
 

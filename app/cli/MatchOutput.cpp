@@ -18,8 +18,18 @@ std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
     std::optional<std::filesystem::path> seg;
     if (!t.segments.empty()) seg = t.segments;
     out.push_back(analysis::loadPreparedTake(t.file, seg, settings));
+    reportBody(out.back());
   }
   return out;
+}
+
+void reportBody(const analysis::PreparedTake& take) {
+  for (const auto& n : take.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
+}
+
+void compareLikeWithLike(const std::vector<analysis::PreparedTake*>& takes) {
+  for (const auto& l : analysis::keepCommonLandmarks(takes))
+    std::fprintf(stderr, "note: %s\n", l.c_str());
 }
 
 ExperimentArgs parseExperimentArgs(const std::vector<std::string>& argv,

@@ -16,6 +16,13 @@ std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
                                               const analysis::MatchSettings& settings,
                                               bool needSegments);
 
+// On stderr: how a take's body was found (PreparedTake::notes); loadTakes
+// reports every take it loads.
+void reportBody(const analysis::PreparedTake& take);
+// Takes recorded with different marker sets compare on the landmarks all of
+// them have (analysis::keepCommonLandmarks); what is left out goes to stderr.
+void compareLikeWithLike(const std::vector<analysis::PreparedTake*>& takes);
+
 // identify and sweep: parses `argv` with the matching options plus --reference,
 // --reference-segments, --target, --target-segments and `extra` valued options.
 struct ExperimentArgs {

@@ -88,6 +88,7 @@ int run(const std::vector<std::string>& argv) {
   }
   const auto settings = matchSettings(a);
   auto loaded = loadTakes(takes, settings, false);
+  compareLikeWithLike({&loaded[0], &loaded[1]});
   // align shows one path: "either" picks the closer version of the target.
   const Segment ra0 = resolveSegment(loaded[0], specs[0]);
   const Segment rb0 = resolveSegment(loaded[1], specs[1]);

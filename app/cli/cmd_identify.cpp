@@ -31,8 +31,12 @@ int run(const std::vector<std::string>& argv) {
   const ExperimentArgs e = parseExperimentArgs(argv);
   const Args& a = e.args;
   const auto settings = matchSettings(a);
-  const auto refs = loadTakes(e.references, settings, true);
-  const auto tgts = loadTakes(e.targets, settings, true);
+  auto refs = loadTakes(e.references, settings, true);
+  auto tgts = loadTakes(e.targets, settings, true);
+  std::vector<analysis::PreparedTake*> all;
+  for (auto* v : {&refs, &tgts})
+    for (auto& t : *v) all.push_back(&t);
+  compareLikeWithLike(all);
   const auto res =
       analysis::identify(refs, tgts, settings, segmentFilter(a), terminalProgress("identify"));
 

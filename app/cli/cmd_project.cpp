@@ -5,6 +5,7 @@
 // cost, the markers that differ most and the coach's notes.
 #include "Command.h"
 #include "MatchArgs.h"
+#include "MatchOutput.h"
 
 #include "analysis/Alignment.h"
 #include "analysis/MotionSearch.h"
@@ -199,8 +200,11 @@ int run(const std::vector<std::string>& argv) {
   const fs::path file = a.positional()[0];
   const analysis::Project project = analysis::readProject(file);
   const auto& settings = project.settings;
-  const analysis::PreparedTake ref = loadRole(file, project.reference, "reference", settings);
-  const analysis::PreparedTake tgt = loadRole(file, project.target, "target", settings);
+  analysis::PreparedTake ref = loadRole(file, project.reference, "reference", settings);
+  analysis::PreparedTake tgt = loadRole(file, project.target, "target", settings);
+  reportBody(ref);
+  reportBody(tgt);
+  compareLikeWithLike({&ref, &tgt});
   if (ref.model.markers.empty() || tgt.model.markers.empty())
     throw std::runtime_error(file.string() +
                              ": both takes need a recognised marker set to be matched");

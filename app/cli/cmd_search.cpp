@@ -48,7 +48,8 @@ int run(const std::vector<std::string>& argv) {
   auto sibling = std::filesystem::path(takes[0].file).replace_extension(".csv");
   if (std::filesystem::is_regular_file(sibling)) takes[0].segments = sibling.string();
   const auto settings = matchSettings(a);
-  const auto loaded = loadTakes(takes, settings, false);
+  auto loaded = loadTakes(takes, settings, false);
+  compareLikeWithLike({&loaded[0], &loaded[1]});
   const Segment ref = resolveSegment(loaded[0], spec);
   analysis::SearchOptions options;
   options.k = static_cast<size_t>(count);

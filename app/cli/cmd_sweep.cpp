@@ -49,8 +49,12 @@ int run(const std::vector<std::string>& argv) {
   const int maxMarkers = a.integer("max-markers", 8);
   if (maxMarkers < 1 || maxMarkers > 64) throw ArgError("--max-markers must be 1..64");
   const auto settings = matchSettings(a);
-  const auto refs = loadTakes(e.references, settings, true);
-  const auto tgts = loadTakes(e.targets, settings, true);
+  auto refs = loadTakes(e.references, settings, true);
+  auto tgts = loadTakes(e.targets, settings, true);
+  std::vector<analysis::PreparedTake*> all;
+  for (auto* v : {&refs, &tgts})
+    for (auto& t : *v) all.push_back(&t);
+  compareLikeWithLike(all);
   const auto res = analysis::sweep(refs, tgts, settings, criteria, maxMarkers, segmentFilter(a),
                                    terminalProgress("sweep"));
   if (a.flag("json")) {

@@ -9,6 +9,8 @@
 #include "match/DtwOptions.h"
 #include "signal/Options.h"
 
+#include <filesystem>
+
 namespace md::analysis {
 
 struct MatchSettings {
@@ -31,6 +33,13 @@ struct MatchSettings {
   MirrorChoice mirror_choice = MirrorChoice::PerTakePair;
   // Takes at other rates are resampled to this one; 0: the first reference's rate.
   double common_rate_hz = 0.0;
+  // The body (docs/body.md): a marker-set file tried before the built-in sets
+  // (--marker-set, or the user's own set for a take's labels); a file that
+  // cannot be used leaves a note on the prepared take and the built-ins apply.
+  std::filesystem::path marker_set_file;
+  // A take no set fits: compared in a body frame made from the take itself
+  // (body/FindBody.h) rather than refused.
+  bool take_frame_fallback = true;
 };
 
 }  // namespace md::analysis

@@ -1,11 +1,16 @@
 #include "analysis/PreparedTake.h"
 
+#include "body/CommonLandmarks.h"
+#include "body/FindBody.h"
 #include "body/Mirror.h"
+#include "body/SkeletonModel.h"
+#include "body/TakeFrame.h"
 #include "io/ReadTake.h"
 #include "io/VerticalAxis.h"
 #include "segment/SegmentFile.h"
 #include "signal/Resample.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <mutex>
 #include <stdexcept>
@@ -46,9 +51,37 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
     throw std::runtime_error(take.source.string() +
                              ": the lab's vertical axis is x; only y-up and z-up takes can be "
                              "matched");
-  auto rec = body::recognise(sets, take);
+  body::Recognition rec;
+  bool found = false;
+  if (!settings.marker_set_file.empty()) {
+    const std::string f = settings.marker_set_file.string();
+    try {
+      rec = body::recognise({body::loadMarkerSet(settings.marker_set_file)}, take);
+      if (const auto bones = body::skeletonBones(take); !bones.empty()) rec.model.links = bones;
+      found = true;
+    } catch (const body::MarkerSetError& e) {
+      p.notes.push_back(std::string(e.what()) + "; the built-in marker sets are used instead");
+    } catch (const std::runtime_error& e) {
+      p.notes.push_back(f + ": " + e.what() + "; the built-in marker sets are used instead");
+    }
+  }
+  if (!found)
+    rec = settings.take_frame_fallback ? body::findBody(sets, take) : body::recognise(sets, take);
   p.model = std::move(rec.model);
   p.set_name = p.model.set_name;
+  p.body_frame = p.model.frame;
+  p.take_frame = p.model.takeFrame();
+  const std::string who = take.source.empty() ? take.name : take.source.string();
+  if (rec.fit == body::Recognition::Fit::PartialSet)
+    p.notes.push_back(who + ": marker set " + p.set_name + " used for " +
+                      std::to_string(p.model.markers.size()) +
+                      " markers; its waist markers are missing");
+  if (rec.fit == body::Recognition::Fit::Skeleton)
+    p.notes.push_back(who + ": no marker set names its joints; bones and hips from the hierarchy");
+  if (p.take_frame)
+    p.notes.push_back(who + ": " + p.body_frame +
+                      "; joint angles do not depend on it, distances, speeds and accelerations "
+                      "are measured in it");
   if (settings.common_rate_hz > 0 && std::abs(take.rate_hz - settings.common_rate_hz) > 1e-9)
     take = signal::resample(take, settings.common_rate_hz);
   p.cleaning = signal::clean(take, settings.clean, p.model.rigid_groups);
@@ -59,7 +92,22 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
 PreparedTake mirroredCopy(const PreparedTake& p) {
   PreparedTake m = p;
   m.take = body::mirrored(p.take, p.model);
+  // A frame made from the take is made again from the reflected take.
+  if (p.model.takeFrame()) m.model.waist = body::takeFrame(m.take, p.model.waist.cloud);
   return m;
+}
+
+std::vector<std::string> keepCommonLandmarks(const std::vector<PreparedTake*>& takes) {
+  std::vector<PreparedTake*> unique;
+  for (auto* t : takes)
+    if (std::find(unique.begin(), unique.end(), t) == unique.end()) unique.push_back(t);
+  std::vector<body::BodyModel*> models;
+  std::vector<std::string> names;
+  for (auto* t : unique) {
+    models.push_back(&t->model);
+    names.push_back(t->file.empty() ? t->take.name : t->file.filename().string());
+  }
+  return body::describeLeftOut(body::keepCommonLandmarks(models, names), names);
 }
 
 PreparedTake loadPreparedTake(const std::filesystem::path& file,

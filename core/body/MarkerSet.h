@@ -21,6 +21,7 @@ enum class WaistKind {
   Four,    // right/left front and back markers (method.md)
   Sacral,  // right/left front and one sacral marker standing for both back markers
   Hips,    // skeletons: left/right hip joints, the root (origin) and a point above it
+  Cloud,   // no pelvis: a body frame made from the take's markers (TakeFrame.h); not in files
 };
 
 struct WaistSpec {
@@ -34,6 +35,12 @@ struct WaistSpec {
 struct MarkerEntry {
   PointExpr label;      // a name or alternatives ("Hips|hip")
   std::string display;  // "left elbow"
+  // The landmark it marks, the name under which takes recorded with different
+  // sets are compared (docs/body.md, "Landmarks"); default: the first name of `label`.
+  std::string landmark;
+  // Other spellings of the first name ("L.ASIS", "L_IAS" for LASI), matched by
+  // their readings (Label.h) like the name itself.
+  std::vector<std::string> synonyms;
 };
 
 struct AngleSpec {
@@ -57,6 +64,10 @@ struct MarkerSet {
   // measure of the standard body everyone is scaled to.
   std::vector<std::vector<PointExpr>> size_chains;
   double standard_size_mm = 0.0;
+  // Labels this convention's files hold that are not on the body (model
+  // outputs such as "LHipAngles", props): patterns with '*' and '?', compared with the
+  // clean name ignoring case. Kept out of a body made from the take itself.
+  std::vector<std::string> non_body;
 };
 
 // A marker-set file that cannot be used. what() reads
@@ -80,8 +91,14 @@ class MarkerSetError : public std::runtime_error {
 // Parses and validates one definition. Every name a section uses must be
 // declared in "markers" (catches typos); links, groups, pairs, head and feet
 // take marker names (with alternatives), angles, waist and size chains may use
-// mid(...). `origin` names the text in messages.
+// mid(...). A key the format does not know, a label or synonym listed twice
+// and a waist naming undeclared markers are errors naming the key path.
+// `origin` names the text in messages.
 MarkerSet parseMarkerSet(const std::string& json_text, const std::filesystem::path& origin);
+// The definition as a marker-set file (parseMarkerSet reads it back equal).
+std::string markerSetJson(const MarkerSet& set);
+// True when `clean_name` matches one of the set's non_body patterns.
+bool isNonBody(const MarkerSet& set, const std::string& clean_name);
 MarkerSet loadMarkerSet(const std::filesystem::path& file);
 // Every *.json of a directory, sorted by file name. Throws MarkerSetError for
 // a missing or empty directory and for the first bad file.

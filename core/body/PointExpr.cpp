@@ -97,18 +97,21 @@ bool BodyPoint::valid(const Take& take, Eigen::Index f) const {
   return true;
 }
 
-BodyPoint resolve(const PointExpr& e, const Take& take) {
+namespace {
+
+template <class Lookup>
+BodyPoint resolveWith(const PointExpr& e, const Lookup& column) {
   BodyPoint p;
   p.text = e.text;
   switch (e.kind) {
     case PointExpr::Kind::Name: {
-      int m = take.find(e.name);
+      int m = column(e.name);
       if (m >= 0) p.terms.emplace_back(m, 1.0);
       break;
     }
     case PointExpr::Kind::Alt:
       for (const auto& c : e.children) {
-        BodyPoint q = resolve(c, take);
+        BodyPoint q = resolveWith(c, column);
         if (!q.empty()) {
           p.terms = std::move(q.terms);
           break;
@@ -118,7 +121,7 @@ BodyPoint resolve(const PointExpr& e, const Take& take) {
     case PointExpr::Kind::Mid: {
       const double w = 1.0 / static_cast<double>(e.children.size());
       for (const auto& c : e.children) {
-        BodyPoint q = resolve(c, take);
+        BodyPoint q = resolveWith(c, column);
         if (q.empty()) return BodyPoint{{}, e.text};
         for (const auto& [m, wq] : q.terms) p.terms.emplace_back(m, w * wq);
       }
@@ -126,6 +129,19 @@ BodyPoint resolve(const PointExpr& e, const Take& take) {
     }
   }
   return p;
+}
+
+}  // namespace
+
+BodyPoint resolve(const PointExpr& e, const Take& take) {
+  return resolveWith(e, [&](const std::string& n) { return take.find(n); });
+}
+
+BodyPoint resolve(const PointExpr& e, const std::unordered_map<std::string, int>& columns) {
+  return resolveWith(e, [&](const std::string& n) {
+    auto it = columns.find(n);
+    return it == columns.end() ? -1 : it->second;
+  });
 }
 
 }  // namespace md::body

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -50,5 +51,7 @@ struct BodyPoint {
 // Resolves against the take's clean names (Take::find); nullopt-like empty
 // BodyPoint when some required marker is absent.
 BodyPoint resolve(const PointExpr& e, const Take& take);
+// Resolves with a marker set's match (LabelMatch.h): declared name -> take column.
+BodyPoint resolve(const PointExpr& e, const std::unordered_map<std::string, int>& columns);
 
 }  // namespace md::body

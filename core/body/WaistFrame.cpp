@@ -1,5 +1,7 @@
 #include "body/WaistFrame.h"
 
+#include "body/TakeFrame.h"
+
 #include <Eigen/Geometry>
 
 #include <cmath>
@@ -18,6 +20,8 @@ bool validAt(const Take& take, const BodyPoint& p, int64_t f) { return p.valid(t
 std::optional<WaistPose> waistPose(const Take& take, const WaistPoints& w, int64_t f) {
   Eigen::Vector3d x = Eigen::Vector3d::Zero(), aux = x, G = x;
   switch (w.kind) {
+    case WaistKind::Cloud:
+      return takeFramePose(take, w, f);
     case WaistKind::Four: {
       for (const auto* p : {&w.right_front, &w.left_front, &w.right_back, &w.left_back})
         if (!validAt(take, *p, f)) return std::nullopt;

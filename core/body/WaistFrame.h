@@ -10,7 +10,8 @@
 //   Sacral: x = X_rf - X_lf, z = x × (X_lf - X_s), G = (X_rf + X_lf + 2 X_s) / 4
 //           (the sacral marker stands for both back markers; x from the front pair
 //           because the back pair would be one point);
-//   Hips:   x = hip_R - hip_L, z = x × ((up - root) × x), G = root.
+//   Hips:   x = hip_R - hip_L, z = x × ((up - root) × x), G = root;
+//   Cloud:  no pelvis, a level frame made from the take's markers (TakeFrame.h).
 // Takes must be z-up (io::rotateYUpToZUp) before levelling.
 #pragma once
 

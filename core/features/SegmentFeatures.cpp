@@ -77,9 +77,14 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
   s.last = last;
   s.reference_frame = wc.reference_frame;
   s.take_markers = model.markers;
-  for (int k : model.markers)
-    s.marker_names.push_back(static_cast<size_t>(k) < take.names.size() ? take.names[k]
-                                                                        : std::to_string(k));
+  // Named by landmark (docs/body.md): takes recorded with different marker sets
+  // then pair the same landmark, whatever each lab calls it.
+  for (size_t i = 0; i < model.markers.size(); ++i) {
+    const auto k = static_cast<size_t>(model.markers[i]);
+    s.marker_names.push_back(i < model.landmarks.size() ? model.landmarks[i]
+                             : k < take.names.size()    ? take.names[k]
+                                                        : std::to_string(k));
+  }
   for (const auto& j : model.joints) s.joint_names.push_back(j.name);
 
   if (options.normalise_size) {

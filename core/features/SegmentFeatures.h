@@ -46,7 +46,7 @@ struct SegmentFeatures {
   Eigen::MatrixXd angle;  // N x J, degrees, in [0, 180]
 
   std::vector<int> take_markers;          // take marker index of each feature marker
-  std::vector<std::string> marker_names;  // clean names (Take::names)
+  std::vector<std::string> marker_names;  // landmarks (BodyModel::landmarks; else Take::names)
   std::vector<std::string> joint_names;
 
   int markerIndex(const std::string& name) const;  // -1 if absent

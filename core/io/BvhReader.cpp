@@ -457,6 +457,18 @@ Take parseBvh(std::string_view text, const std::filesystem::path& source, const 
     ++f;
   }
 
+  // The hierarchy travels with the take: the body model draws its bones and
+  // finds the legs from it whatever the joints are called (body/SkeletonModel.h).
+  take.joint_parent.reserve(static_cast<size_t>(m));
+  take.joint_rest.reserve(static_cast<size_t>(m));
+  for (const auto& j : joints) {
+    take.joint_parent.push_back(j.parent);
+    Eigen::Vector3d o = j.offset * options.unit_mm;
+    o = Eigen::Vector3d(o.x(), -o.z(), o.y());
+    take.joint_rest.push_back(j.parent < 0 ? o
+                                           : take.joint_rest[static_cast<size_t>(j.parent)] + o);
+  }
+
   if (skeleton) {
     skeleton->parent.clear();
     skeleton->end_site.clear();

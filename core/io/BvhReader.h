@@ -1,7 +1,9 @@
 // Reader for Biovision BVH motion files: a joint hierarchy (ROOT / JOINT /
 // End Site with OFFSET and CHANNELS) and one line of channel values per
 // frame. Forward kinematics turns the channels into world joint positions,
-// delivered as a Take whose markers are the joints. See docs/formats-text.md.
+// delivered as a Take whose markers are the joints; the Take also carries each
+// joint's parent and rest-pose position (Take::joint_parent, joint_rest). See
+// docs/formats-text.md.
 #pragma once
 
 #include "io/Take.h"

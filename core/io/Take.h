@@ -48,6 +48,11 @@ struct Take {
   std::vector<Event> events;
   Axis vertical = Axis::Z;            // the lab's vertical axis as stored in the file
   std::vector<std::string> warnings;  // non-fatal oddities found while reading
+  // Skeleton takes (BVH), marker i being joint i: its parent joint (-1 for a
+  // root) and its position in the rest pose (every rotation zero; mm, in the
+  // take's axes). Empty for marker takes.
+  std::vector<int> joint_parent;
+  std::vector<Eigen::Vector3d> joint_rest;
 
   int64_t frameCount() const { return positions.rows(); }
   int markerCount() const { return static_cast<int>(labels.size()); }

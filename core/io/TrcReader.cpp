@@ -279,6 +279,7 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
 
   int64_t dataLine = 6;
   std::string_view data = lines.rest();
+  std::vector<std::string> xLabels;  // line 5's X cell of each triplet ("X34")
   size_t axisTriplets = std::string_view::npos;
   if (!lines.next(axisLine)) throw errorAt(5, "truncated header: expected the X1 Y1 Z1 line");
   if (startsWithNumber(axisLine)) {
@@ -286,7 +287,13 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
     dataLine = 5;
   } else {
     size_t n = 0;
-    forEachCell(axisLine, [&](std::string_view c, size_t) { n += !trim(c).empty(); });
+    forEachCell(axisLine, [&](std::string_view c, size_t i) {
+      n += !trim(c).empty();
+      if (i >= 2 && (i - 2) % 3 == 0) {
+        if (xLabels.size() <= (i - 2) / 3) xLabels.resize((i - 2) / 3 + 1);
+        xLabels[(i - 2) / 3] = std::string(trim(c));
+      }
+    });
     axisTriplets = n / 3;
     data = lines.rest();
   }
@@ -341,7 +348,21 @@ Take parseTrc(std::string_view text, const std::filesystem::path& source) {
 
   take.labels = std::move(names);
   take.names.reserve(take.labels.size());
-  for (const auto& l : take.labels) take.names.push_back(cleanMarkerName(l));
+  for (size_t k = 0; k < take.labels.size(); ++k) {
+    std::string n = cleanMarkerName(take.labels[k]);
+    // A data column without a name on line 4 is still a marker the user must
+    // be able to tell apart: "unnamed 34" after line 5's "X34" (else its place).
+    if (n.empty()) {
+      std::string number = k < xLabels.size() ? xLabels[k] : std::string();
+      while (!number.empty() && !std::isdigit(static_cast<unsigned char>(number.front())))
+        number.erase(number.begin());
+      if (number.empty() || !std::all_of(number.begin(), number.end(),
+                                         [](unsigned char c) { return std::isdigit(c) != 0; }))
+        number = std::to_string(k + 1);
+      n = "unnamed " + number;
+    }
+    take.names.push_back(std::move(n));
+  }
   const int m = static_cast<int>(markers);
   take.resize(rows, m);
 

@@ -42,7 +42,10 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path,
   const std::filesystem::path file = toPath(path);
   std::optional<std::filesystem::path> seg;
   if (!segments.isEmpty()) seg = toPath(segments);
-  const analysis::MatchSettings settings;  // the program's cleaning defaults
+  analysis::MatchSettings settings;  // the program's cleaning defaults
+  // Until the window says when a frame is made from the take (PreparedTake::
+  // take_frame), a take no marker set fits opens without bones, as before.
+  settings.take_frame_fallback = false;
   LoadResult r;
   try {
     analysis::PreparedTake p;

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <map>
 
 using namespace md::body;
 
@@ -54,11 +55,13 @@ std::string messageOf(const std::function<void()>& fn) {
 }  // namespace
 
 TEST(BodyMarkerSet, LoadsTheShippedDefinitions) {
-  ASSERT_EQ(sets().size(), 4u);
+  ASSERT_EQ(sets().size(), 10u);
   std::vector<std::string> names;
   for (const auto& s : sets()) names.push_back(s.name);
   std::sort(names.begin(), names.end());
-  EXPECT_EQ(names, (std::vector<std::string>{"bvh", "dance41", "opensim", "plugingait"}));
+  EXPECT_EQ(names,
+            (std::vector<std::string>{"art", "bvh", "dance41", "davis", "helenhayes", "humanoid",
+                                      "isb", "motive", "opensim", "plugingait"}));
   const MarkerSet& d = setNamed("dance41");
   EXPECT_EQ(d.markers.size(), 41u);
   EXPECT_EQ(d.angles.size(), 13u);
@@ -74,7 +77,10 @@ TEST(BodyMarkerSet, LoadsTheShippedDefinitions) {
     EXPECT_FALSE(s.lr_pairs.empty()) << s.name;
     EXPECT_FALSE(s.head.empty()) << s.name;
     EXPECT_FALSE(s.feet.empty()) << s.name;
-    EXPECT_EQ(s.angles.size(), s.name == "opensim" ? 11u : 13u) << s.name;
+    const std::map<std::string, size_t> angles = {
+        {"opensim", 11}, {"dance41", 13}, {"plugingait", 13}, {"bvh", 13},      {"helenhayes", 11},
+        {"davis", 6},    {"isb", 12},     {"motive", 13},     {"humanoid", 11}, {"art", 9}};
+    EXPECT_EQ(s.angles.size(), angles.at(s.name)) << s.name;
     for (const auto& g : s.rigid_groups) EXPECT_GE(g.size(), 3u) << s.name;
   }
 }
