@@ -235,6 +235,13 @@ BodyModel bind(const MarkerSet& set, const Take& take) {
   return bind(set, take, matchLabels(set, take, allColumns(take)));
 }
 
+bool betterFit(int matched, int exact, int total, int best_matched, int best_exact,
+               int best_total) {
+  if (matched != best_matched) return matched > best_matched;
+  if (exact != best_exact) return exact > best_exact;
+  return total < best_total;  // the set the take explains more fully
+}
+
 Recognition recognise(const std::vector<MarkerSet>& sets, const Take& take) {
   Recognition best;
   int bestExact = -1;
@@ -254,11 +261,12 @@ Recognition recognise(const std::vector<MarkerSet>& sets, const Take& take) {
         continue;
       }
       const int matched = static_cast<int>(m.markers.size());
-      if (best.set_index < 0 || matched > best.matched ||
-          (matched == best.matched && match.exact_count > bestExact)) {
+      const int total = static_cast<int>(sets[i].markers.size());
+      if (best.set_index < 0 || betterFit(matched, match.exact_count, total, best.matched, bestExact,
+                                          best.total)) {
         best.set_index = static_cast<int>(i);
         best.matched = matched;
-        best.total = static_cast<int>(sets[i].markers.size());
+        best.total = total;
         best.model = std::move(m);
         bestExact = match.exact_count;
       }

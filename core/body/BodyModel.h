@@ -93,7 +93,8 @@ struct Recognition {
 };
 
 // The set with the most markers present among those whose waist the take can
-// build (ties: most found by their exact names, then first in `sets`); each
+// build (ties: most found by their exact names, then the set declaring fewer
+// markers, i.e. the one the take explains more fully, then first in `sets`); each
 // subject of a take holding several (stored labels "Human1:...",
 // "Human2:...") is tried on its own. Throws std::runtime_error when none
 // fits, naming for each set the waist markers the take lacks.
@@ -103,6 +104,9 @@ Recognition recognise(const std::vector<MarkerSet>& sets, const Take& take);
 // head z minus mean feet z), NaN without head or feet markers. Negative or small
 // means the take is not z-up (or is upside down): a check after io's axis handling.
 double headAboveFeet(const Take& take, const BodyModel& model);
+
+// The order recognise() ranks candidates in: true when the first is the better fit.
+bool betterFit(int matched, int exact, int total, int best_matched, int best_exact, int best_total);
 
 // The description BodyModel::frame holds for a waist the take builds.
 std::string describeWaist(const WaistPoints& w, const Take& take);

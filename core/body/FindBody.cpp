@@ -91,6 +91,10 @@ std::vector<int> bodyMarkers(const std::vector<MarkerSet>& sets, const Take& tak
 
 Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take) {
   if (take.markerCount() == 0) throw std::runtime_error("take '" + take.name + "' has no markers");
+  // Names alone make no body: without one tracked sample there is nothing to compare.
+  if (!take.valid.any())
+    throw std::runtime_error("take '" + take.name + "': none of its " +
+                             std::to_string(take.markerCount()) + " markers is ever tracked");
   const auto bones = skeletonBones(take);
   try {
     Recognition r = recognise(sets, take);
@@ -122,11 +126,12 @@ Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take) {
       if (match.matched < kPartialMinimum ||
           match.matched < kPartialShare * static_cast<double>(body.size()))
         continue;
-      if (match.matched > best.matched ||
-          (match.matched == best.matched && match.exact_count > bestExact)) {
+      const int total = static_cast<int>(sets[i].markers.size());
+      if (best.set_index < 0 || betterFit(match.matched, match.exact_count, total, best.matched,
+                                          bestExact, best.total)) {
         best.set_index = static_cast<int>(i);
         best.matched = match.matched;
-        best.total = static_cast<int>(sets[i].markers.size());
+        best.total = total;
         best.model = bindWithoutWaist(sets[i], take, match);
         bestExact = match.exact_count;
       }

@@ -25,7 +25,7 @@
 namespace md::body {
 
 // Throws std::runtime_error naming the take when it has no marker, or none
-// that is ever tracked.
+// that is ever tracked (whatever its labels).
 Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take);
 
 // The body markers of rule 3/4 above.

@@ -226,3 +226,59 @@ TEST(BodyModel, HeadAboveFeetOnAnUprightTake) {
                           Eigen::Vector3d::Zero());
   EXPECT_LT(headAboveFeet(t, m), -1400.0);
 }
+
+TEST(BodyMarkerSet, BadFilesNameTheFileTheKeyAndTheLabel) {
+  const std::string waist = R"("waist": {"right_front": "A", "left_front": "B", "sacral": "C"})";
+  auto error = [](const std::string& text) {
+    return messageOf([&] { parseMarkerSet(text, "lab.json"); });
+  };
+  // Unknown keys, at the top level, in a marker and in a waist.
+  std::string m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c"}, )" + waist +
+                        R"(, "lr_pair": [["A", "B"]]})");
+  EXPECT_NE(m.find("lab.json: lr_pair: unknown key 'lr_pair' (valid: name,"), std::string::npos) << m;
+  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonym": ["X"]}, "B": "b", "C": "c"}, )" +
+            waist + "}");
+  EXPECT_NE(m.find("lab.json: markers.A.synonym: unknown key 'synonym'"), std::string::npos) << m;
+  m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c"},
+      "waist": {"right_front": "A", "left_front": "B", "sacral": "C", "left_back": "B"}})");
+  EXPECT_NE(m.find("lab.json: waist.left_back: unknown key 'left_back'"), std::string::npos) << m;
+  // A label listed twice: as two markers, as a marker and a synonym, as two synonyms.
+  m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c", "A": "again"}, )" + waist + "}");
+  EXPECT_NE(m.find("lab.json: markers.A: marker 'A' declared twice"), std::string::npos) << m;
+  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["B"]}, "B": "b", "C": "c"}, )" +
+            waist + "}");
+  EXPECT_NE(m.find("lab.json: markers.A.synonyms[0]: label 'B' is listed twice"), std::string::npos)
+      << m;
+  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["X"]},
+      "B": {"display": "b", "synonyms": ["X"]}, "C": "c"}, )" + waist + "}");
+  EXPECT_NE(m.find("lab.json: markers.B.synonyms[0]: label 'X' is listed twice"), std::string::npos)
+      << m;
+  // A waist naming markers the file does not declare.
+  m = error(R"({"name": "t", "markers": {"A": "a", "B": "b"}, )" + waist + "}");
+  EXPECT_NE(m.find("lab.json: waist.sacral: unknown marker 'C' (not in \"markers\")"),
+            std::string::npos)
+      << m;
+  // A synonym is one label, not alternatives.
+  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["X|Y"]}, "B": "b", "C": "c"}, )" +
+            waist + "}");
+  EXPECT_NE(m.find("markers.A.synonyms[0]: 'X|Y' must be one label"), std::string::npos) << m;
+}
+
+TEST(BodyMarkerSet, WritesAFileThatReadsBackTheSame) {
+  for (const auto& s : sets()) {
+    SCOPED_TRACE(s.name);
+    const MarkerSet back = parseMarkerSet(markerSetJson(s), "again.json");
+    EXPECT_EQ(markerSetJson(back), markerSetJson(s));
+    ASSERT_EQ(back.markers.size(), s.markers.size());
+    for (size_t k = 0; k < s.markers.size(); ++k) {
+      EXPECT_EQ(back.markers[k].landmark, s.markers[k].landmark);
+      EXPECT_EQ(back.markers[k].synonyms, s.markers[k].synonyms);
+    }
+    EXPECT_EQ(back.angles.size(), s.angles.size());
+    EXPECT_EQ(back.waist.size(), s.waist.size());
+    EXPECT_EQ(back.non_body, s.non_body);
+  }
+  EXPECT_TRUE(isNonBody(setNamed("plugingait"), "LHipAngles"));
+  EXPECT_TRUE(isNonBody(setNamed("plugingait"), "rfeo"));
+  EXPECT_FALSE(isNonBody(setNamed("plugingait"), "LASI"));
+}

@@ -3,10 +3,12 @@
 // waist frame (head above, feet below the pelvis; left markers at x'' < 0).
 #include "TestData.h"
 #include "body/BodyModel.h"
+#include "body/FindBody.h"
 #include "body/MarkerSet.h"
 #include "body/MarkerSwap.h"
 #include "body/WaistFrame.h"
 #include "io/BvhReader.h"
+#include "io/ReadError.h"
 #include "io/ReadTake.h"
 #include "io/TrcReader.h"
 #include "io/VerticalAxis.h"
@@ -14,7 +16,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <map>
 
 using namespace md::body;
 
@@ -115,5 +121,107 @@ TEST(BodyRealData, BvhSkeletonsOfBothNamings) {
                  : mb ? "RightArm"
                       : "RightShoulder");
     EXPECT_GE(r.model.joints.size(), walk ? 9u : 11u) << f;
+  }
+}
+
+// The naming conventions of shared/data, the set each resolves to and the
+// markers of its waist frame (the table of docs/body.md).
+TEST(BodyRealData, EachConventionResolvesToItsSet) {
+  MD_REQUIRE_SHARED_DATA();
+  struct Row {
+    const char* file;
+    const char* set;  // "" for a frame made from the take
+    std::vector<std::string> waist;
+  };
+  const std::vector<Row> rows = {
+      {"choreonet/c3d/15.c3d", "dance41", {"RFWT", "LFWT", "RBWT", "LBWT"}},
+      {"c3d-org/sample_32/vicon_zerowire.c3d", "plugingait", {"RASI", "LASI", "RPSI", "LPSI"}},
+      {"c3d-org/sample_03/gait-pig.c3d", "plugingait", {"RASI", "LASI", "SACR"}},
+      {"c3d-org/sample_00/Innovative Sports Training/Gait with EMG.c3d", "plugingait",
+       {"RASI", "LASI", "RPSI", "LPSI"}},
+      {"c3d-org/sample_34/AlbertoINT.c3d", "plugingait", {"pRightASI", "pLeftASI", "pSacrum"}},
+      {"c3d-org/sample_11/evart.c3d", "helenhayes", {"RASI", "LASI", "VSAC"}},
+      {"c3d-org/sample_26/Capture0002.c3d", "helenhayes", {"r_asis", "l_asis", "sacrum"}},
+      {"trc/Pipelines/Gait2354_Simbody/subject01_walk1.trc", "opensim",
+       {"R.ASIS", "L.ASIS", "V.Sacral"}},
+      {"trc/Pipelines/Rajagopal/ExpData/motion_capture_walk.trc", "opensim",
+       {"R.ASIS", "L.ASIS", "R.PSIS", "L.PSIS"}},
+      {"c3d-org/sample_00/Codamotion/codamotion_gaitwands_19970212.c3d", "opensim",
+       {"R.ASIS", "L.ASIS", "R.PSIS", "L.PSIS"}},
+      {"c3d-org/sample_28/dynamic.C3D", "davis", {"r asis", "l asis", "sacrum"}},
+      {"c3d-org/sample_28/type1.C3D", "davis", {"RASI", "LASI", "SACR"}},
+      {"c3d-org/sample_26/Walking_Hybrid_1_1.c3d", "isb", {"R_ASIS", "L_ASIS", "SACRUM"}},
+      {"c3d-org/sample_37/ART-Human_2persons_integer.c3d", "art", {"LULE", "RULE", "PELV", "LLSP"}},
+      {"bvh/example-processing-alternate/stefang_MocapBVH/data/05_20-mb.bvh", "bvh",
+       {"LeftUpLeg", "RightUpLeg", "Hips", "Spine"}},
+      {"bvh/example-processing-alternate/stefang_MocapBVH/data/94_01.bvh", "bvh",
+       {"LeftHip", "RightHip", "Hips", "Chest"}},
+      {"bvh/example-threejs/bvh/pirouette.bvh", "bvh", {"lThigh", "rThigh", "hip", "abdomen"}},
+      {"bandai/bvh/dataset-2_walk_masculine_001.bvh", "humanoid",
+       {"UpperLeg_L", "UpperLeg_R", "Hips", "Spine"}},
+      {"c3d-org/sample_06/MACsample.c3d", "helenhayes", {}},
+      {"c3d-org/sample_13/Dance.c3d", "", {}},
+      {"trc/Tutorials/Computed_Muscle_Control/InverseKinematics/arm26_elbow_flex.trc", "", {}},
+  };
+  for (const auto& row : rows) {
+    SCOPED_TRACE(row.file);
+    md::Take t = md::io::readTake(md::test::sharedData(row.file));
+    if (t.vertical == md::Axis::Y) md::io::rotateYUpToZUp(t);
+    const Recognition r = findBody(sets(), t);
+    EXPECT_EQ(r.set_index < 0 ? std::string() : sets()[r.set_index].name, row.set);
+    if (row.waist.empty()) {
+      EXPECT_TRUE(r.model.takeFrame());
+      continue;
+    }
+    std::vector<std::string> waist;
+    for (int k : r.model.waist.markers()) waist.push_back(t.names[static_cast<size_t>(k)]);
+    EXPECT_EQ(waist, row.waist);
+  }
+}
+
+// Every take of the shared folders opens: with a set whose waist it builds, a
+// BVH hierarchy, a set without its pelvis or no set, the last two in a body
+// frame made from the take. Only takes without one tracked marker are refused.
+// Prints the count per folder (docs/body.md).
+TEST(BodyRealData, EveryTakeOpens) {
+  MD_REQUIRE_SHARED_DATA();
+  namespace fs = std::filesystem;
+  for (const char* folder : {"c3d-org", "trc", "bvh", "choreonet", "bandai"}) {
+    std::map<std::string, int> count;
+    std::vector<fs::path> files;
+    for (const auto& e : fs::recursive_directory_iterator(md::test::sharedData(folder))) {
+      std::string ext = e.path().extension().string();
+      for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+      if (ext == ".c3d" || ext == ".trc" || ext == ".bvh") files.push_back(e.path());
+    }
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      SCOPED_TRACE(f.string());
+      md::Take t;
+      try {
+        t = md::io::readTake(f);
+      } catch (const md::ReadError&) {
+        ++count["unreadable"];
+        continue;
+      }
+      if (t.vertical == md::Axis::Y) md::io::rotateYUpToZUp(t);
+      const bool tracked = t.markerCount() > 0 && t.valid.any();
+      if (!tracked) {
+        EXPECT_THROW(findBody(sets(), t), std::runtime_error);
+        ++count[t.markerCount() == 0 ? "no markers" : "no tracked sample"];
+        continue;
+      }
+      Recognition r;
+      ASSERT_NO_THROW(r = findBody(sets(), t));
+      ASSERT_FALSE(r.model.markers.empty());
+      EXPECT_EQ(r.model.markers.size(), r.model.landmarks.size());
+      EXPECT_FALSE(r.model.frame.empty());
+      EXPECT_GE(firstValidWaistFrame(t, r.model, 0, t.frameCount() - 1), 0);
+      const char* fit[] = {"set", "hierarchy", "set without pelvis", "no set"};
+      ++count[fit[static_cast<int>(r.fit)]];
+    }
+    std::string line = std::string(folder) + ": " + std::to_string(files.size()) + " files";
+    for (const auto& [k, v] : count) line += ", " + k + " " + std::to_string(v);
+    std::printf("%s\n", line.c_str());
   }
 }
