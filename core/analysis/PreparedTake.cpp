@@ -65,8 +65,14 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
       p.notes.push_back(f + ": " + e.what() + "; the built-in marker sets are used instead");
     }
   }
-  if (!found)
-    rec = settings.take_frame_fallback ? body::findBody(sets, take) : body::recognise(sets, take);
+  if (!found) {
+    try {
+      rec = settings.take_frame_fallback ? body::findBody(sets, take) : body::recognise(sets, take);
+    } catch (const std::runtime_error& e) {
+      if (take.source.empty()) throw;
+      throw std::runtime_error(take.source.string() + ": " + e.what());  // name the file
+    }
+  }
   p.model = std::move(rec.model);
   p.set_name = p.model.set_name;
   p.body_frame = p.model.frame;

@@ -262,8 +262,8 @@ Recognition recognise(const std::vector<MarkerSet>& sets, const Take& take) {
       }
       const int matched = static_cast<int>(m.markers.size());
       const int total = static_cast<int>(sets[i].markers.size());
-      if (best.set_index < 0 || betterFit(matched, match.exact_count, total, best.matched, bestExact,
-                                          best.total)) {
+      if (best.set_index < 0 ||
+          betterFit(matched, match.exact_count, total, best.matched, bestExact, best.total)) {
         best.set_index = static_cast<int>(i);
         best.matched = matched;
         best.total = total;

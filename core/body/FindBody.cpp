@@ -19,6 +19,7 @@ constexpr double kFixedMm = 10.0;    // a marker moving less than this ...
 constexpr double kMovingMm = 100.0;  // ... while the median marker moves more is fixed in the lab
 constexpr int kPartialMinimum = 3;   // a set without its waist needs this many markers
 constexpr double kPartialShare = 1.0 / 3.0;  // ... and this share of the body markers
+constexpr double kGhostShare = 0.1;          // tracked in fewer frames than this share: a ghost
 
 // Largest coordinate range of a marker over the take (0 when never tracked).
 double movement(const Take& t, int m) {
@@ -74,6 +75,7 @@ std::vector<int> bodyMarkers(const std::vector<MarkerSet>& sets, const Take& tak
     tracked.push_back(k);
     move.push_back(movement(take, k));
   }
+  const double frames = static_cast<double>(take.frameCount());
   std::vector<double> sorted = move;
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2),
                    sorted.end());
@@ -84,6 +86,7 @@ std::vector<int> bodyMarkers(const std::vector<MarkerSet>& sets, const Take& tak
     if (std::any_of(sets.begin(), sets.end(), [&](const MarkerSet& s) { return isNonBody(s, n); }))
       continue;
     if (medianMove > kMovingMm && move[i] < kFixedMm) continue;
+    if (static_cast<double>(take.valid.col(k).count()) < kGhostShare * frames) continue;
     kept.push_back(k);
   }
   return kept.empty() ? tracked : kept;
@@ -127,8 +130,8 @@ Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take) {
           match.matched < kPartialShare * static_cast<double>(body.size()))
         continue;
       const int total = static_cast<int>(sets[i].markers.size());
-      if (best.set_index < 0 || betterFit(match.matched, match.exact_count, total, best.matched,
-                                          bestExact, best.total)) {
+      if (best.set_index < 0 ||
+          betterFit(match.matched, match.exact_count, total, best.matched, bestExact, best.total)) {
         best.set_index = static_cast<int>(i);
         best.matched = match.matched;
         best.total = total;

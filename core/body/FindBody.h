@@ -9,11 +9,12 @@
 //     those markers (TakeFrame.h);
 //  4. no set: every body marker of the take in a body frame made from the take,
 //     named by its label, left/right pairs from the labels' sides.
-// Body markers (cases 3 and 4): markers tracked at least once whose clean
-// name matches no set's non_body patterns (model outputs, props) and that are
-// not fixed in the lab (moving less than 10 mm over the take while the
-// markers' median movement exceeds 100 mm: force-plate corners, calibration
-// objects); when that rule would leave none, every tracked marker.
+// Body markers (cases 3 and 4): markers whose clean name matches no set's
+// non_body patterns (model outputs, props), that are not fixed in the lab
+// (moving less than 10 mm over the take while the markers' median movement
+// exceeds 100 mm: force-plate corners, calibration objects) and that are
+// tracked in at least a tenth of the frames (not ghosts, not markers that fell
+// off); when that rule would leave none, every marker tracked at least once.
 #pragma once
 
 #include "body/BodyModel.h"

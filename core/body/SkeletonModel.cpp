@@ -38,13 +38,14 @@ class Hierarchy {
   const std::vector<int>& children(int j) const { return children_[static_cast<size_t>(j)]; }
   int parent(int j) const { return t_.joint_parent[static_cast<size_t>(j)]; }
 
-  // Roots with one child, followed down: the body root and the placement nodes above it.
+  // The body root: the first root, or its child when the root has only one
+  // (a placement node such as joint_Root, "Reference", an armature).
   int bodyRoot(std::vector<int>& placement) const {
     int r = -1;
     for (int j = 0; j < M_ && r < 0; ++j)
       if (parent(j) < 0) r = j;
     if (r < 0) return -1;
-    for (int hop = 0; hop < 2 && children(r).size() == 1; ++hop) {
+    if (children(r).size() == 1) {
       placement.push_back(r);
       r = children(r).front();
     }

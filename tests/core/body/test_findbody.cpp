@@ -36,8 +36,9 @@ md::Take takeWithLabels(const std::vector<std::string>& labels, int frames = 20)
   for (int f = 0; f < frames; ++f)
     for (size_t k = 0; k < labels.size(); ++k) {
       const double a = 0.9 * static_cast<double>(k);
-      t.positions.row(f).segment<3>(3 * static_cast<Eigen::Index>(k)) = Eigen::RowVector3d(
-          300 * std::cos(a) + 20 * f, 300 * std::sin(a) + 5 * f, 100 + 60.0 * static_cast<double>(k));
+      t.positions.row(f).segment<3>(3 * static_cast<Eigen::Index>(k)) =
+          Eigen::RowVector3d(300 * std::cos(a) + 20 * f, 300 * std::sin(a) + 5 * f,
+                             100 + 60.0 * static_cast<double>(k));
       t.valid(f, static_cast<Eigen::Index>(k)) = true;
     }
   return t;
@@ -85,42 +86,62 @@ TEST(BodyFindBody, EachNamingConventionResolvesToItsSet) {
   };
   const std::vector<Case> cases = {
       {"Vicon Nexus, subject prefix, shoulder model",
-       std::vector<std::string>{"Nexus:LASI", "Nexus:RASI", "Nexus:LPSI", "Nexus:RPSI", "Nexus:LSHO",
-                                "Nexus:RSHO", "Nexus:LELB", "Nexus:RELB", "Nexus:C7", "Nexus:CLAV",
-                                "Nexus:LKNE", "Nexus:RKNE", "Nexus:LANK", "Nexus:RANK"},
-       "plugingait", WaistKind::Four, {"LASI", "LPSI", "RASI", "RPSI"}},
+       std::vector<std::string>{"Nexus:LASI", "Nexus:RASI", "Nexus:LPSI", "Nexus:RPSI",
+                                "Nexus:LSHO", "Nexus:RSHO", "Nexus:LELB", "Nexus:RELB", "Nexus:C7",
+                                "Nexus:CLAV", "Nexus:LKNE", "Nexus:RKNE", "Nexus:LANK",
+                                "Nexus:RANK"},
+       "plugingait",
+       WaistKind::Four,
+       {"LASI", "LPSI", "RASI", "RPSI"}},
       {"Plug-in Gait with VSAC",
        std::vector<std::string>{"RASI", "LASI", "VSAC"} +
            sided("{S}{W}", {"THI", "KNE", "TIB", "ANK", "HEE", "TOE"}),
-       "plugingait", WaistKind::Sacral, {"LASI", "RASI", "VSAC"}},
-      {"Qualisys / ISB", sided("{S}_{W}", {"IAS", "IPS", "FLE", "FME", "FAL", "TAM", "FCC", "FM2"}),
-       "isb", WaistKind::Four, {"L_IAS", "L_IPS", "R_IAS", "R_IPS"}},
-      {"BTS / Davis", std::vector<std::string>{"sacrum", "c7"} +
-                          sided("{S} {W}", {"asis", "should", "thigh", "knee 1", "mall", "met"},
-                                {"l", "r"}),
-       "davis", WaistKind::Sacral, {"l asis", "r asis", "sacrum"}},
+       "plugingait",
+       WaistKind::Sacral,
+       {"LASI", "RASI", "VSAC"}},
+      {"Qualisys / ISB",
+       sided("{S}_{W}", {"IAS", "IPS", "FLE", "FME", "FAL", "TAM", "FCC", "FM2"}),
+       "isb",
+       WaistKind::Four,
+       {"L_IAS", "L_IPS", "R_IAS", "R_IPS"}},
+      {"BTS / Davis",
+       std::vector<std::string>{"sacrum", "c7"} +
+           sided("{S} {W}", {"asis", "should", "thigh", "knee 1", "mall", "met"}, {"l", "r"}),
+       "davis",
+       WaistKind::Sacral,
+       {"l asis", "r asis", "sacrum"}},
       {"Helen Hayes, Cortex dotted",
        std::vector<std::string>{"V.Sacral"} +
            sided("{S}.{W}", {"ASIS", "Thigh", "Knee", "Tibia", "Ankle", "Heel", "Toe"}),
-       "helenhayes", WaistKind::Sacral, {"L.ASIS", "R.ASIS", "V.Sacral"}},
+       "helenhayes",
+       WaistKind::Sacral,
+       {"L.ASIS", "R.ASIS", "V.Sacral"}},
       {"OptiTrack Motive with a skeleton prefix",
        std::vector<std::string>{"Skel:WaistLFront", "Skel:WaistRFront", "Skel:WaistLBack",
                                 "Skel:WaistRBack", "Skel:LKneeOut", "Skel:RKneeOut",
                                 "Skel:LAnkleOut", "Skel:RAnkleOut", "Skel:HeadTop"},
-       "motive", WaistKind::Four, {"WaistLBack", "WaistLFront", "WaistRBack", "WaistRFront"}},
+       "motive",
+       WaistKind::Four,
+       {"WaistLBack", "WaistLFront", "WaistRBack", "WaistRFront"}},
       {"Mixamo",
        std::vector<std::string>{"mixamorig:Hips", "mixamorig:Spine", "mixamorig:LeftUpLeg",
                                 "mixamorig:RightUpLeg", "mixamorig:LeftLeg", "mixamorig:RightLeg",
                                 "mixamorig:LeftArm", "mixamorig:LeftForeArm"},
-       "bvh", WaistKind::Hips, {"Hips", "LeftUpLeg", "RightUpLeg", "Spine"}},
+       "bvh",
+       WaistKind::Hips,
+       {"Hips", "LeftUpLeg", "RightUpLeg", "Spine"}},
       {"Bandai / humanoid",
        std::vector<std::string>{"Hips", "Spine", "Chest"} +
            sided("{W}_{S}", {"UpperLeg", "LowerLeg", "Foot", "UpperArm", "LowerArm", "Hand"}),
-       "humanoid", WaistKind::Hips, {"Hips", "Spine", "UpperLeg_L", "UpperLeg_R"}},
+       "humanoid",
+       WaistKind::Hips,
+       {"Hips", "Spine", "UpperLeg_L", "UpperLeg_R"}},
       {"3ds Max Biped",
        std::vector<std::string>{"Bip01 Pelvis", "Bip01 Spine", "Bip01 L Thigh", "Bip01 R Thigh",
                                 "Bip01 L Calf", "Bip01 R Calf", "Bip01 L Foot", "Bip01 R Foot"},
-       "bvh", WaistKind::Hips, {"Bip01 L Thigh", "Bip01 Pelvis", "Bip01 R Thigh", "Bip01 Spine"}},
+       "bvh",
+       WaistKind::Hips,
+       {"Bip01 L Thigh", "Bip01 Pelvis", "Bip01 R Thigh", "Bip01 Spine"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.convention);
@@ -136,9 +157,9 @@ TEST(BodyFindBody, EachNamingConventionResolvesToItsSet) {
 }
 
 TEST(BodyFindBody, AnUpperBodyTakeUsesItsSetInAFrameMadeFromTheTake) {
-  const md::Take t = takeWithLabels(
-      std::vector<std::string>{"C7", "CLAV", "T10", "STRN"} +
-      sided("{S}{W}", {"SHO", "UPA", "ELB", "FRM", "WRA", "WRB", "FIN"}));
+  const md::Take t =
+      takeWithLabels(std::vector<std::string>{"C7", "CLAV", "T10", "STRN"} +
+                     sided("{S}{W}", {"SHO", "UPA", "ELB", "FRM", "WRA", "WRB", "FIN"}));
   const Recognition r = findBody(sets(), t);
   EXPECT_EQ(r.fit, Recognition::Fit::PartialSet);
   EXPECT_EQ(setOf(r), "plugingait");
@@ -171,8 +192,9 @@ TEST(BodyFindBody, UnknownLabelsAreComparedInAFrameMadeFromTheTake) {
 
 TEST(BodyFindBody, NonBodyMarkersStayOutOfTheBody) {
   // A recognised set keeps model outputs and props out ...
-  md::Take t = takeWithLabels(std::vector<std::string>{"RASI", "LASI", "SACR", "Club", "LHipAngles"} +
-                              sided("{S}{W}", {"KNE", "ANK"}));
+  md::Take t =
+      takeWithLabels(std::vector<std::string>{"RASI", "LASI", "SACR", "Club", "LHipAngles"} +
+                     sided("{S}{W}", {"KNE", "ANK"}));
   Recognition r = findBody(sets(), t);
   EXPECT_EQ(setOf(r), "plugingait");
   EXPECT_EQ(r.model.featureIndex(3), -1);
@@ -206,7 +228,8 @@ TEST(BodyFindBody, NonBodyMarkersStayOutOfTheBody) {
 TEST(BodyFindBody, ASecondSubjectIsNotPartOfTheBody) {
   std::vector<std::string> labels;
   for (const char* s : {"A:", "B:"})
-    for (const char* m : {"RASI", "LASI", "SACR", "LKNE", "RKNE"}) labels.push_back(std::string(s) + m);
+    for (const char* m : {"RASI", "LASI", "SACR", "LKNE", "RKNE"})
+      labels.push_back(std::string(s) + m);
   const md::Take t = takeWithLabels(labels);
   const Recognition r = findBody(sets(), t);
   EXPECT_EQ(setOf(r), "plugingait");
@@ -237,7 +260,8 @@ TEST(BodyCommonLandmarks, DifferentSetsKeepWhatBothHaveAndSayWhy) {
   // The same knee on both sides, defined alike (pelvis side, lateral knee,
   // lateral ankle): kept for the left, left out for the right (no ankle).
   auto joint = [](const BodyModel& m, const std::string& n) {
-    return std::any_of(m.joints.begin(), m.joints.end(), [&](const Joint& j) { return j.name == n; });
+    return std::any_of(m.joints.begin(), m.joints.end(),
+                       [&](const Joint& j) { return j.name == n; });
   };
   EXPECT_TRUE(joint(a, "left knee") && joint(b, "left knee"));
   EXPECT_FALSE(joint(a, "right knee"));
@@ -254,9 +278,9 @@ TEST(BodyCommonLandmarks, AJointDefinedFromOtherLandmarksIsNotPaired) {
       takeWithLabels(std::vector<std::string>{"SACR"} + sided("{S}{W}", {"ASI", "KNE", "ANK"}));
   BodyModel a = findBody(sets(), four).model, b = findBody(sets(), sacral).model;
   const auto left = keepCommonLandmarks({&a, &b}, {"four", "sacral"});
-  EXPECT_TRUE(a.joints.empty() || std::none_of(a.joints.begin(), a.joints.end(), [](const Joint& j) {
-    return j.name == "left knee";
-  }));
+  EXPECT_TRUE(a.joints.empty() ||
+              std::none_of(a.joints.begin(), a.joints.end(),
+                           [](const Joint& j) { return j.name == "left knee"; }));
   bool said = false;
   for (const auto& l : left)
     if (l.joint && l.name == "left knee" && l.take == 0)

@@ -90,7 +90,8 @@ TEST(BodyLabelMatch, ExactNamesFirstThenReadingsAndSynonyms) {
       "LKNE": "left knee", "Spine|Chest": "spine"},
     "waist": {"right_front": "RASI", "left_front": "LASI", "sacral": "SACR"}})",
                                      "t.json");
-  const md::Take t = takeWithLabels({"X:R_IAS", "X:l ias", "X:V.SAC", "X:KNE_L", "X:Chest", "X:LKNE2"});
+  const md::Take t =
+      takeWithLabels({"X:R_IAS", "X:l ias", "X:V.SAC", "X:KNE_L", "X:Chest", "X:LKNE2"});
   const LabelMatch m = matchLabels(s, t, allColumns(t));
   EXPECT_EQ(m.column, (std::vector<int>{1, 0, 2, 3, 4}));
   EXPECT_EQ(m.exact, (std::vector<bool>{false, false, false, false, true}));
@@ -119,7 +120,8 @@ TEST(BodyLabelMatch, OneColumnIsNeverTwoLandmarks) {
 }
 
 TEST(BodyLabelMatch, SubjectsAreGroupedByPrefix) {
-  const md::Take t = takeWithLabels({"Human1:PELV", "Human1:HEAD", "Human2:PELV", "TOOL", "Human2:HEAD"});
+  const md::Take t =
+      takeWithLabels({"Human1:PELV", "Human1:HEAD", "Human2:PELV", "TOOL", "Human2:HEAD"});
   const auto g = subjectGroups(t);
   ASSERT_EQ(g.size(), 3u);
   EXPECT_EQ(g[0], (std::vector<int>{0, 1}));

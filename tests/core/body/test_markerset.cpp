@@ -235,22 +235,27 @@ TEST(BodyMarkerSet, BadFilesNameTheFileTheKeyAndTheLabel) {
   // Unknown keys, at the top level, in a marker and in a waist.
   std::string m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c"}, )" + waist +
                         R"(, "lr_pair": [["A", "B"]]})");
-  EXPECT_NE(m.find("lab.json: lr_pair: unknown key 'lr_pair' (valid: name,"), std::string::npos) << m;
-  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonym": ["X"]}, "B": "b", "C": "c"}, )" +
-            waist + "}");
+  EXPECT_NE(m.find("lab.json: lr_pair: unknown key 'lr_pair' (valid: name,"), std::string::npos)
+      << m;
+  m = error(
+      R"({"name": "t", "markers": {"A": {"display": "a", "synonym": ["X"]}, "B": "b", "C": "c"}, )" +
+      waist + "}");
   EXPECT_NE(m.find("lab.json: markers.A.synonym: unknown key 'synonym'"), std::string::npos) << m;
   m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c"},
       "waist": {"right_front": "A", "left_front": "B", "sacral": "C", "left_back": "B"}})");
   EXPECT_NE(m.find("lab.json: waist.left_back: unknown key 'left_back'"), std::string::npos) << m;
   // A label listed twice: as two markers, as a marker and a synonym, as two synonyms.
-  m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c", "A": "again"}, )" + waist + "}");
+  m = error(R"({"name": "t", "markers": {"A": "a", "B": "b", "C": "c", "A": "again"}, )" + waist +
+            "}");
   EXPECT_NE(m.find("lab.json: markers.A: marker 'A' declared twice"), std::string::npos) << m;
-  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["B"]}, "B": "b", "C": "c"}, )" +
-            waist + "}");
+  m = error(
+      R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["B"]}, "B": "b", "C": "c"}, )" +
+      waist + "}");
   EXPECT_NE(m.find("lab.json: markers.A.synonyms[0]: label 'B' is listed twice"), std::string::npos)
       << m;
   m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["X"]},
-      "B": {"display": "b", "synonyms": ["X"]}, "C": "c"}, )" + waist + "}");
+      "B": {"display": "b", "synonyms": ["X"]}, "C": "c"}, )" +
+            waist + "}");
   EXPECT_NE(m.find("lab.json: markers.B.synonyms[0]: label 'X' is listed twice"), std::string::npos)
       << m;
   // A waist naming markers the file does not declare.
@@ -259,8 +264,9 @@ TEST(BodyMarkerSet, BadFilesNameTheFileTheKeyAndTheLabel) {
             std::string::npos)
       << m;
   // A synonym is one label, not alternatives.
-  m = error(R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["X|Y"]}, "B": "b", "C": "c"}, )" +
-            waist + "}");
+  m = error(
+      R"({"name": "t", "markers": {"A": {"display": "a", "synonyms": ["X|Y"]}, "B": "b", "C": "c"}, )" +
+      waist + "}");
   EXPECT_NE(m.find("markers.A.synonyms[0]: 'X|Y' must be one label"), std::string::npos) << m;
 }
 

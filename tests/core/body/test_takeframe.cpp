@@ -19,7 +19,7 @@ namespace {
 // coordinates x right, y forward, z up; the body walks and turns about the
 // vertical only (a rigid cloud), so p'' must stay constant.
 const std::vector<std::pair<std::string, Vector3d>> kCloud = {
-    {"LSHO", {-180, 0, 1450}}, {"RSHO", {180, 0, 1450}}, {"LELB", {-230, 20, 1180}},
+    {"LSHO", {-180, 0, 1450}}, {"RSHO", {180, 0, 1450}},   {"LELB", {-230, 20, 1180}},
     {"RELB", {230, 20, 1180}}, {"LWRI", {-240, 120, 950}}, {"RWRI", {250, 110, 960}},
     {"C7", {0, -60, 1500}}};
 
@@ -71,7 +71,7 @@ TEST(BodyTakeFrame, FollowsARigidBodyTurningAboutTheVertical) {
   EXPECT_TRUE(m.takeFrame());
   const WaistCoordinates w = toWaistFrame(t, m, 0, t.frameCount() - 1);
   EXPECT_TRUE(w.waist_valid.all());
-  EXPECT_LT(maxSpread(w), 1e-6);  // every marker fixed in the body frame
+  EXPECT_LT(maxSpread(w), 1e-6);        // every marker fixed in the body frame
   EXPECT_TRUE(w.T0.isIdentity(1e-12));  // the frame is level: nothing to level
   // x points from the left-labelled markers to the right-labelled ones.
   for (size_t k = 0; k < kCloud.size(); ++k) {
@@ -89,8 +89,8 @@ TEST(BodyTakeFrame, FollowsARigidBodyTurningAboutTheVertical) {
 TEST(BodyTakeFrame, TurningAndMovingTheTakeLeavesTheCoordinatesUnchanged) {
   const md::Take t = cloudTake(120);
   md::Take u = t;
-  md::test::transformTake(
-      u, Eigen::AngleAxisd(2.5, Vector3d::UnitZ()).toRotationMatrix(), Vector3d(3000, -700, 40));
+  md::test::transformTake(u, Eigen::AngleAxisd(2.5, Vector3d::UnitZ()).toRotationMatrix(),
+                          Vector3d(3000, -700, 40));
   const auto a = toWaistFrame(t, cloudModel(t), 0, 119);
   const auto b = toWaistFrame(u, cloudModel(u), 0, 119);
   EXPECT_LT((a.pos - b.pos).cwiseAbs().maxCoeff(), 1e-6);

@@ -32,12 +32,14 @@ md::Take takeWithLabels(const std::vector<std::string>& labels, int frames = 10)
 MarkerMapping labMapping() {
   MarkerMapping m;
   m.name = "my lab";
-  m.labels = {"P1", "P2", "P3", "Hip_L", "Knee_L", "Ankle_L", "Hip_R", "Knee_R", "Ankle_R", "Stick"};
+  m.labels = {"P1",      "P2",    "P3",     "Hip_L",   "Knee_L",
+              "Ankle_L", "Hip_R", "Knee_R", "Ankle_R", "Stick"};
   m.display = {"", "", "", "left hip", "left knee", "", "right hip", "right knee"};
   m.right_front = "P1";
   m.left_front = "P2";
   m.sacral = "P3";
-  m.bones = {{"Hip_L", "Knee_L"}, {"Knee_L", "Ankle_L"}, {"Hip_R", "Knee_R"}, {"Knee_R", "Ankle_R"}};
+  m.bones = {
+      {"Hip_L", "Knee_L"}, {"Knee_L", "Ankle_L"}, {"Hip_R", "Knee_R"}, {"Knee_R", "Ankle_R"}};
   return m;
 }
 
@@ -100,7 +102,8 @@ TEST(BodyUserMarkerSet, BadMappingsAndFilesNameTheKeyAndTheLabel) {
   // A bad file in the folder is reported and left out; the good one loads.
   const auto dir = md::test::tempDir("usersets-bad");
   saveUserMarkerSet(markerSetFromMapping(labMapping()), dir);
-  std::ofstream(dir / "broken.json") << R"({"name": "b", "markers": {"A": "a"}, "waist": {}, "bones": []})";
+  std::ofstream(dir / "broken.json")
+      << R"({"name": "b", "markers": {"A": "a"}, "waist": {}, "bones": []})";
   std::vector<std::string> problems;
   const auto loaded = loadUserMarkerSets(dir, &problems);
   EXPECT_EQ(loaded.size(), 1u);

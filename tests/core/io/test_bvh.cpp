@@ -400,3 +400,19 @@ TEST(BvhConformance, ForwardKinematicsIsFast) {
 }
 
 }  // namespace
+
+TEST(BvhReader, TheTakeCarriesTheHierarchyAndTheRestPose) {
+  // A, B under A, C under B, C's End Site under C; rest pose = summed OFFSETs,
+  // turned like the positions from the file's y-up to z-up: (x, y, z) -> (x, -z, y).
+  const Take t = readBvh(md::test::testData("bvh/three_joints.bvh"), millimetres());
+  EXPECT_EQ(t.joint_parent, (std::vector<int>{-1, 0, 1, 2}));
+  ASSERT_EQ(t.joint_rest.size(), 4u);
+  EXPECT_TRUE(t.joint_rest[0].isZero());
+  EXPECT_TRUE(t.joint_rest[1].isApprox(Eigen::Vector3d(0, 0, 10)));
+  EXPECT_TRUE(t.joint_rest[2].isApprox(Eigen::Vector3d(5, 0, 10)));
+  EXPECT_TRUE(t.joint_rest[3].isApprox(Eigen::Vector3d(5, 0, 12)));
+  // The default unit (cm) scales the rest pose as it scales the positions.
+  EXPECT_TRUE(readBvh(md::test::testData("bvh/three_joints.bvh"))
+                  .joint_rest[3]
+                  .isApprox(Eigen::Vector3d(50, 0, 120)));
+}

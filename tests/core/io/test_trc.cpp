@@ -374,3 +374,26 @@ TEST(TrcConformance, SharedFilesRoundTrip) {
 }
 
 }  // namespace
+
+TEST(TrcReader, NamesDataColumnsBeyondTheNamedMarkers) {
+  // A writer that names two markers but lays out a third triplet, numbered 34
+  // on the X/Y/Z line: the stored label stays blank, the name tells it apart.
+  const std::string text =
+      "PathFileType\t4\t(X/Y/Z)\tt.trc\n"
+      "DataRate\tCameraRate\tNumFrames\tNumMarkers\tUnits\n"
+      "60\t60\t2\t2\tmm\n"
+      "Frame#\tTime\tA\t\t\tB\n"
+      "\t\tX1\tY1\tZ1\tX2\tY2\tZ2\tX34\tY34\tZ34\n"
+      "\n"
+      "1\t0\t1\t2\t3\t4\t5\t6\t7\t8\t9\n"
+      "2\t0.0167\t1\t2\t3\t4\t5\t6\t7\t8\t9\n";
+  const Take t = parseTrc(text, "t.trc");
+  ASSERT_EQ(t.markerCount(), 3);
+  EXPECT_EQ(t.labels[2], "");
+  EXPECT_EQ(t.names, (std::vector<std::string>{"A", "B", "unnamed 34"}));
+  EXPECT_EQ(t.find("unnamed 34"), 2);
+  // Without an X/Y/Z number, its place in the file.
+  const Take lying = readTrc(md::test::testData("trc/lying_header.trc"));
+  EXPECT_EQ(lying.names[2], "unnamed 3");
+  for (const auto& n : lying.names) EXPECT_FALSE(n.empty());
+}
