@@ -21,7 +21,7 @@ MarkerSet markerSetFromMapping(const MarkerMapping& m, const std::filesystem::pa
   json::Object markers;
   for (size_t k = 0; k < m.labels.size(); ++k) markers.emplace_back(m.labels[k], displayOf(k));
   json::Object waist;
-  if (!m.sacral.empty())
+  if (m.one_sacral)
     waist = {{"right_front", m.right_front}, {"left_front", m.left_front}, {"sacral", m.sacral}};
   else
     waist = {{"right_front", m.right_front},

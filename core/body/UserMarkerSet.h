@@ -22,12 +22,13 @@ struct MarkerMapping {
   std::vector<std::string> labels;   // the take's clean names, in order
   std::vector<std::string> display;  // per label; empty: the label itself
   std::string right_front, left_front, right_back, left_back, sacral;
+  bool one_sacral = false;  // the waist is right_front, left_front and sacral
   std::vector<std::pair<std::string, std::string>> bones;
 };
 
 // The marker set the mapping describes: every label a marker (landmark = the
-// label); the waist from the four pelvis markers or, with `sacral`, the two
-// front ones and the sacral one; bones as links; an angle at every marker
+// label); the waist from the four pelvis markers or, with `one_sacral`, the
+// two front ones and the sacral one; bones as links; an angle at every marker
 // that joins exactly two bones, named by its display name; left/right pairs
 // from the labels' sides (Label.h). Throws MarkerSetError naming `origin`, the
 // key and the label for a mapping the format refuses (no name, a pelvis or

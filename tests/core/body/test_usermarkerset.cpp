@@ -38,6 +38,7 @@ MarkerMapping labMapping() {
   m.right_front = "P1";
   m.left_front = "P2";
   m.sacral = "P3";
+  m.one_sacral = true;
   m.bones = {
       {"Hip_L", "Knee_L"}, {"Knee_L", "Ankle_L"}, {"Hip_R", "Knee_R"}, {"Knee_R", "Ankle_R"}};
   return m;
