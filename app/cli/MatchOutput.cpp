@@ -32,6 +32,14 @@ void compareLikeWithLike(const std::vector<analysis::PreparedTake*>& takes) {
     std::fprintf(stderr, "note: %s\n", l.c_str());
 }
 
+void compareLikeWithLike(std::vector<analysis::PreparedTake>& references,
+                         std::vector<analysis::PreparedTake>& targets) {
+  std::vector<analysis::PreparedTake*> all;
+  for (auto* v : {&references, &targets})
+    for (auto& t : *v) all.push_back(&t);
+  compareLikeWithLike(all);
+}
+
 ExperimentArgs parseExperimentArgs(const std::vector<std::string>& argv,
                                    const std::vector<std::string>& extra) {
   auto valued = matchValuedOptions();

@@ -22,6 +22,8 @@ void reportBody(const analysis::PreparedTake& take);
 // Takes recorded with different marker sets compare on the landmarks all of
 // them have (analysis::keepCommonLandmarks); what is left out goes to stderr.
 void compareLikeWithLike(const std::vector<analysis::PreparedTake*>& takes);
+void compareLikeWithLike(std::vector<analysis::PreparedTake>& references,
+                         std::vector<analysis::PreparedTake>& targets);
 
 // identify and sweep: parses `argv` with the matching options plus --reference,
 // --reference-segments, --target, --target-segments and `extra` valued options.

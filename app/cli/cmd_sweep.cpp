@@ -51,10 +51,7 @@ int run(const std::vector<std::string>& argv) {
   const auto settings = matchSettings(a);
   auto refs = loadTakes(e.references, settings, true);
   auto tgts = loadTakes(e.targets, settings, true);
-  std::vector<analysis::PreparedTake*> all;
-  for (auto* v : {&refs, &tgts})
-    for (auto& t : *v) all.push_back(&t);
-  compareLikeWithLike(all);
+  compareLikeWithLike(refs, tgts);
   const auto res = analysis::sweep(refs, tgts, settings, criteria, maxMarkers, segmentFilter(a),
                                    terminalProgress("sweep"));
   if (a.flag("json")) {

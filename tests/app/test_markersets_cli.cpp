@@ -30,17 +30,6 @@ namespace json = md::json;
 
 namespace {
 
-std::vector<fs::path> takesIn(const std::string& folder) {
-  std::vector<fs::path> files;
-  for (const auto& e : fs::recursive_directory_iterator(md::test::sharedData(folder))) {
-    std::string ext = e.path().extension().string();
-    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    if (ext == ".c3d" || ext == ".trc" || ext == ".bvh") files.push_back(e.path());
-  }
-  std::sort(files.begin(), files.end());
-  return files;
-}
-
 // sample14.c3d (Plug-in Gait lower body, SACR) written as `name` with its
 // labels renamed by `rename` (labels it lacks kept) and the columns `drop` left out.
 fs::path writeCopy(const fs::path& dir, const std::string& name,
@@ -99,7 +88,7 @@ TEST(cli_MarkerSets, EveryTakeFindsAMotionCutFromItAtItsOwnPlace) {
   };
   std::vector<Job> jobs;
   for (const char* folder : {"c3d-org", "trc", "bvh", "choreonet", "bandai"})
-    for (const auto& f : takesIn(folder)) jobs.push_back({folder, f});
+    for (const auto& f : md::test::sharedTakes(folder)) jobs.push_back({folder, f});
   std::mutex m;
   std::map<std::string, std::map<std::string, int>> count;
   std::vector<std::string> failures;

@@ -1,7 +1,9 @@
 #include "TestData.h"
 
 #include <unistd.h>
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <chrono>
 
 namespace md::test {
@@ -30,6 +32,17 @@ std::filesystem::path tempDir(const std::string& tag) {
               std::to_string(stamp) + "-" + std::to_string(counter++));
   std::filesystem::create_directories(dir);
   return dir;
+}
+
+std::vector<std::filesystem::path> sharedTakes(const std::string& folder) {
+  std::vector<std::filesystem::path> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(sharedData(folder))) {
+    std::string ext = e.path().extension().string();
+    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    if (ext == ".c3d" || ext == ".trc" || ext == ".bvh") files.push_back(e.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
 }
 
 }  // namespace md::test

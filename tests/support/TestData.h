@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace md::test {
 
@@ -15,6 +16,8 @@ std::filesystem::path sourceDir();
 std::filesystem::path demoFile(const std::string& name);
 // A fresh empty directory under the system temp dir, unique per call.
 std::filesystem::path tempDir(const std::string& tag);
+// Every take file (.c3d, .trc, .bvh, any case) below ../shared/data/<folder>, sorted.
+std::vector<std::filesystem::path> sharedTakes(const std::string& folder);
 
 }  // namespace md::test
 

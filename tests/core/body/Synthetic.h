@@ -17,6 +17,34 @@
 
 namespace md::test {
 
+// Every shipped marker set (resources/markersets), loaded once.
+inline const std::vector<body::MarkerSet>& shippedSets() {
+  static const std::vector<body::MarkerSet> s =
+      body::loadMarkerSets(sourceDir() / "resources" / "markersets");
+  return s;
+}
+
+// A take of the given stored labels (clean names: prefix removed): marker k
+// moves on its own smooth path around its own place, so any three make a
+// frame and none is fixed in the lab.
+inline Take takeWithLabels(const std::vector<std::string>& labels, int frames = 20) {
+  Take t;
+  t.name = "named";
+  t.rate_hz = 100;
+  t.labels = labels;
+  for (const auto& l : labels) t.names.push_back(cleanMarkerName(l));
+  t.resize(frames, static_cast<int>(labels.size()));
+  for (int f = 0; f < frames; ++f)
+    for (size_t k = 0; k < labels.size(); ++k) {
+      const double a = 0.9 * static_cast<double>(k);
+      t.positions.row(f).segment<3>(3 * static_cast<Eigen::Index>(k)) =
+          Eigen::RowVector3d(300 * std::cos(a) + 20 * f, 300 * std::sin(a) + 5 * f,
+                             100 + 60.0 * static_cast<double>(k));
+      t.valid(f, static_cast<Eigen::Index>(k)) = true;
+    }
+  return t;
+}
+
 // The 41-marker dance set of the shared captures, loaded once.
 inline const body::MarkerSet& dance41() {
   static const body::MarkerSet s =

@@ -18,31 +18,8 @@ using namespace md::body;
 
 namespace {
 
-const std::vector<MarkerSet>& sets() {
-  static const std::vector<MarkerSet> s =
-      loadMarkerSets(md::test::sourceDir() / "resources" / "markersets");
-  return s;
-}
-
-// Marker k moves on its own smooth path around its own place, so any three
-// make a frame and every marker moves (none is "fixed in the lab").
-md::Take takeWithLabels(const std::vector<std::string>& labels, int frames = 20) {
-  md::Take t;
-  t.name = "named";
-  t.rate_hz = 100;
-  t.labels = labels;
-  for (const auto& l : labels) t.names.push_back(md::cleanMarkerName(l));
-  t.resize(frames, static_cast<int>(labels.size()));
-  for (int f = 0; f < frames; ++f)
-    for (size_t k = 0; k < labels.size(); ++k) {
-      const double a = 0.9 * static_cast<double>(k);
-      t.positions.row(f).segment<3>(3 * static_cast<Eigen::Index>(k)) =
-          Eigen::RowVector3d(300 * std::cos(a) + 20 * f, 300 * std::sin(a) + 5 * f,
-                             100 + 60.0 * static_cast<double>(k));
-      t.valid(f, static_cast<Eigen::Index>(k)) = true;
-    }
-  return t;
-}
+const std::vector<MarkerSet>& sets() { return md::test::shippedSets(); }
+using md::test::takeWithLabels;
 
 // pattern with {S} and {W}: each word for both sides, e.g. "{S}_{W}"; `sides`
 // the way the convention writes them.

@@ -1,6 +1,7 @@
 // Label readings (body/Label.h) and the matching of set markers to take
 // columns (body/LabelMatch.h): every spelling a lab writes reads as the same
 // side and words, and different landmarks never read alike.
+#include "Synthetic.h"
 #include "body/Label.h"
 #include "body/LabelMatch.h"
 #include "body/MarkerSet.h"
@@ -21,14 +22,7 @@ bool reads(const std::string& label, Side side, const std::string& core, int max
   return false;
 }
 
-md::Take takeWithLabels(const std::vector<std::string>& labels) {
-  md::Take t;
-  t.name = "labels";
-  t.labels = labels;
-  for (const auto& l : labels) t.names.push_back(md::cleanMarkerName(l));
-  t.resize(2, static_cast<int>(labels.size()));
-  return t;
-}
+using md::test::takeWithLabels;
 
 }  // namespace
 

@@ -1,6 +1,7 @@
 // The shipped marker sets on the real files of shared/data: every reader's
 // output is recognised by the right set and gives an upright, right-handed
 // waist frame (head above, feet below the pelvis; left markers at x'' < 0).
+#include "Synthetic.h"
 #include "TestData.h"
 #include "body/BodyModel.h"
 #include "body/FindBody.h"
@@ -26,11 +27,7 @@ using namespace md::body;
 
 namespace {
 
-const std::vector<MarkerSet>& sets() {
-  static const std::vector<MarkerSet> s =
-      loadMarkerSets(md::test::sourceDir() / "resources" / "markersets");
-  return s;
-}
+const std::vector<MarkerSet>& sets() { return md::test::shippedSets(); }
 
 double median(std::vector<double> v) {
   v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return !std::isfinite(x); }), v.end());
@@ -195,13 +192,7 @@ TEST(BodyRealData, EveryTakeOpens) {
   namespace fs = std::filesystem;
   for (const char* folder : {"c3d-org", "trc", "bvh", "choreonet", "bandai"}) {
     std::map<std::string, int> count;
-    std::vector<fs::path> files;
-    for (const auto& e : fs::recursive_directory_iterator(md::test::sharedData(folder))) {
-      std::string ext = e.path().extension().string();
-      for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-      if (ext == ".c3d" || ext == ".trc" || ext == ".bvh") files.push_back(e.path());
-    }
-    std::sort(files.begin(), files.end());
+    const std::vector<fs::path> files = md::test::sharedTakes(folder);
     for (const auto& f : files) {
       SCOPED_TRACE(f.string());
       md::Take t;

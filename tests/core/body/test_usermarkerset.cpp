@@ -1,5 +1,6 @@
 // The coach's own marker sets (body/UserMarkerSet.h): made from a mapping,
 // saved in the folder the caller gives, found again for a take with those labels.
+#include "Synthetic.h"
 #include "TestData.h"
 #include "body/BodyModel.h"
 #include "body/UserMarkerSet.h"
@@ -12,22 +13,7 @@ using namespace md::body;
 
 namespace {
 
-md::Take takeWithLabels(const std::vector<std::string>& labels, int frames = 10) {
-  md::Take t;
-  t.name = "lab";
-  t.rate_hz = 100;
-  t.labels = labels;
-  t.names = labels;
-  t.resize(frames, static_cast<int>(labels.size()));
-  for (int f = 0; f < frames; ++f)
-    for (size_t k = 0; k < labels.size(); ++k) {
-      const double a = 1.1 * static_cast<double>(k);
-      t.positions.row(f).segment<3>(3 * static_cast<Eigen::Index>(k)) =
-          Eigen::RowVector3d(250 * std::cos(a) + f, 250 * std::sin(a), 900 + 40.0 * k);
-      t.valid(f, static_cast<Eigen::Index>(k)) = true;
-    }
-  return t;
-}
+using md::test::takeWithLabels;
 
 MarkerMapping labMapping() {
   MarkerMapping m;
