@@ -8,7 +8,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 #include <stdexcept>
 
 namespace md::body {
@@ -36,6 +35,15 @@ double movement(const Take& t, int m) {
   return any ? (hi - lo).maxCoeff() : 0.0;
 }
 
+// Left/right pairs among the given columns, from their labels (Label.h: sidePairs).
+std::vector<std::pair<int, int>> pairsByLabel(const Take& take, const std::vector<int>& columns) {
+  std::vector<std::string> names;
+  for (int k : columns) names.push_back(take.names[static_cast<size_t>(k)]);
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [l, r] : sidePairs(names)) out.emplace_back(columns[l], columns[r]);
+  return out;
+}
+
 std::string nameOf(const Take& t, int m) {
   const std::string& n = t.names[static_cast<size_t>(m)];
   if (!n.empty()) return n;
@@ -51,17 +59,7 @@ BodyModel takeOnlyModel(const std::vector<MarkerSet>& sets, const Take& take) {
     m.display.push_back(nameOf(take, k));
     m.landmarks.push_back(nameOf(take, k));
   }
-  // Left/right pairs from the labels: the same words on opposite sides.
-  std::map<std::string, std::pair<int, int>> byCore;
-  for (int k : m.markers)
-    for (const auto& r : labelReadings(take.names[static_cast<size_t>(k)])) {
-      if (r.side == Side::None || labelSide(take.names[static_cast<size_t>(k)]) != r.side) continue;
-      auto& slot = byCore[r.core];
-      (r.side == Side::Left ? slot.first : slot.second) = k + 1;
-      break;
-    }
-  for (const auto& [core, lr] : byCore)
-    if (lr.first > 0 && lr.second > 0) m.lr_pairs.emplace_back(lr.first - 1, lr.second - 1);
+  m.lr_pairs = pairsByLabel(take, m.markers);
   return m;
 }
 
@@ -102,7 +100,18 @@ Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take) {
   try {
     Recognition r = recognise(sets, take);
     r.fit = Recognition::Fit::Set;
-    if (!bones.empty()) r.model.links = bones;
+    if (!bones.empty()) {
+      // The hierarchy's bones reach joints the set does not name (fingers):
+      // their left/right pairs come from the names, so a mirrored skeleton
+      // stays whole.
+      r.model.links = bones;
+      std::vector<int> unpaired;
+      for (int k = 0; k < take.markerCount(); ++k)
+        if (std::none_of(r.model.lr_pairs.begin(), r.model.lr_pairs.end(),
+                         [&](const auto& p) { return p.first == k || p.second == k; }))
+          unpaired.push_back(k);
+      for (const auto& p : pairsByLabel(take, unpaired)) r.model.lr_pairs.push_back(p);
+    }
     return r;
   } catch (const std::runtime_error&) {
     // no set builds its waist: the fallbacks below

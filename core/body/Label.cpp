@@ -3,6 +3,7 @@
 #include "io/Take.h"
 
 #include <cctype>
+#include <map>
 
 namespace md::body {
 
@@ -166,6 +167,27 @@ Side labelSide(std::string_view label) {
     found = r.side;
   }
   return found;
+}
+
+std::vector<std::pair<size_t, size_t>> sidePairs(const std::vector<std::string>& names) {
+  std::map<std::string, std::pair<size_t, size_t>> byWords;  // 1-based, 0: none yet
+  std::vector<std::string> order;
+  for (size_t k = 0; k < names.size(); ++k) {
+    const Side s = labelSide(names[k]);
+    if (s == Side::None) continue;
+    for (const auto& r : labelReadings(names[k])) {
+      if (r.side != s) continue;
+      auto [it, fresh] = byWords.try_emplace(r.core, 0, 0);
+      if (fresh) order.push_back(r.core);
+      size_t& slot = s == Side::Left ? it->second.first : it->second.second;
+      if (slot == 0) slot = k + 1;
+      break;
+    }
+  }
+  std::vector<std::pair<size_t, size_t>> out;
+  for (const auto& w : order)
+    if (const auto& [l, r] = byWords[w]; l && r) out.emplace_back(l - 1, r - 1);
+  return out;
 }
 
 const char* sideName(Side s) { return s == Side::Left ? "left" : s == Side::Right ? "right" : ""; }

@@ -31,6 +31,7 @@
 
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 namespace md::body {
@@ -57,5 +58,11 @@ std::vector<LabelReading> labelReadings(std::string_view label);
 Side labelSide(std::string_view label);
 
 const char* sideName(Side s);  // "left", "right", "" for None
+
+// Left/right pairs among names: a name whose side labelSide() gives pairs with
+// the first name of the other side whose words (its most certain reading on
+// that side) are the same ("LeftArm"/"RightArm", "L_Elbow"/"R_Elbow").
+// Indices into `names`, (left, right).
+std::vector<std::pair<size_t, size_t>> sidePairs(const std::vector<std::string>& names);
 
 }  // namespace md::body

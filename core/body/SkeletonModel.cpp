@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <map>
 
 namespace md::body {
 
@@ -243,16 +242,9 @@ std::optional<BodyModel> skeletonModel(const Take& take, std::string* why) {
                              take.names[static_cast<size_t>(p)] + " / " + n + " / " +
                                  take.names[static_cast<size_t>(c)]});
   }
-  // Pairs: same words, opposite sides (rank-0 readings, as "LeftArm" / "RightArm").
-  std::map<std::string, std::pair<int, int>> byCore;
-  for (int j : m.markers)
-    for (const auto& r : labelReadings(take.names[static_cast<size_t>(j)])) {
-      if (r.rank != 0 || r.side == Side::None) continue;
-      auto& slot = byCore[r.core];
-      (r.side == Side::Left ? slot.first : slot.second) = j + 1;  // 0: none
-    }
-  for (const auto& [core, lr] : byCore)
-    if (lr.first > 0 && lr.second > 0) m.lr_pairs.emplace_back(lr.first - 1, lr.second - 1);
+  // Pairs: the same words on opposite sides ("LeftArm" / "RightArm").
+  for (const auto& [l, r] : sidePairs(m.display))
+    m.lr_pairs.emplace_back(m.markers[l], m.markers[r]);
 
   // Head: the highest leaf above the pelvis; feet: the leaves of the legs.
   std::vector<int> sub;

@@ -41,20 +41,9 @@ MarkerSet markerSetFromMapping(const MarkerMapping& m, const std::filesystem::pa
     if (it != neighbours.end() && it->second.size() == 2)
       angles.emplace_back(displayOf(k), json::Array{it->second[0], m.labels[k], it->second[1]});
   }
-  // Pairs: the same words on opposite sides ("L_Elbow" / "R_Elbow").
-  std::map<std::string, std::pair<std::string, std::string>> byCore;
-  for (const auto& l : m.labels) {
-    const Side s = labelSide(l);
-    if (s == Side::None) continue;
-    for (const auto& r : labelReadings(l))
-      if (r.side == s) {
-        (s == Side::Left ? byCore[r.core].first : byCore[r.core].second) = l;
-        break;
-      }
-  }
-  json::Array pairs;
-  for (const auto& [core, lr] : byCore)
-    if (!lr.first.empty() && !lr.second.empty()) pairs.push_back(json::Array{lr.first, lr.second});
+  json::Array pairs;  // the same words on opposite sides ("L_Elbow" / "R_Elbow")
+  for (const auto& [l, r] : sidePairs(m.labels))
+    pairs.push_back(json::Array{m.labels[l], m.labels[r]});
 
   json::Object root{{"name", m.name},
                     {"description", "made with the marker mapping dialog"},

@@ -2,9 +2,11 @@
 // skeletons of shared/data with every joint renamed J0, J1, ... still get
 // their bones, their hips (left and right from the rest pose) and an upright
 // hip frame.
+#include "Synthetic.h"
 #include "TestData.h"
 #include "body/FindBody.h"
 #include "body/MarkerSet.h"
+#include "body/Mirror.h"
 #include "body/SkeletonModel.h"
 #include "body/WaistFrame.h"
 #include "io/BvhReader.h"
@@ -110,4 +112,28 @@ TEST(BodySkeleton, NoLegsNoHipFrame) {
   const Recognition r = findBody({}, t);
   EXPECT_EQ(r.fit, Recognition::Fit::TakeOnly);
   EXPECT_EQ(r.model.links.size(), 2u);  // the root A has one child: a placement node
+}
+
+TEST(BodySkeleton, AMirroredSkeletonStaysWhole) {
+  MD_REQUIRE_SHARED_DATA();
+  // The bvh set names the hand but not the fingers; the hierarchy draws them.
+  // Their pairs come from the names, so mirroring moves each finger with its
+  // hand: no bone stretches across the body.
+  const md::Take t = md::io::readBvh(
+      md::test::sharedData("bvh/example-processing-alternate/stefang_MocapBVH/data/05_20-daz.bvh"));
+  const Recognition r = findBody(md::test::shippedSets(), t);
+  ASSERT_EQ(r.model.set_name, "bvh");
+  EXPECT_EQ(r.model.links.size(), static_cast<size_t>(t.markerCount() - 1));
+  const auto perm = mirrorPermutation(r.model);
+  EXPECT_EQ(perm[static_cast<size_t>(t.find("lThumb1"))], t.find("rThumb1"));
+  EXPECT_EQ(perm[static_cast<size_t>(t.find("leftEye"))], t.find("rightEye"));
+  const md::Take m = mirrored(t, r.model);
+  auto longest = [&](const md::Take& x) {
+    double d = 0;
+    for (const auto& [a, b] : r.model.links)
+      d = std::max(
+          d, (x.positions.row(0).segment<3>(3 * a) - x.positions.row(0).segment<3>(3 * b)).norm());
+    return d;
+  };
+  EXPECT_NEAR(longest(m), longest(t), 1e-6 * longest(t));
 }
