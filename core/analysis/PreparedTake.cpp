@@ -57,7 +57,7 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
     const std::string f = settings.marker_set_file.string();
     try {
       rec = body::recognise({body::loadMarkerSet(settings.marker_set_file)}, take);
-      if (const auto bones = body::skeletonBones(take); !bones.empty()) rec.model.links = bones;
+      body::drawHierarchy(rec.model, take);
       found = true;
     } catch (const body::MarkerSetError& e) {
       p.notes.push_back(std::string(e.what()) + "; the built-in marker sets are used instead");

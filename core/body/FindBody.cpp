@@ -35,15 +35,6 @@ double movement(const Take& t, int m) {
   return any ? (hi - lo).maxCoeff() : 0.0;
 }
 
-// Left/right pairs among the given columns, from their labels (Label.h: sidePairs).
-std::vector<std::pair<int, int>> pairsByLabel(const Take& take, const std::vector<int>& columns) {
-  std::vector<std::string> names;
-  for (int k : columns) names.push_back(take.names[static_cast<size_t>(k)]);
-  std::vector<std::pair<int, int>> out;
-  for (const auto& [l, r] : sidePairs(names)) out.emplace_back(columns[l], columns[r]);
-  return out;
-}
-
 std::string nameOf(const Take& t, int m) {
   const std::string& n = t.names[static_cast<size_t>(m)];
   if (!n.empty()) return n;
@@ -96,22 +87,10 @@ Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take) {
   if (!take.valid.any())
     throw std::runtime_error("take '" + take.name + "': none of its " +
                              std::to_string(take.markerCount()) + " markers is ever tracked");
-  const auto bones = skeletonBones(take);
   try {
     Recognition r = recognise(sets, take);
     r.fit = Recognition::Fit::Set;
-    if (!bones.empty()) {
-      // The hierarchy's bones reach joints the set does not name (fingers):
-      // their left/right pairs come from the names, so a mirrored skeleton
-      // stays whole.
-      r.model.links = bones;
-      std::vector<int> unpaired;
-      for (int k = 0; k < take.markerCount(); ++k)
-        if (std::none_of(r.model.lr_pairs.begin(), r.model.lr_pairs.end(),
-                         [&](const auto& p) { return p.first == k || p.second == k; }))
-          unpaired.push_back(k);
-      for (const auto& p : pairsByLabel(take, unpaired)) r.model.lr_pairs.push_back(p);
-    }
+    drawHierarchy(r.model, take);
     return r;
   } catch (const std::runtime_error&) {
     // no set builds its waist: the fallbacks below
@@ -162,7 +141,7 @@ Recognition findBody(const std::vector<MarkerSet>& sets, const Take& take) {
   if (cloud.empty()) cloud = body;
   best.model.waist = takeFrame(take, cloud);
   best.model.frame = describeWaist(best.model.waist, take);
-  if (!bones.empty()) best.model.links = bones;
+  drawHierarchy(best.model, take);
   return best;
 }
 

@@ -35,6 +35,14 @@ std::vector<int> allColumns(const Take& take) {
   return c;
 }
 
+std::vector<std::pair<int, int>> pairsByLabel(const Take& take, const std::vector<int>& columns) {
+  std::vector<std::string> names;
+  for (int k : columns) names.push_back(take.names[static_cast<size_t>(k)]);
+  std::vector<std::pair<int, int>> out;
+  for (const auto& [l, r] : sidePairs(names)) out.emplace_back(columns[l], columns[r]);
+  return out;
+}
+
 std::vector<std::vector<int>> subjectGroups(const Take& take) {
   std::map<std::string, std::vector<int>> groups;
   std::vector<std::string> order;

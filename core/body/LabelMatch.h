@@ -16,6 +16,7 @@
 
 #include <string>
 #include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace md::body {
@@ -34,6 +35,10 @@ LabelMatch matchLabels(const MarkerSet& set, const Take& take, const std::vector
 
 // Every column 0..markerCount-1.
 std::vector<int> allColumns(const Take& take);
+
+// Left/right pairs among the given columns from their names (Label.h:
+// sidePairs), as (left column, right column).
+std::vector<std::pair<int, int>> pairsByLabel(const Take& take, const std::vector<int>& columns);
 
 // The take's columns grouped by subject prefix (the stored label up to its
 // last ':'): one group when the take holds one subject or none.

@@ -1,6 +1,7 @@
 #include "body/SkeletonModel.h"
 
 #include "body/Label.h"
+#include "body/LabelMatch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -145,6 +146,18 @@ std::vector<std::pair<int, int>> skeletonBones(const Take& take) {
   return out;
 }
 
+void drawHierarchy(BodyModel& model, const Take& take) {
+  auto bones = skeletonBones(take);
+  if (bones.empty()) return;
+  model.links = std::move(bones);
+  std::vector<int> unpaired;
+  for (int k = 0; k < take.markerCount(); ++k)
+    if (std::none_of(model.lr_pairs.begin(), model.lr_pairs.end(),
+                     [&](const auto& p) { return p.first == k || p.second == k; }))
+      unpaired.push_back(k);
+  for (const auto& p : pairsByLabel(take, unpaired)) model.lr_pairs.push_back(p);
+}
+
 std::optional<BodyModel> skeletonModel(const Take& take, std::string* why) {
   auto fail = [&](const std::string& w) -> std::optional<BodyModel> {
     if (why) *why = w;
@@ -242,9 +255,7 @@ std::optional<BodyModel> skeletonModel(const Take& take, std::string* why) {
                              take.names[static_cast<size_t>(p)] + " / " + n + " / " +
                                  take.names[static_cast<size_t>(c)]});
   }
-  // Pairs: the same words on opposite sides ("LeftArm" / "RightArm").
-  for (const auto& [l, r] : sidePairs(m.display))
-    m.lr_pairs.emplace_back(m.markers[l], m.markers[r]);
+  m.lr_pairs = pairsByLabel(take, m.markers);  // "LeftArm" / "RightArm"
 
   // Head: the highest leaf above the pelvis; feet: the leaves of the legs.
   std::vector<int> sub;

@@ -36,4 +36,10 @@ std::optional<BodyModel> skeletonModel(const Take& take, std::string* why = null
 // The hierarchy's bones (parent, child) without placement roots; empty for marker takes.
 std::vector<std::pair<int, int>> skeletonBones(const Take& take);
 
+// A named set's model of a skeleton take draws the hierarchy's bones, which
+// reach joints the set does not name (fingers, eyes); their left/right pairs
+// come from the joint names (Label.h: sidePairs), so a mirrored skeleton stays
+// whole. Nothing changes for a marker take.
+void drawHierarchy(BodyModel& model, const Take& take);
+
 }  // namespace md::body
