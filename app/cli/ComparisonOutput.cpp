@@ -119,6 +119,11 @@ json::Value comparisonJson(const analysis::Comparison& c, const analysis::Compar
                                   : json::Value()},
       {"ranking", std::move(ranking)},
       {"top_differences", std::move(diffs)},
+      {"left_out", [&] {
+         Array a;
+         for (const auto& l : c.left_out) a.push_back(l);
+         return a;
+       }()},
       {"summary", analysis::summaryLine(c)}};
 }
 
@@ -136,6 +141,7 @@ std::string comparisonText(const analysis::Comparison& c, const analysis::Compar
      << "mirror    " << mirrorText(c, s) << "\n";
   if (c.mode == analysis::ComparisonMode::WholeTakes)
     os << "band      " << fixed(c.whole_take_band_percent, 1) << " % (whole takes)\n";
+  for (const auto& l : c.left_out) os << "left out  " << l << "\n";
   if (c.ranking.size() > 1) {
     os << "\nranking (" << c.cost_name << ", lowest first):\n";
     for (size_t k = 0; k < c.ranking.size() && k < ranked; ++k) {

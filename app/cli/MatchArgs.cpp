@@ -29,7 +29,8 @@ std::string weightsText(const std::vector<features::CombinedTerm>& terms) {
 std::vector<std::string> matchValuedOptions() {
   return {"criterion",   "markers", "marker-list",   "cutoff",      "filter-order",
           "band",        "step",    "skip-label",    "spike-speed", "max-gap",
-          "waist-frame", "mirror",  "mirror-choice", "weights",     "whole-band"};
+          "waist-frame", "mirror",  "mirror-choice", "weights",     "whole-band",
+          "marker-set"};
 }
 
 std::vector<std::string> matchFlagOptions() {
@@ -72,7 +73,8 @@ std::string matchOptionsUsage() {
     << "  --normalize-size     scale every take to a standard body size\n"
     << "  --no-level           skip the waist frame's tilt correction\n"
     << "  --waist-frame F      levelling posture frame (default: first valid of each segment)\n"
-    << "  --skip-label L       leave segments labelled L out (repeatable)\n";
+    << "  --skip-label L       leave segments labelled L out (repeatable)\n"
+    << "  --marker-set FILE    a marker-set file tried before the built-in sets\n";
   return o.str();
 }
 
@@ -156,6 +158,7 @@ analysis::MatchSettings matchSettings(const Args& a) {
   s.features.normalise_size = a.flag("normalize-size");
   if (a.flag("no-level")) s.features.waist.level = false;
   if (a.value("waist-frame")) s.features.waist.reference_frame = a.integer("waist-frame", -1);
+  if (auto f = a.value("marker-set")) s.marker_set_file = *f;
   try {
     analysis::validate(s);
   } catch (const analysis::SettingError& e) {

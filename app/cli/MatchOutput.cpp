@@ -20,8 +20,26 @@ std::vector<analysis::PreparedTake> loadTakes(const std::vector<TakeArg>& takes,
     std::optional<std::filesystem::path> seg;
     if (!t.segments.empty()) seg = t.segments;
     out.push_back(analysis::loadPreparedTake(t.file, seg, settings));
+    reportBody(out.back());
   }
   return out;
+}
+
+void reportBody(const analysis::PreparedTake& take) {
+  for (const auto& n : take.notes) std::fprintf(stderr, "note: %s\n", n.c_str());
+}
+
+void compareLikeWithLike(const std::vector<analysis::PreparedTake*>& takes) {
+  for (const auto& l : analysis::keepCommonLandmarks(takes))
+    std::fprintf(stderr, "note: %s\n", l.c_str());
+}
+
+void compareLikeWithLike(std::vector<analysis::PreparedTake>& references,
+                         std::vector<analysis::PreparedTake>& targets) {
+  std::vector<analysis::PreparedTake*> all;
+  for (auto* v : {&references, &targets})
+    for (auto& t : *v) all.push_back(&t);
+  compareLikeWithLike(all);
 }
 
 ExperimentArgs parseExperimentArgs(const std::vector<std::string>& argv,

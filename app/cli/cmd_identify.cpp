@@ -38,8 +38,9 @@ int run(const std::vector<std::string>& argv) {
   const int threads = a.integer("threads", 0);
   if (threads < 0) throw ArgError("--threads must be 0 (every core) or more");
   control.threads = static_cast<unsigned>(threads);
-  const auto refs = loadTakes(e.references, settings, true);
-  const auto tgts = loadTakes(e.targets, settings, true);
+  auto refs = loadTakes(e.references, settings, true);
+  auto tgts = loadTakes(e.targets, settings, true);
+  compareLikeWithLike(refs, tgts);
   const auto res = analysis::identify(refs, tgts, settings, segmentFilter(a), control);
 
   if (a.flag("json")) {

@@ -48,7 +48,8 @@ int run(const std::vector<std::string>& argv) {
   const int count = a.integer("count", 3);
   if (count < 1) throw ArgError("--count must be at least 1");
   const auto settings = matchSettings(a);
-  const auto loaded = loadTakes(takes, settings, false);
+  auto loaded = loadTakes(takes, settings, false);
+  compareLikeWithLike({&loaded[0], &loaded[1]});
   const Segment ref = resolveSegment(loaded[0], spec);
   analysis::SearchOptions options;
   options.k = static_cast<size_t>(count);

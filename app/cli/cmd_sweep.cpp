@@ -49,8 +49,9 @@ int run(const std::vector<std::string>& argv) {
   const int maxMarkers = a.integer("max-markers", 8);
   if (maxMarkers < 1 || maxMarkers > 64) throw ArgError("--max-markers must be 1..64");
   const auto settings = matchSettings(a);
-  const auto refs = loadTakes(e.references, settings, true);
-  const auto tgts = loadTakes(e.targets, settings, true);
+  auto refs = loadTakes(e.references, settings, true);
+  auto tgts = loadTakes(e.targets, settings, true);
+  compareLikeWithLike(refs, tgts);
   const auto res = analysis::sweep(refs, tgts, settings, criteria, maxMarkers, segmentFilter(a),
                                    terminalProgress("sweep"));
   if (a.flag("json")) {

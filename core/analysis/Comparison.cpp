@@ -2,6 +2,7 @@
 
 #include "analysis/MirrorDecision.h"
 #include "analysis/MotionSearch.h"
+#include "body/CommonLandmarks.h"
 #include "match/Cancelled.h"
 
 #include <chrono>
@@ -77,8 +78,27 @@ ComparisonRequest requestFor(const PreparedTake& reference, const PreparedTake& 
 Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!rq.reference || !rq.target) throw std::invalid_argument("two takes are needed");
-  const PreparedTake& ref = *rq.reference;
-  const PreparedTake& tgt = *rq.target;
+  // Different marker sets: both compared on the landmarks both have, in
+  // copies (the caller's takes stay as they are; GUI and CLI alike).
+  std::optional<PreparedTake> refCommon, tgtCommon;
+  std::vector<std::string> leftOut;
+  if (rq.reference != rq.target) {
+    body::BodyModel mr = rq.reference->model, mt = rq.target->model;
+    auto nameOf = [](const PreparedTake& t) {
+      return t.file.empty() ? t.take.name : t.file.filename().string();
+    };
+    const std::vector<std::string> names = {nameOf(*rq.reference), nameOf(*rq.target)};
+    const auto left = body::keepCommonLandmarks({&mr, &mt}, names);
+    if (!left.empty()) {
+      leftOut = body::describeLeftOut(left, names);
+      refCommon = *rq.reference;
+      refCommon->model = std::move(mr);
+      tgtCommon = *rq.target;
+      tgtCommon->model = std::move(mt);
+    }
+  }
+  const PreparedTake& ref = refCommon ? *refCommon : *rq.reference;
+  const PreparedTake& tgt = tgtCommon ? *tgtCommon : *rq.target;
   for (const PreparedTake* t : {&ref, &tgt})
     if (t->model.markers.empty())
       throw std::invalid_argument(t->file.string() +
@@ -91,6 +111,7 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
   settings.dtw.cancel = control.cancel;
   const bool whole = !rq.reference_motion;
   Comparison out;
+  out.left_out = std::move(leftOut);
   out.mode = whole                        ? ComparisonMode::WholeTakes
              : rq.target_motion           ? ComparisonMode::Picked
              : rq.target_segments.empty() ? ComparisonMode::Searched

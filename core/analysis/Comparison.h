@@ -103,6 +103,10 @@ struct Comparison {
   ReducedCostMatrix cost_matrix;  // empty when it could not be computed
   double reference_rate_hz = 0.0;
   double whole_take_band_percent = 0.0;  // the band used (whole takes)
+  // Takes with different marker sets are compared on the landmarks both have
+  // (body/CommonLandmarks.h): one line per take and reason for what was left
+  // out; empty when they share their markers.
+  std::vector<std::string> left_out;
   double elapsed_ms = 0.0;
 };
 

@@ -9,6 +9,8 @@
 #include "match/DtwOptions.h"
 #include "signal/Options.h"
 
+#include <filesystem>
+
 namespace md::analysis {
 
 struct MatchSettings {
@@ -36,6 +38,13 @@ struct MatchSettings {
   // tempo differs little, so a band keeps time and memory in proportion to
   // its area; 0: no band (N x M cells). dtw.band_percent applies to motions.
   double whole_take_band_percent = 10.0;
+  // The body (docs/body.md): a marker-set file tried before the built-in sets
+  // (--marker-set, or the user's own set for a take's labels); a file that
+  // cannot be used leaves a note on the prepared take and the built-ins apply.
+  std::filesystem::path marker_set_file;
+  // A take no set fits: compared in a body frame made from the take itself
+  // (body/FindBody.h) rather than refused.
+  bool take_frame_fallback = true;
 };
 
 }  // namespace md::analysis
