@@ -51,6 +51,10 @@ std::string mirrorText(const analysis::Comparison& c, const analysis::MatchSetti
 
 }  // namespace
 
+void reportLeftOut(const analysis::Comparison& c) {
+  for (const auto& l : c.left_out) std::fprintf(stderr, "note: %s\n", l.c_str());
+}
+
 std::string differenceHeading(const analysis::Comparison& c) {
   std::string h = "distance to the expert's marker in the waist frame, mm";
   if (c.mirrored)
@@ -119,7 +123,8 @@ json::Value comparisonJson(const analysis::Comparison& c, const analysis::Compar
                                   : json::Value()},
       {"ranking", std::move(ranking)},
       {"top_differences", std::move(diffs)},
-      {"left_out", [&] {
+      {"left_out",
+       [&] {
          Array a;
          for (const auto& l : c.left_out) a.push_back(l);
          return a;
@@ -141,7 +146,6 @@ std::string comparisonText(const analysis::Comparison& c, const analysis::Compar
      << "mirror    " << mirrorText(c, s) << "\n";
   if (c.mode == analysis::ComparisonMode::WholeTakes)
     os << "band      " << fixed(c.whole_take_band_percent, 1) << " % (whole takes)\n";
-  for (const auto& l : c.left_out) os << "left out  " << l << "\n";
   if (c.ranking.size() > 1) {
     os << "\nranking (" << c.cost_name << ", lowest first):\n";
     for (size_t k = 0; k < c.ranking.size() && k < ranked; ++k) {

@@ -22,6 +22,10 @@ json::Value comparisonJson(const analysis::Comparison& c, const analysis::Compar
 // `ranked`: how many ranking rows to list (all when larger).
 std::string comparisonText(const analysis::Comparison& c, const analysis::ComparisonRequest& rq,
                            std::size_t top, std::size_t ranked = 10);
+// Landmarks one take has and the other lacks (Comparison::left_out), as
+// notes on stderr: "note: A.c3d: 5 markers left out (not in B.c3d): ...".
+void reportLeftOut(const analysis::Comparison& c);
+
 // "distance to the expert's marker in the waist frame, mm" and, for a
 // mirrored pair, the rule "the novice's left is compared with the expert's right".
 std::string differenceHeading(const analysis::Comparison& c);

@@ -1,6 +1,7 @@
 // `motiondiff-cli align`: one reference motion against one target motion:
 // DTW cost, the warping path and each attention marker's difference along it.
 #include "Command.h"
+#include "ComparisonOutput.h"
 #include "MatchOutput.h"
 #include "SegmentArg.h"
 
@@ -70,6 +71,7 @@ int run(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     throw ArgError(e.what());
   }
+  reportLeftOut(c);
   const analysis::Alignment& al = c.alignment;
   const Segment& ra = al.reference;
   const Segment& rb = al.target;

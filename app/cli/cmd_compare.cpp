@@ -74,6 +74,7 @@ int run(const std::vector<std::string>& argv) {
   } catch (const std::invalid_argument& e) {
     throw ArgError(e.what());
   }
+  reportLeftOut(c);
   if (a.flag("json")) {
     std::cout << json::write(comparisonJson(c, rq, static_cast<size_t>(top)), 1) << "\n";
     return kOk;

@@ -118,6 +118,7 @@ int run(const std::vector<std::string>& argv) {
     // A pair outside its take: the project is what is wrong.
     throw ReadError(file, e.what());
   }
+  reportLeftOut(c);
   const analysis::Alignment& al = c.alignment;
   const bool picked = project.pair.target.has_value();
   const auto means = analysis::topDifferences(c, static_cast<size_t>(top));

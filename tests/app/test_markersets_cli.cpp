@@ -67,8 +67,11 @@ const std::map<std::string, std::string> kHelenHayes = {
 
 json::Value alignJson(const fs::path& a, const fs::path& b, const std::string& criterion,
                       std::string* err = nullptr) {
-  const auto r = runCli({"align", a.string(), "--segment", "20..80", b.string(), "--segment",
-                         "90..150", "--criterion", criterion, "--markers", "4", "--json"});
+  // As recorded: this is about names, not about which version fits better (a
+  // take against itself is never reflected, a copy of it may be).
+  const auto r =
+      runCli({"align", a.string(), "--segment", "20..80", b.string(), "--segment", "90..150",
+              "--criterion", criterion, "--markers", "4", "--mirror", "off", "--json"});
   EXPECT_EQ(r.code, 0) << r.err;
   if (err) *err = r.err;
   return r.code == 0 ? json::parse(r.out) : json::Value();

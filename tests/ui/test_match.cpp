@@ -6,6 +6,7 @@
 #include "Theme.h"
 #include "UiTestSupport.h"
 #include "analysis/PreparedTake.h"
+#include "io/ReadTake.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
 #include "widgets/ComparePanel.h"
@@ -325,22 +326,42 @@ class TestMatch : public QObject {
   }
 
   void cancelStopsALongMatchQuickly() {
-    w_->comparePanel()->segmentCombo()->setCurrentIndex(0);
-    w_->setWholeTakeBand(0.0);  // the full matrix: seconds of work
-    QSignalSpy cancelled(w_->matcher(), &MatchRunner::cancelled);
-    QSignalSpy done(w_.get(), &MainWindow::matchDone);
-    w_->startMatch();
-    QVERIFY(w_->matcher()->isRunning());
+    // Long takes (the demo take five times over, 25,640 frames) aligned whole
+    // without a band: hundreds of millions of cells, seconds of work.
+    MainWindow w([](const std::filesystem::path& p) {
+      md::Take t = md::io::readTake(p);
+      md::Take longer = t;
+      const int64_t n = t.frameCount();
+      longer.resize(5 * n, t.markerCount());
+      for (int k = 0; k < 5; ++k) {
+        longer.positions.middleRows(k * n, n) = t.positions;
+        longer.valid.middleRows(k * n, n) = t.valid;
+      }
+      return longer;
+    });
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QSignalSpy idle(w.loader(), &TakeLoader::idle);
+    w.openTake(Role::Reference, md::test::demoPath("15.c3d"), QStringLiteral("/none.csv"));
+    w.openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"), QStringLiteral("/none.csv"));
+    QVERIFY(w.loader()->pending() == 0 || idle.wait(120000));
+    QVERIFY(w.document()->hasBoth());
+    w.session()->setReferenceMotion(std::nullopt);
+    w.setWholeTakeBand(0.0);  // the full matrix
+    QSignalSpy cancelled(w.matcher(), &MatchRunner::cancelled);
+    QSignalSpy done(&w, &MainWindow::matchDone);
+    w.startMatch();
+    QVERIFY(w.matcher()->isRunning());
     QTest::qWait(700);  // well into the work
-    QVERIFY2(w_->matcher()->isRunning(), "the match ended before it could be cancelled");
-    QVERIFY(w_->comparePanel()->cancelButton()->isEnabled());
+    QVERIFY2(w.matcher()->isRunning(), "the match ended before it could be cancelled");
+    QVERIFY(w.comparePanel()->cancelButton()->isEnabled());
     QElapsedTimer t;
     t.start();
-    QTest::mouseClick(w_->comparePanel()->cancelButton(), Qt::LeftButton);
+    QTest::mouseClick(w.comparePanel()->cancelButton(), Qt::LeftButton);
     QTRY_VERIFY_WITH_TIMEOUT(cancelled.count() == 1, 5000);
     const qint64 ms = t.elapsed();
     // The worker itself stops at core's next poll of the flag.
-    QTRY_VERIFY_WITH_TIMEOUT(w_->matcher()->activeWorkers() == 0, 5000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.matcher()->activeWorkers() == 0, 5000);
     const qint64 workerMs = t.elapsed();
     qInfo("cancelled %lld ms after pressing Cancel; the worker thread returned after %lld ms",
           static_cast<long long>(ms), static_cast<long long>(workerMs));
@@ -348,12 +369,14 @@ class TestMatch : public QObject {
     QVERIFY2(workerMs < 2000, "the cancelled worker kept computing");
     QCOMPARE(done.count(), 1);
     QCOMPARE(done.first().at(0).toBool(), false);
-    QVERIFY(!w_->matcher()->isRunning());
-    QVERIFY(w_->matchAction()->isEnabled());
-    w_->setWholeTakeBand(10.0);
+    QVERIFY(!w.matcher()->isRunning());
+    QVERIFY(w.matchAction()->isEnabled());
   }
 
-  void noMarkerSetShowsTheCloudWithoutBones() {
+  void noMarkerSetStillOpensInAFrameMadeFromTheTake() {
+    // Twelve markers named M0..M11: no set, no pelvis. The take still opens
+    // and can be compared, in a body frame made from the take (docs/body.md),
+    // and the coach is told so.
     MainWindow w([](const std::filesystem::path& p) {
       return *md::test::syntheticTake(p.filename().string(), 200, 12, 80.0, 0.0);
     });
@@ -364,14 +387,19 @@ class TestMatch : public QObject {
     w.openTake(Role::Reference, "/x/synthetic");
     QVERIFY(idle.wait(60000));
     QCOMPARE(loaded.count(), 1);
-    QVERIFY(loaded.first().at(2).toString().contains("no marker set"));
-    QVERIFY(!w.document()->hasModel(Role::Reference));
-    QVERIFY2(w.statusBar()->currentMessage().contains("no marker set"),
+    const QString note = loaded.first().at(2).toString();
+    QVERIFY2(note.contains("body frame made from the take"), qPrintable(note));
+    QVERIFY(w.document()->hasModel(Role::Reference));
+    QVERIFY(w.document()->prepared(Role::Reference)->take_frame);
+    QVERIFY2(w.statusBar()->currentMessage().contains("body frame made from the take"),
              qPrintable(w.statusBar()->currentMessage()));
     w.cursor()->setStep(5);
     QVERIFY(w.sceneView()->visibleMarkerCount(Role::Reference) > 0);
-    QCOMPARE(w.sceneView()->boneCount(Role::Reference), 0);
-    QVERIFY(!w.matchAction()->isEnabled());
+    QCOMPARE(w.sceneView()->boneCount(Role::Reference), 0);  // nothing says which markers join
+    // With the same cloud as the target, Match compares the two.
+    w.openTake(Role::Target, "/x/synthetic2");
+    QVERIFY(idle.wait(60000));
+    QVERIFY(w.matchAction()->isEnabled());
   }
 
   void cleanupTestCase() { w_.reset(); }

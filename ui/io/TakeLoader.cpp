@@ -1,6 +1,7 @@
 #include "io/TakeLoader.h"
 
 #include "analysis/PreparedTake.h"
+#include "body/UserMarkerSet.h"
 #include "io/ReadError.h"
 #include "io/ReadTake.h"
 #include "io/Take.h"
@@ -8,6 +9,7 @@
 
 #include <QFileInfo>
 #include <QFutureWatcher>
+#include <QStringList>
 #include <QtConcurrent/QtConcurrent>
 
 #include <optional>
@@ -37,17 +39,37 @@ analysis::PreparedTake unprepared(Take take, const std::filesystem::path& file) 
   return p;
 }
 
+// The sets a take is recognised with: the user's set made for its labels
+// first (when there is one), then the built-ins. Problems with user files
+// become notes; the built-ins still apply.
+std::vector<body::MarkerSet> setsFor(const Take& take, const QString& userFolder,
+                                     QStringList& notes) {
+  std::vector<body::MarkerSet> sets;
+  if (!userFolder.isEmpty()) {
+    std::vector<std::string> problems;
+    const auto user = body::loadUserMarkerSets(toPath(userFolder), &problems);
+    for (const auto& pr : problems) notes << QString::fromStdString(pr);
+    if (const body::MarkerSet* mine = body::findUserMarkerSet(user, take)) sets.push_back(*mine);
+  }
+  const auto& builtin = analysis::builtinMarkerSets();
+  sets.insert(sets.end(), builtin.begin(), builtin.end());
+  return sets;
+}
+
 LoadResult work(const TakeLoader::ReadFunction& read, const QString& path, const QString& segments,
-                const analysis::MatchSettings& settings) {
+                const analysis::MatchSettings& settings, const QString& userFolder) {
   const std::filesystem::path file = toPath(path);
   std::optional<std::filesystem::path> seg;
   if (!segments.isEmpty()) seg = toPath(segments);
   LoadResult r;
+  QStringList notes;
   try {
     analysis::PreparedTake p;
     if (!read) {
       try {
-        p = analysis::loadPreparedTake(file, std::nullopt, settings);
+        Take take = md::io::readTake(file);
+        p = analysis::prepareTake(take, settings, setsFor(take, userFolder, notes));
+        p.file = file;
       } catch (const md::ReadError&) {
         throw;
       } catch (const std::runtime_error& e) {
@@ -60,7 +82,7 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path, const
     } else {
       Take take = read(file);
       try {
-        p = analysis::prepareTake(take, settings);
+        p = analysis::prepareTake(take, settings, setsFor(take, userFolder, notes));
         p.file = file;
       } catch (const std::runtime_error& e) {
         p = unprepared(std::move(take), file);
@@ -69,14 +91,19 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path, const
       }
     }
     if (p.take.source.empty()) p.take.source = file;
+    // How the body was found (a frame made from the take, a set without its
+    // waist, ...): the coach is told, as the CLI tells on stderr.
+    for (const auto& n : p.notes) notes << QString::fromStdString(n);
     if (seg) {
       // A bad segment file does not cost the user the take.
       try {
         p.segments = segment::readSegments(*seg, p.take.frameCount());
       } catch (const std::exception& e) {
-        r.note = QStringLiteral("segments not loaded: %1").arg(text(e));
+        notes << QStringLiteral("segments not loaded: %1").arg(text(e));
       }
     }
+    if (!r.note.isEmpty()) notes.prepend(r.note);
+    r.note = notes.join(QStringLiteral("; "));
     r.take = std::make_shared<const analysis::PreparedTake>(std::move(p));
   } catch (const md::ReadError& e) {
     r.error = QString::fromStdString(e.what());
@@ -119,8 +146,10 @@ void TakeLoader::load(Role role, const QString& path, const QString& segments) {
     }
     if (pending_ == 0) emit idle();
   });
-  watcher->setFuture(QtConcurrent::run(
-      [read = read_, path, seg, settings = settings_] { return work(read, path, seg, settings); }));
+  watcher->setFuture(
+      QtConcurrent::run([read = read_, path, seg, settings = settings_, folder = userFolder_] {
+        return work(read, path, seg, settings, folder);
+      }));
 }
 
 }  // namespace md::ui

@@ -40,6 +40,11 @@ class TakeLoader : public QObject {
   // `motiondiff-cli` does with the same settings. Default: MatchSettings{}.
   void setSettings(const analysis::MatchSettings& settings) { settings_ = settings; }
   const analysis::MatchSettings& settings() const { return settings_; }
+  // The coach's own marker sets (body/UserMarkerSet.h, made with the mapping
+  // dialog): the one made for a take's labels is used before the built-ins.
+  // Empty: none (tests never read the user's folder).
+  void setUserMarkerSetFolder(const QString& folder) { userFolder_ = folder; }
+  const QString& userMarkerSetFolder() const { return userFolder_; }
 
  signals:
   void started(md::ui::Role role, const QString& path);
@@ -55,6 +60,7 @@ class TakeLoader : public QObject {
  private:
   ReadFunction read_;  // empty: loadPreparedTake
   analysis::MatchSettings settings_;
+  QString userFolder_;
   std::array<quint64, 2> generation_{};  // per role: the newest request
   int pending_ = 0;
 };

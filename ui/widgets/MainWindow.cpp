@@ -9,8 +9,10 @@
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
 #include "widgets/AboutDialog.h"
+#include "widgets/AlignedTimeline.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/DisplayText.h"
+#include "widgets/MarkerMappingDialog.h"
 #include "widgets/TakeLegend.h"
 #include "widgets/TimelineSlider.h"
 
@@ -352,6 +354,13 @@ void MainWindow::buildMenus() {
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(matchAction_);
   analysis->addAction(cancelAction_);
+  analysis->addSeparator();
+  mapMarkersAction_ =
+      analysis->addAction(tr("Map the take's &markers\u2026"), this, [this] { mapMarkers(); });
+  mapMarkersAction_->setObjectName(QStringLiteral("mapMarkersAction"));
+  mapMarkersAction_->setStatusTip(
+      tr("Tell MotionDiff which of the active take's markers are the pelvis (and name them): "
+         "saved as your own marker set and used for takes with these labels"));
 
   QMenu* play = playMenu_ = menuBar()->addMenu(tr("&Playback"));
   play->setObjectName(QStringLiteral("playbackMenu"));
@@ -382,6 +391,33 @@ void MainWindow::openTake(Role role, const QString& path, const QString& segment
 }
 
 void MainWindow::setErrorReporter(ErrorReporter reporter) { reporter_ = std::move(reporter); }
+
+void MainWindow::setUserMarkerSetFolder(const QString& folder) {
+  session_->loader()->setUserMarkerSetFolder(folder);
+}
+
+bool MainWindow::mapMarkers(std::optional<Role> which) {
+  const Role role = which ? *which : alignedTimeline_->activeRole();
+  const PreparedPtr p = document_->prepared(role);
+  if (!p) return false;
+  QString folder = session_->loader()->userMarkerSetFolder();
+  if (folder.isEmpty()) folder = MarkerMappingDialog::defaultFolder();
+  QStringList labels;
+  for (const auto& n : p->take.names) labels << QString::fromStdString(n);
+  MarkerMappingDialog dialog(labels, folder, this);
+  dialog.setWindowTitle(tr("Map the %1 take's markers").arg(roleTitle(role).toLower()));
+  if (mappingShown_) mappingShown_(dialog);  // tests fill it in
+  if (dialog.result() != QDialog::Accepted && dialog.exec() != QDialog::Accepted) return false;
+  if (dialog.savedFile().isEmpty() || !mayReplace(role)) return false;
+  // The same file again: the loader now finds the coach's set for its labels.
+  session_->loader()->setUserMarkerSetFolder(folder);
+  say(tr("Saved your marker set %1; reopening %2 with it")
+          .arg(QDir::toNativeSeparators(dialog.savedFile()),
+               QFileInfo(document_->path(role)).fileName()),
+      8000);
+  openTake(role, document_->path(role));
+  return true;
+}
 
 void MainWindow::chooseAndOpen(Role role) {
   const QString path = QFileDialog::getOpenFileName(
@@ -499,6 +535,7 @@ bool MainWindow::selectReferenceSegment(const QString& label) {
 }
 
 void MainWindow::updateActions() {
+  mapMarkersAction_->setEnabled(document_->has(Role::Reference) || document_->has(Role::Target));
   const bool running = session_->matcher()->isRunning();
   const bool canMatch = document_->hasModel(Role::Reference) && document_->hasModel(Role::Target);
   matchAction_->setEnabled(canMatch && !running);

@@ -30,6 +30,7 @@ class AlignedCursor;
 class AlignedTimeline;
 class Playback;  // Timelines (MainWindowTimeline.cpp)
 class ComparePanel;
+class MarkerMappingDialog;
 class CostMatrixView;
 class DifferencePlot;
 class SceneView;
@@ -56,6 +57,17 @@ class MainWindow : public QMainWindow {
   // `segments`: the take's segment file (empty: PATH.csv beside it, if any).
   void openTake(Role role, const QString& path, const QString& segments = {});
   void setErrorReporter(ErrorReporter reporter);
+  // Where the coach's own marker sets live (the mapping dialog saves there,
+  // loading looks there); empty: none. restoreSettings() sets the user's
+  // config folder; tests set their own.
+  void setUserMarkerSetFolder(const QString& folder);
+  // Opens the mapping dialog for `role` (default: the timeline's active
+  // track); once saved, the take is opened again with the new set. Tests
+  // install `shown` to fill the dialog in and save it without a click.
+  bool mapMarkers(std::optional<Role> role = std::nullopt);
+  void setMappingShown(std::function<void(MarkerMappingDialog&)> shown) {
+    mappingShown_ = std::move(shown);
+  }
 
   // The whole window as the user sees it, the GL view included (QWidget::grab
   // alone may leave the OpenGL area empty).
@@ -182,6 +194,8 @@ class MainWindow : public QMainWindow {
   DifferencePlot* plot_ = nullptr;
   CostMatrixView* costView_ = nullptr;
   QAction* matchAction_ = nullptr;
+  QAction* mapMarkersAction_ = nullptr;
+  std::function<void(MarkerMappingDialog&)> mappingShown_;
   QAction* cancelAction_ = nullptr;
   QComboBox* speed_ = nullptr;
   QString lastDir_;

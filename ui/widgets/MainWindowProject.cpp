@@ -12,6 +12,7 @@
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
 #include "widgets/ComparePanel.h"
+#include "widgets/MarkerMappingDialog.h"
 
 #include <QAction>
 #include <QCloseEvent>
@@ -370,6 +371,7 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::restoreSettings() {
   persistent_ = true;
+  setUserMarkerSetFolder(MarkerMappingDialog::defaultFolder());
   QSettings s = userSettings();
   if (const QByteArray g = s.value(QStringLiteral("widgets/geometry")).toByteArray(); !g.isEmpty())
     restoreGeometry(g);

@@ -49,12 +49,16 @@ TakeLegend::TakeLegend(QWidget* parent) : QWidget(parent) {
     e.swatch->setPixmap(swatch(dancerColor(r), 18, devicePixelRatioF()));
     e.label = new QLabel(this);
     e.label->setTextFormat(Qt::RichText);
+    // Never wider than the window allows (docks beside the view): cut, with
+    // the whole text as the tooltip.
+    e.label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    e.label->setMinimumWidth(120);
+    e.label->setWordWrap(true);
     row->addWidget(e.swatch, 0, Qt::AlignVCenter);
-    row->addWidget(e.label, 0, Qt::AlignVCenter);
+    row->addWidget(e.label, 1, Qt::AlignVCenter);
     if (r == Role::Reference) row->addSpacing(36);
     refresh(r);
   }
-  row->addStretch(1);
 }
 
 void TakeLegend::setTake(Role role, const TakePtr& take) {
@@ -99,6 +103,7 @@ void TakeLegend::refresh(Role role) {
   }
   e.label->setText(QStringLiteral("%1&nbsp;&nbsp;%2<br><span style='color:#9aa3b2'>%3</span>")
                        .arg(head, name, detail));
+  e.label->setToolTip(text(role));
 }
 
 }  // namespace md::ui

@@ -18,11 +18,36 @@
 
 namespace md::ui {
 
+// A one-line label that elides what does not fit and shows it all as a tooltip.
+class ElidedLabel : public QLabel {
+ public:
+  explicit ElidedLabel(QWidget* parent) : QLabel(parent) {
+    setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
+    setMinimumHeight(fontMetrics().height() + 2);
+  }
+  void setText(const QString& text) {
+    full_ = text;
+    setToolTip(text);
+    refit();
+  }
+  QString text() const { return full_; }
+
+ protected:
+  void resizeEvent(QResizeEvent* e) override {
+    QLabel::resizeEvent(e);
+    refit();
+  }
+
+ private:
+  void refit() { QLabel::setText(fontMetrics().elidedText(full_, Qt::ElideRight, width())); }
+  QString full_;
+};
+
 // The picture, fitted with its aspect kept, or a line of text instead.
 class VideoFrameView : public QWidget {
  public:
   explicit VideoFrameView(QWidget* parent) : QWidget(parent) {
-    setMinimumSize(160, 90);
+    setMinimumSize(120, 68);
     setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Expanding);
   }
   void setImage(const QImage& img) {
@@ -91,8 +116,9 @@ VideoPanel::VideoPanel(Role role, TakeDocument* document, AlignedCursor* cursor,
   col->addLayout(row);
   view_ = new VideoFrameView(this);
   col->addWidget(view_, 1);
-  status_ = new QLabel(this);
-  status_->setWordWrap(true);
+  // One line, elided to the panel's width, the whole text as its tooltip: a
+  // wrapped label in a short dock was squeezed over the picture (issue 12).
+  status_ = new ElidedLabel(this);
   status_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   col->addWidget(status_);
   status_->setText(tr("No video. Open the one recorded with this take."));

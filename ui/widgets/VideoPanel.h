@@ -16,6 +16,8 @@ class QPushButton;
 
 namespace md::ui {
 
+class ElidedLabel;
+
 class AlignedCursor;
 class TakeDocument;
 class VideoFrameView;
@@ -64,7 +66,7 @@ class VideoPanel : public QWidget {
   QPushButton* openButton_ = nullptr;
   QDoubleSpinBox* offset_ = nullptr;
   VideoFrameView* view_ = nullptr;
-  QLabel* status_ = nullptr;
+  ElidedLabel* status_ = nullptr;  // one line, whole text as tooltip
   QString lastDir_;
   qint64 wanted_ = -1;
   qint64 shown_ = -1;

@@ -129,11 +129,17 @@ TEST(Findings, AMirroredPairNamesWhoseSideIsCompared) {
            n.find("the novice's left is compared with the expert's right") != std::string::npos;
   EXPECT_TRUE(said);
   // Every compared marker and joint names the novice's mirror limb.
+  // Items are named by landmark (docs/body.md); the take marker is the one
+  // that marks it.
+  auto landmarkOf = [](const md::analysis::PreparedTake& t, int takeMarker) {
+    const int k = t.model.featureIndex(takeMarker);
+    return k >= 0 ? t.model.landmarks[static_cast<size_t>(k)] : std::string();
+  };
   for (const auto& c : r.quantities.markers) {
-    EXPECT_EQ(c.reference_marker, e.take.find(c.name));
+    EXPECT_EQ(landmarkOf(e, c.reference_marker), c.name);
     if (c.expert_name.rfind("left ", 0) == 0) {
       EXPECT_EQ(c.novice_name, "right " + c.expert_name.substr(5));
-      EXPECT_EQ(c.novice_marker, novice.take.find("R" + c.name.substr(1))) << c.name;
+      EXPECT_EQ(landmarkOf(novice, c.novice_marker), "R" + c.name.substr(1)) << c.name;
     }
   }
   for (const auto& c : r.quantities.joints) {
