@@ -229,6 +229,8 @@ void MainWindow::buildUi() {
   frameStatus_->setContentsMargins(14, 0, 14, 4);
   frameStatus_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   frameStatus_->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  // Never widens the window (its text changes every frame).
+  frameStatus_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   col->addWidget(frameStatus_);
   setCentralWidget(central);
 

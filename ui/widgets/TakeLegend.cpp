@@ -51,9 +51,11 @@ TakeLegend::TakeLegend(QWidget* parent) : QWidget(parent) {
     e.label->setTextFormat(Qt::RichText);
     // Never wider than the window allows (docks beside the view): cut, with
     // the whole text as the tooltip.
-    e.label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred);
+    // Two lines always (a wrapping label would resize the 3D view as the
+    // frame changes); painting is clipped to the label's half of the row.
+    e.label->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
     e.label->setMinimumWidth(120);
-    e.label->setWordWrap(true);
+    e.label->setFixedHeight(2 * e.label->fontMetrics().lineSpacing() + 4);
     row->addWidget(e.swatch, 0, Qt::AlignVCenter);
     row->addWidget(e.label, 1, Qt::AlignVCenter);
     if (r == Role::Reference) row->addSpacing(36);

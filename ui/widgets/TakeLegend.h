@@ -17,7 +17,7 @@ class TakeLegend : public QWidget {
   explicit TakeLegend(QWidget* parent = nullptr);
 
   void setTake(Role role, const TakePtr& take);
-  // `frame` is 0-based (shown 1-based, as coaches count); -1 when none.
+  // `frame` is 0-based (shown so, with its time: widgets/DisplayText.h); -1 when none.
   void setFrame(Role role, qint64 frame, int visibleMarkers);
 
   QString text(Role role) const;  // plain text of the entry (tests)
