@@ -138,7 +138,9 @@ ProjectTake takeFromJson(const json::Value& v, const fs::path& base, const std::
   return t;
 }
 
-json::Value toJson(const Project& p, const fs::path& base) {
+}  // namespace
+
+json::Value projectToJson(const Project& p, const fs::path& base) {
   json::Object pair{
       {"reference", p.pair.reference ? segmentToJson(*p.pair.reference) : json::Value()},
       {"target", p.pair.target ? segmentToJson(*p.pair.target) : json::Value()}};
@@ -154,7 +156,7 @@ json::Value toJson(const Project& p, const fs::path& base) {
   return o;
 }
 
-Project fromJson(const json::Value& v, const fs::path& base) {
+static Project projectFromJsonValue(const json::Value& v, const fs::path& base) {
   objectOf(v, "the file");
   if (const json::Value* f = v.find("format"); f && (!f->isString() || f->asString() != kFormat))
     bad("format", "not a MotionDiff project");
@@ -201,6 +203,8 @@ Project fromJson(const json::Value& v, const fs::path& base) {
   return p;
 }
 
+namespace {
+
 fs::path baseOf(const fs::path& projectFile) {
   std::error_code ec;
   fs::path abs = fs::absolute(projectFile, ec);
@@ -209,6 +213,16 @@ fs::path baseOf(const fs::path& projectFile) {
 }
 
 }  // namespace
+
+Project projectFromJson(const json::Value& v, const fs::path& base, const fs::path& origin) {
+  try {
+    return projectFromJsonValue(v, base);
+  } catch (const BadKey& e) {
+    throw ReadError(origin, e.what());
+  } catch (const std::runtime_error& e) {
+    throw ReadError(origin, e.what());
+  }
+}
 
 Project readProject(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);
@@ -224,7 +238,7 @@ Project readProject(const fs::path& path) {
     throw ReadError(path, std::string("not valid JSON: ") + e.what());
   }
   try {
-    return fromJson(v, baseOf(path));
+    return projectFromJsonValue(v, baseOf(path));
   } catch (const BadKey& e) {
     throw ReadError(path, e.what());
   } catch (const std::runtime_error& e) {
@@ -234,7 +248,7 @@ Project readProject(const fs::path& path) {
 }
 
 void writeProject(const fs::path& path, const Project& project) {
-  const std::string text = json::write(toJson(project, baseOf(path)), 2) + "\n";
+  const std::string text = json::write(projectToJson(project, baseOf(path)), 2) + "\n";
   io::writeAtomically(path, text);
 }
 

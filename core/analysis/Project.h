@@ -5,6 +5,7 @@
 #pragma once
 
 #include "analysis/MatchSettings.h"
+#include "io/Json.h"
 #include "segment/Note.h"
 #include "segment/Segment.h"
 
@@ -58,6 +59,14 @@ struct Project {
 // malformed key. Missing optional keys (settings, pair, view, segments, notes)
 // take their defaults. Take paths come back absolute; the takes are not read.
 Project readProject(const std::filesystem::path& path);
+
+// The JSON of a project, take paths stored relative to `base` (the folder the
+// JSON will live in) with their absolute paths as a fallback; and back, with
+// errors as ReadError naming `origin` and the key. readProject/writeProject
+// use these; other files that carry a project (the GUI's recovery file) too.
+json::Value projectToJson(const Project& project, const std::filesystem::path& base);
+Project projectFromJson(const json::Value& value, const std::filesystem::path& base,
+                        const std::filesystem::path& origin);
 
 // Writes atomically (io::writeAtomically): a failed save leaves the old file.
 // Throws std::runtime_error naming the file.

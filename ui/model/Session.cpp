@@ -295,7 +295,14 @@ bool Session::openProject(const QString& path, QString* error) {
   return true;
 }
 
+void Session::restore(const analysis::Project& session) { openProjectAs(session, QString(), true); }
+
 void Session::openProject(const analysis::Project& p, const QString& path) {
+  openProjectAs(p, path, false);
+}
+
+void Session::openProjectAs(const analysis::Project& p, const QString& path, bool restoring) {
+  restoring_ = restoring;
   cancelMatch();
   pendingTarget_.reset();
   pendingStep_.reset();
@@ -303,7 +310,7 @@ void Session::openProject(const analysis::Project& p, const QString& path) {
   // cleaning, as `motiondiff-cli project` prepares them.
   setSettings(p.settings);
   if (p.view) playback_->setSpeed(p.view->play_speed);
-  openingPath_ = QFileInfo(path).absoluteFilePath();
+  openingPath_ = path.isEmpty() ? QString() : QFileInfo(path).absoluteFilePath();
   openingFailed_ = false;
   opening_ = p;
   bool loading = false;
@@ -334,6 +341,11 @@ void Session::onProjectTakesIdle() {
   }
   applyProjectToDocument(*document_, p);
   projectPath_ = openingPath_;
+  if (restoring_) {
+    // Recovered edits are unsaved until the coach saves them somewhere.
+    restoring_ = false;
+    document_->markModified();
+  }
   if (openingFailed_) {
     // Saving over the project now would write the refused take's role empty:
     // keep the file as it is and ask for a name on the next save.
@@ -357,7 +369,8 @@ void Session::onProjectTakesIdle() {
   }
   pendingTarget_ = p.pair.target;
   if (p.view) pendingStep_ = p.view->step;
-  emit message(tr("Opened project %1").arg(QFileInfo(projectPath_).fileName()), 6000);
+  if (!projectPath_.isEmpty())
+    emit message(tr("Opened project %1").arg(QFileInfo(projectPath_).fileName()), 6000);
   emit projectOpened(!openingFailed_);
   if (canMatch()) {
     startMatch();

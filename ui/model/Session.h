@@ -82,6 +82,10 @@ class Session : public QObject {
   bool openProject(const QString& path, QString* error);
   // The same with a project already read from `path`.
   void openProject(const analysis::Project& project, const QString& path);
+  // A session brought back after a crash (model/Autosave.h): opened as its
+  // project would be, but with no project file (saving asks where, so the
+  // coach's file is never overwritten without asking) and unsaved.
+  void restore(const analysis::Project& session);
   // Empties the session (no takes, default settings, no project).
   void newProject();
   // Segment files of one take: one undoable replace / an atomic write.
@@ -120,6 +124,7 @@ class Session : public QObject {
  private:
   void onTakeChanged(Role role);
   void onMatchFinished(const MatchResultPtr& result);
+  void openProjectAs(const analysis::Project& project, const QString& path, bool restoring);
   void onProjectTakesIdle();
   void onProjectMatchDone(bool ok);
   MatchRequest request() const;
@@ -142,6 +147,7 @@ class Session : public QObject {
   std::optional<analysis::Project> opening_;  // a project whose takes are loading
   QString openingPath_;
   bool openingFailed_ = false;
+  bool restoring_ = false;                // the project being opened is a recovered session
   std::optional<Segment> pendingTarget_;  // the pair's picked target motion
   std::optional<int64_t> pendingStep_;    // the saved cursor step
 };

@@ -35,6 +35,10 @@ int runGui(const GuiOptions& o) {
   // Remembered geometry, folder, recent files (deterministic when unattended).
   if (!unattended) window.restoreSettings();
   window.show();
+  // After a crash, the last session first (asked; nothing given on the
+  // command line is lost: it loads after, replacing the restored takes).
+  if (!unattended && o.reference.isEmpty() && o.target.isEmpty() && o.project.isEmpty())
+    window.offerRecovery();
 
   // The command line's words were checked by parseCommandLine (core's vocabulary).
   Session* session = window.session();

@@ -5,6 +5,7 @@
 #include "analysis/PreparedTake.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
+#include "model/Autosave.h"
 #include "model/Playback.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
@@ -76,6 +77,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   lastDir_ = QStringLiteral(MOTIONDIFF_DEMO_DIR);
   if (!QFileInfo(lastDir_).isDir()) lastDir_ = QDir::homePath();
 
+  autosave_ = new Autosave(session_, QString(), 0, this);  // off until enableAutosave()
   buildUi();
   buildMenus();
   buildProjectActions();

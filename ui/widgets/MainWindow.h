@@ -28,6 +28,7 @@ namespace md::ui {
 
 class AlignedCursor;
 class AlignedTimeline;
+class Autosave;
 class Playback;  // Timelines (MainWindowTimeline.cpp)
 class ComparePanel;
 class MarkerMappingDialog;
@@ -75,6 +76,18 @@ class MainWindow : public QMainWindow {
   bool saveScreenshot(const QString& path, QString* error = nullptr);
 
   Session* session() const { return session_; }
+  Autosave* autosave() const { return autosave_; }
+  // Crash safety (model/Autosave.h): recovery files in `folder` every
+  // `interval_ms` while something is unsaved; "" turns it off (the default:
+  // tests that do not test it never write).
+  void enableAutosave(const QString& folder, int interval_ms);
+  // After a crash: offers to restore each session left in the autosave
+  // folder (RestoreQuestion; the default asks with a message box). A file
+  // that cannot be restored is reported and set aside. Returns whether a
+  // session was restored.
+  using RestoreQuestion = std::function<bool(const QString& savedAt, const QString& project)>;
+  void setRestoreQuestion(RestoreQuestion q) { restoreQuestion_ = std::move(q); }
+  bool offerRecovery();
   TakeDocument* document() const { return session_->document(); }
   AlignedCursor* cursor() const { return session_->cursor(); }
   TakeLoader* loader() const { return session_->loader(); }
@@ -177,6 +190,9 @@ class MainWindow : public QMainWindow {
   void updateActions();
 
   Session* session_ = nullptr;
+  Autosave* autosave_ = nullptr;
+  RestoreQuestion restoreQuestion_;
+  QString suggestedProject_;          // where a restored session came from (Save proposes it)
   TakeDocument* document_ = nullptr;  // session_'s, for brevity
   AlignedCursor* cursor_ = nullptr;   // session_'s
   SceneView* view_ = nullptr;

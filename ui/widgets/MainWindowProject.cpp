@@ -9,6 +9,7 @@
 #include "io/ProjectIO.h"
 #include "io/ReadError.h"
 #include "model/AlignedCursor.h"
+#include "model/Autosave.h"
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
 #include "widgets/ComparePanel.h"
@@ -19,6 +20,7 @@
 #include <QComboBox>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
@@ -47,7 +49,53 @@ QString reason(const std::exception& e) { return QString::fromStdString(e.what()
 
 }  // namespace
 
+void MainWindow::enableAutosave(const QString& folder, int interval_ms) {
+  delete autosave_;
+  autosave_ = new Autosave(session_, folder, interval_ms, this);
+  connect(autosave_, &Autosave::failed, this, [this](const QString& why) {
+    say(tr("Could not write the recovery file: %1").arg(why), 8000);
+  });
+}
+
+bool MainWindow::offerRecovery() {
+  if (!autosave_ || autosave_->folder().isEmpty()) return false;
+  bool restored = false;
+  for (const Autosave::Found& f : Autosave::recoveries(autosave_->folder())) {
+    if (!f.error.isEmpty()) {
+      // Refused (truncated, another version): said, and set aside so it is
+      // not offered again; never deleted, in case someone wants it.
+      QFile::rename(f.file, f.file + QStringLiteral(".refused"));
+      if (reporter_)
+        reporter_(tr("Could not restore a session"),
+                  tr("MotionDiff found a session left by a crash but cannot restore it.\n\n%1")
+                      .arg(f.error));
+      continue;
+    }
+    const QString project = toQString(f.recovery.project_file);
+    const QString when = QString::fromStdString(f.recovery.saved_at);
+    const bool yes = !restored && restoreQuestion_ && restoreQuestion_(when, project);
+    if (yes) {
+      session_->restore(f.recovery.session);
+      suggestedProject_ = project;
+      restored = true;
+      say(tr("Restored the session saved at %1%2; save it to keep it")
+              .arg(when, project.isEmpty() ? QString() : tr(" (from %1)").arg(project)),
+          0);
+    }
+    QFile::remove(f.file);  // restored (the new session autosaves anew) or declined
+  }
+  return restored;
+}
+
 void MainWindow::buildProjectActions() {
+  restoreQuestion_ = [this](const QString& when, const QString& project) {
+    return QMessageBox::question(
+               this, tr("Restore the last session?"),
+               tr("MotionDiff was closed without saving (last autosave %1%2). Restore the "
+                  "session with its takes, segments, notes and settings?")
+                   .arg(when, project.isEmpty() ? QString() : tr(", project %1").arg(project)),
+               QMessageBox::Yes | QMessageBox::No, QMessageBox::Yes) == QMessageBox::Yes;
+  };
   saveQuestion_ = [this] {
     const auto b = QMessageBox::question(
         this, tr("Save changes?"),
@@ -177,7 +225,9 @@ bool MainWindow::mayReplace(Role role) { return !document_->hasEdits(role) || ma
 bool MainWindow::chooseAndSaveProject() {
   QString path = QFileDialog::getSaveFileName(
       this, tr("Save project"),
-      projectPath().isEmpty() ? lastDir_ + QStringLiteral("/session.motiondiff") : projectPath(),
+      !projectPath().isEmpty()       ? projectPath()
+      : !suggestedProject_.isEmpty() ? suggestedProject_
+                                     : lastDir_ + QStringLiteral("/session.motiondiff"),
       projectFilter());
   if (path.isEmpty()) return false;
   if (!isProjectFile(path)) path += QLatin1String(analysis::kProjectExtension);
@@ -329,6 +379,7 @@ void MainWindow::closeEvent(QCloseEvent* event) {
     return;
   }
   storeSettings();
+  if (autosave_) autosave_->discard();  // a clean quit leaves nothing to recover
   event->accept();
 }
 
@@ -371,6 +422,9 @@ void MainWindow::rebuildRecentMenu() {
 
 void MainWindow::restoreSettings() {
   persistent_ = true;
+  // Crash safety, every minute by default (settable: autosave/intervalSeconds, 0 off).
+  const int every = userSettings().value(QStringLiteral("autosave/intervalSeconds"), 60).toInt();
+  enableAutosave(every > 0 ? Autosave::defaultFolder() : QString(), every * 1000);
   setUserMarkerSetFolder(MarkerMappingDialog::defaultFolder());
   QSettings s = userSettings();
   if (const QByteArray g = s.value(QStringLiteral("widgets/geometry")).toByteArray(); !g.isEmpty())
