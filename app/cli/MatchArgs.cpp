@@ -27,10 +27,9 @@ std::string weightsText(const std::vector<features::CombinedTerm>& terms) {
 }
 
 std::vector<std::string> matchValuedOptions() {
-  return {"criterion",   "markers", "marker-list",   "cutoff",      "filter-order",
-          "band",        "step",    "skip-label",    "spike-speed", "max-gap",
-          "waist-frame", "mirror",  "mirror-choice", "weights",     "whole-band",
-          "marker-set"};
+  return {"criterion",     "markers",    "marker-list", "cutoff",    "filter-order", "band",
+          "step",          "skip-label", "spike-speed", "max-gap",   "waist-frame",  "mirror",
+          "mirror-choice", "weights",    "whole-band",  "marker-set"};
 }
 
 std::vector<std::string> matchFlagOptions() {
