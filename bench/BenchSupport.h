@@ -2,7 +2,13 @@
 // /proc) and the machine load, noted with every figure (the machine is shared).
 #pragma once
 
+#include "io/ReadTake.h"
+#include "io/Take.h"
+#include "signal/Resample.h"
+
+#include <cstdint>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <string>
 
@@ -36,6 +42,21 @@ inline double loadAverage() {
   double l = -1;
   in >> l;
   return l;
+}
+
+// `file` resampled to `rate` Hz and repeated (whole copies, then a part) to
+// `frames` frames: a long session made from a real take.
+inline Take repeated(const std::filesystem::path& file, int64_t frames, double rate = 200.0) {
+  const Take one = signal::resample(io::readTake(file), rate);
+  Take t = one;
+  t.resize(frames, one.markerCount());
+  const int64_t n = one.frameCount();
+  for (int64_t f = 0; f < frames; ++f) {
+    t.positions.row(f) = one.positions.row(f % n);
+    t.valid.row(f) = one.valid.row(f % n);
+  }
+  t.events.clear();
+  return t;
 }
 
 }  // namespace md::bench

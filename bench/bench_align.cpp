@@ -14,7 +14,6 @@
 #include "analysis/MatchSettings.h"
 #include "analysis/PreparedTake.h"
 #include "io/ReadTake.h"
-#include "signal/Resample.h"
 
 #include <benchmark/benchmark.h>
 
@@ -30,20 +29,7 @@ namespace fs = std::filesystem;
 using namespace md;
 
 constexpr double kRate = 200.0;
-
-// `file` at 200 Hz, repeated (whole copies, then a part) to `frames` frames.
-Take repeated(const fs::path& file, int64_t frames) {
-  const Take one = signal::resample(io::readTake(file), kRate);
-  Take t = one;
-  t.resize(frames, one.markerCount());
-  const int64_t n = one.frameCount();
-  for (int64_t f = 0; f < frames; ++f) {
-    t.positions.row(f) = one.positions.row(f % n);
-    t.valid.row(f) = one.valid.row(f % n);
-  }
-  t.events.clear();
-  return t;
-}
+using md::bench::repeated;
 
 // User + system time of the whole process (every thread), in seconds.
 double cpuSeconds() {

@@ -90,14 +90,24 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
                       "are measured in it");
   if (settings.common_rate_hz > 0 && std::abs(take.rate_hz - settings.common_rate_hz) > 1e-9)
     take = signal::resample(take, settings.common_rate_hz);
-  p.cleaning = signal::clean(take, settings.clean, p.model.rigid_groups);
+  // Velocity and acceleration of the whole take are not kept: every criterion
+  // differentiates the stretch it compares, and a 30-minute take's derivatives
+  // would double its memory (2 x 360,000 frames x markers x 3 doubles).
+  signal::CleanOptions clean = settings.clean;
+  clean.derivatives = false;
+  p.cleaning = signal::clean(take, clean, p.model.rigid_groups);
   p.take = std::move(take);
   return p;
 }
 
 PreparedTake mirroredCopy(const PreparedTake& p) {
-  PreparedTake m = p;
-  m.take = body::mirrored(p.take, p.model);
+  // Field by field, so the recorded take is never copied only to be replaced
+  // (hundreds of MB for a long session); -Wextra names a field left out.
+  PreparedTake m{p.file,       body::mirrored(p.take, p.model),
+                 p.model,      p.set_name,
+                 p.cleaning,   p.segments,
+                 p.body_frame, p.take_frame,
+                 p.notes};
   // A frame made from the take is made again from the reflected take.
   if (p.model.takeFrame()) m.model.waist = body::takeFrame(m.take, p.model.waist.cloud);
   return m;

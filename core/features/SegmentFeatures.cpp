@@ -108,9 +108,26 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
   }
 
   const Eigen::Index N = s.frames, M = s.markers;
-  s.pos.resize(N, 3 * M);
-  for (Eigen::Index k = 0; k < M; ++k)
-    s.pos.middleCols<3>(3 * k) = wc.pos.middleCols<3>(3 * model.markers[k]);
+  // Angles first (their virtual points read any take marker), then the
+  // waist coordinates of all markers are given up before the derivatives are
+  // allocated: a whole 30-minute take's features then peak at about two
+  // N x 3M blocks, not three (tests/ui/test_long_take).
+  s.angle.resize(N, s.joints);
+  for (int j = 0; j < s.joints; ++j) {
+    const auto& J = model.joints[static_cast<size_t>(j)];
+    for (Eigen::Index f = 0; f < N; ++f)
+      s.angle(f, j) = jointAngleDeg(J.a.at(wc.pos, f), J.b.at(wc.pos, f), J.c.at(wc.pos, f));
+  }
+  bool allInOrder = 3 * M == wc.pos.cols();
+  for (Eigen::Index k = 0; k < M && allInOrder; ++k) allInOrder = model.markers[k] == k;
+  if (allInOrder) {
+    s.pos = std::move(wc.pos);  // the same columns: no copy
+  } else {
+    s.pos.resize(N, 3 * M);
+    for (Eigen::Index k = 0; k < M; ++k)
+      s.pos.middleCols<3>(3 * k) = wc.pos.middleCols<3>(3 * model.markers[k]);
+  }
+  wc.pos.resize(0, 0);
 
   // Derivatives of the waist-frame positions (method.md baseline).
   const double r = take.rate_hz;
@@ -135,12 +152,6 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
     }
   }
 
-  s.angle.resize(N, s.joints);
-  for (int j = 0; j < s.joints; ++j) {
-    const auto& J = model.joints[static_cast<size_t>(j)];
-    for (Eigen::Index f = 0; f < N; ++f)
-      s.angle(f, j) = jointAngleDeg(J.a.at(wc.pos, f), J.b.at(wc.pos, f), J.c.at(wc.pos, f));
-  }
   return s;
 }
 

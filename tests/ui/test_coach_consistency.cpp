@@ -69,6 +69,16 @@ class TestCoachConsistency : public QObject {
     QVERIFY2(md::test::loadDemoTakes(*w_), qPrintable(reported_.join('\n')));
   }
 
+  // Both dancers are drawn as soon as both takes are in, before the cursor
+  // moves (the second take used to stay undrawn, "0 of 41 markers").
+  void bothDancersAreDrawnOnceLoaded() {
+    QTest::qWait(100);
+    for (const Role r : {Role::Reference, Role::Target}) {
+      QCOMPARE(w_->sceneView()->displayedFrame(r), w_->cursor()->frame(r));
+      QVERIFY2(w_->sceneView()->visibleMarkerCount(r) > 30, "a dancer is not drawn");
+    }
+  }
+
   // 5 and 6: two takes opened, nothing edited: nothing to save; the hint moves on.
   void openingTakesIsNotAnEditAndTheHintFollows() {
     QVERIFY(!w_->document()->isModified());

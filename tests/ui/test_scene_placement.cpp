@@ -10,6 +10,9 @@
 #include <Eigen/LU>
 #include <QtTest>
 
+#include <limits>
+#include <random>
+
 using namespace md::ui::placement;
 
 namespace {
@@ -51,6 +54,37 @@ class TestScenePlacement : public QObject {
     QCOMPARE(p, Vec3(1.0, -3.0, 2.0));  // height (y) becomes z, depth flips sign
     const Bounds b = takeBounds(t);
     QCOMPARE(b.hi[2], 2.0);
+  }
+
+  void takeBoundsEqualPointByPointBounds() {
+    // The one-pass bounds against toZUp point by point, for every vertical
+    // axis, with gaps, NaN flagged valid and infinities in the take.
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(-2000.0, 2000.0);
+    for (const md::Axis axis : {md::Axis::X, md::Axis::Y, md::Axis::Z}) {
+      md::Take t;
+      t.resize(300, 7);
+      t.vertical = axis;
+      for (Eigen::Index f = 0; f < 300; ++f)
+        for (int m = 0; m < 7; ++m) {
+          for (int c = 0; c < 3; ++c) t.positions(f, 3 * m + c) = u(rng);
+          t.valid(f, m) = (f + m) % 11 != 0;
+        }
+      t.positions(5, 4) = std::nan("");
+      t.valid(5, 1) = true;
+      t.positions(9, 0) = std::numeric_limits<double>::infinity();
+      t.valid(9, 0) = true;
+      Bounds brute;
+      for (Eigen::Index f = 0; f < 300; ++f)
+        for (int m = 0; m < 7; ++m)
+          if (shown(t, f, m)) brute.addPoint(arr(toZUp(t, f, m)));
+      const Bounds b = takeBounds(t);
+      for (int i = 0; i < 3; ++i) {
+        QCOMPARE(b.lo[i], brute.lo[i]);
+        QCOMPARE(b.hi[i], brute.hi[i]);
+      }
+    }
+    QVERIFY(takeBounds(md::Take{}).empty());
   }
 
   void theOverlayShowsCoresWaistFrameCoordinates() {

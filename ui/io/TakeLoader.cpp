@@ -6,6 +6,7 @@
 #include "io/ReadTake.h"
 #include "io/Take.h"
 #include "segment/SegmentFile.h"
+#include "work/WorkerPool.h"
 
 #include <QFileInfo>
 #include <QFutureWatcher>
@@ -146,8 +147,8 @@ void TakeLoader::load(Role role, const QString& path, const QString& segments) {
     }
     if (pending_ == 0) emit idle();
   });
-  watcher->setFuture(
-      QtConcurrent::run([read = read_, path, seg, settings = settings_, folder = userFolder_] {
+  watcher->setFuture(QtConcurrent::run(
+      workerPool(), [read = read_, path, seg, settings = settings_, folder = userFolder_] {
         return work(read, path, seg, settings, folder);
       }));
 }

@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace md::ui::placement {
@@ -48,11 +50,43 @@ int markersIn(const Take& take) {
 }
 
 Bounds takeBounds(const Take& take) {
-  Bounds b;
+  // One pass over the contiguous rows in lab axes, then the axes turned to
+  // z-up once: a 30-minute take (15 M points) in tens of milliseconds, where
+  // a per-point toZUp took most of a second on the GUI thread.
+  double lo[3], hi[3];
+  for (int c = 0; c < 3; ++c) {
+    lo[c] = std::numeric_limits<double>::infinity();
+    hi[c] = -std::numeric_limits<double>::infinity();
+  }
   const int markers = markersIn(take);
-  for (Eigen::Index f = 0; f < take.positions.rows(); ++f)
-    for (int m = 0; m < markers; ++m)
-      if (shown(take, f, m)) b.addPoint(arr(toZUp(take, f, m)));
+  const Eigen::Index cols = take.positions.cols();
+  const double* data = take.positions.data();
+  for (Eigen::Index f = 0; f < take.positions.rows(); ++f) {
+    const double* row = data + f * cols;
+    for (int m = 0; m < markers; ++m) {
+      const double* p = row + 3 * m;
+      if (!take.valid(f, m) || !std::isfinite(p[0] + p[1] + p[2])) continue;
+      for (int c = 0; c < 3; ++c) {
+        lo[c] = std::min(lo[c], p[c]);
+        hi[c] = std::max(hi[c], p[c]);
+      }
+    }
+  }
+  Bounds b;
+  if (!(lo[0] <= hi[0])) return b;
+  // toZUp per axis: scene axis i = sign * lab axis from[i].
+  int from[3] = {0, 1, 2};
+  double sign[3] = {1, 1, 1};
+  if (take.vertical == Axis::Y) {
+    from[1] = 2, from[2] = 1, sign[1] = -1;
+  } else if (take.vertical == Axis::X) {
+    from[0] = 1, from[1] = 2, from[2] = 0;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const double a = sign[i] * lo[from[i]], z = sign[i] * hi[from[i]];
+    b.lo[i] = std::min(a, z);
+    b.hi[i] = std::max(a, z);
+  }
   return b;
 }
 

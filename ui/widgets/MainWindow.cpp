@@ -440,6 +440,10 @@ void MainWindow::onTakeChanged(Role role) {
   if (prepared) view_->setBones(role, prepared->model.links);
   if (prepared) view_->setWaist(role, prepared->model.waist);  // Overlay / Ghost layouts
   legend_->setTake(role, take);
+  // The cursor may have placed the frames before the view had the take (the
+  // session hears of a new take first): show them now, or the dancer stays
+  // undrawn until the cursor next moves.
+  onFramesChanged(cursor_->frame(Role::Reference), cursor_->frame(Role::Target));
   updateActions();
   updateTitle();
 }

@@ -1,5 +1,7 @@
 #include "work/MatchRunner.h"
 
+#include "work/WorkerPool.h"
+
 #include <QtConcurrent/QtConcurrent>
 
 #ifdef Q_OS_LINUX
@@ -82,8 +84,8 @@ void MatchRunner::start(MatchRequest request) {
     else
       emit failed(QString::fromStdString(o.error));
   });
-  watcher->setFuture(
-      QtConcurrent::run([rq = std::move(request), flag = cancel_](QPromise<MatchOutcome>& promise) {
+  watcher->setFuture(QtConcurrent::run(
+      workerPool(), [rq = std::move(request), flag = cancel_](QPromise<MatchOutcome>& promise) {
         auto report = [&promise](int done, int total) {
           promise.setProgressRange(0, total);
           promise.setProgressValue(done);
