@@ -88,13 +88,17 @@ features::CriterionOptions attentionOf(const SegmentFeatures& R,
   return fixed;
 }
 
+// The local costs as a row filler: the DTW computes each row into its own
+// buffers, so memory is O(M) however long the target (the cells are the
+// same bits however the rows are cut, features/detail/CostKernels.h). The
+// DTW polls the cancel flag (subsequenceOptions, DtwOptions::cancel).
 template <class Use>
 void withCosts(const SegmentFeatures& R, const SegmentFeatures& T,
                const features::CriterionOptions& opts, const std::string& file, const Run& run,
                Use&& use) {
-  detail::withLocalCosts(
-      R, T, opts, file, [&] { run.poll(); }, [] {},
-      [&](const double* d) { use(match::CostView::raw(d, R.frames, T.frames, T.frames)); });
+  run.poll();
+  const features::LocalCostRows rows = detail::localCostRows(R, T, opts, file);
+  use(detail::costView(rows));
 }
 
 match::SubsequenceOptions subsequenceOptions(const Run& run) {
@@ -219,7 +223,9 @@ void spotRoutine(const Take& coarseReference, const body::BodyModel& model,
         if (i < a || i > b) continue;
         if (js < 0) js = j;
         je = j;
-        sum += d.data[i * d.stride + j];
+        double cell = 0;
+        d.fill(i, j, j, &cell);
+        sum += cell;
       }
       if (js < 0) continue;
       Spot s;

@@ -94,6 +94,41 @@ TEST(SubsequenceDtw, FindsEmbeddedSegments) {
   EXPECT_NEAR(pathCost(got[1].path, d, o.dtw.step), got[1].cost, 1e-9);
 }
 
+// Callers hand the costs as a row filler (never N x M; SegmentProposal,
+// identification): profile, matches and paths are the matrix's, bit for bit,
+// also with ties everywhere (integer costs) and several matches.
+TEST(SubsequenceDtw, ARowFillerGivesTheMatrixBits) {
+  std::mt19937 rng(23);
+  for (auto [n, m] : {std::pair<Index, Index>{1, 50}, {17, 400}, {64, 2100}}) {
+    const CostMatrix d = test::randomCost(rng, n, m, true);
+    const CostView filler =
+        CostView::rowFiller(n, m, [&d](Index i, Index j0, Index j1, double* out) {
+          for (Index j = j0; j <= j1; ++j) out[j - j0] = d(i, j);
+        });
+    for (StepPattern p : {StepPattern::Asymmetric, StepPattern::Symmetric2}) {
+      SubsequenceOptions o;
+      o.dtw.step = p;
+      o.k = 4;
+      const std::string what =
+          std::string(toString(p)) + " " + std::to_string(n) + "x" + std::to_string(m);
+      const SubsequenceProfile a = subsequenceProfile(CostView::matrix(d), o);
+      const SubsequenceProfile b = subsequenceProfile(filler, o);
+      ASSERT_EQ(a.cost.size(), m) << what;
+      for (Index e = 0; e < m; ++e) EXPECT_EQ(a.cost(e), b.cost(e)) << what << " end " << e;
+      EXPECT_EQ(a.start, b.start) << what;
+      const auto x = subsequenceDtw(d, o), y = subsequenceDtw(filler, o);
+      ASSERT_EQ(x.size(), y.size()) << what;
+      ASSERT_FALSE(x.empty()) << what;
+      for (size_t k = 0; k < x.size(); ++k) {
+        EXPECT_EQ(x[k].start, y[k].start) << what;
+        EXPECT_EQ(x[k].end, y[k].end) << what;
+        EXPECT_EQ(x[k].cost, y[k].cost) << what;
+        EXPECT_EQ(x[k].path, y[k].path) << what;
+      }
+    }
+  }
+}
+
 TEST(SubsequenceDtw, KBestAreNonOverlappingAndSorted) {
   std::mt19937 rng(11);
   const CostMatrix d = test::randomCost(rng, 6, 200, false);
