@@ -10,11 +10,14 @@
 #include <QApplication>
 #include <QColor>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -89,6 +92,26 @@ inline int countHue(const QImage& image, const QColor& ref, QRect region = {}, i
   }
   return n;
 }
+
+// The longest gap between the ticks of a 10 ms timer on the GUI thread while
+// it lives: how long the window could not respond.
+struct LatencyProbe {
+  QTimer timer;
+  QElapsedTimer clock;
+  qint64 last = 0, maxGap = 0;
+  int ticks = 0;
+  LatencyProbe() {
+    timer.setInterval(10);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.elapsed();
+      maxGap = std::max(maxGap, now - last);
+      last = now;
+      ++ticks;
+    });
+    clock.start();
+    timer.start();
+  }
+};
 
 inline QString demoPath(const char* file) {
   return QDir(QStringLiteral(MOTIONDIFF_DEMO_DIR)).filePath(QString::fromLatin1(file));

@@ -30,28 +30,7 @@ using md::ui::Role;
 using md::ui::TakeLoader;
 using Mirror = md::analysis::MatchSettings::Mirror;
 
-namespace {
-
-// The longest gap between the ticks of a 10 ms timer while `until` is false.
-struct LatencyProbe {
-  QTimer timer;
-  QElapsedTimer clock;
-  qint64 last = 0, maxGap = 0;
-  int ticks = 0;
-  LatencyProbe() {
-    timer.setInterval(10);
-    QObject::connect(&timer, &QTimer::timeout, [this] {
-      const qint64 now = clock.elapsed();
-      maxGap = std::max(maxGap, now - last);
-      last = now;
-      ++ticks;
-    });
-    clock.start();
-    timer.start();
-  }
-};
-
-}  // namespace
+using md::test::LatencyProbe;
 
 class TestMatch : public QObject {
   Q_OBJECT

@@ -11,6 +11,7 @@
 #include "model/TakeDocument.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/MainWindow.h"
+#include "widgets/ProposalBar.h"
 
 #include <QBoxLayout>
 #include <QMenu>
@@ -130,7 +131,9 @@ class TestTimeline : public QObject {
   void sitsBetweenTheViewAndTheTransportRow() {
     auto* col = qobject_cast<QBoxLayout*>(w_->centralWidget()->layout());
     QVERIFY(col);
-    QCOMPARE(col->indexOf(tl_), col->count() - 2);
+    // ... then the proposal bar, then the frame read-out.
+    QCOMPARE(col->indexOf(tl_), col->count() - 3);
+    QCOMPARE(col->indexOf(w_->proposalBar()), col->count() - 2);
     QVERIFY(tl_->isVisible() && tl_->height() >= tl_->sizeHint().height());
     QVERIFY(tl_->trackRect(Role::Reference).bottom() < tl_->trackRect(Role::Target).top());
     // Loop in the Playback menu, the marks in the Edit menu.
@@ -289,7 +292,9 @@ class TestTimeline : public QObject {
     QCOMPARE(tl_->hitTest(empty).kind, Hit::Track);
     std::unique_ptr<QMenu> menu(tl_->contextMenuAt(empty));
     QVERIFY(menu);
-    QCOMPARE(menu->actions().size(), 1);
+    // Nothing to rename or delete there: a note, or proposing the track's segments.
+    QVERIFY(!menuAction(menu.get(), "renameSegment") && !menuAction(menu.get(), "editNote"));
+    QVERIFY(menuAction(menu.get(), "addNote") && menuAction(menu.get(), "cutAutomatically"));
     answer_ = "Hold the frame";
     menuAction(menu.get(), "addNote")->trigger();
     QCOMPARE(doc->notes(Role::Reference).size(), size_t{1});

@@ -5,6 +5,7 @@
 #include "io/ProjectIO.h"
 #include "model/AlignedCursor.h"
 #include "model/Playback.h"
+#include "model/ProposalSet.h"
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
 
@@ -26,6 +27,7 @@ Session::Session(TakeLoader::ReadFunction read, QObject* parent) : QObject(paren
   loader_ = read ? new TakeLoader(std::move(read), this) : new TakeLoader(this);
   matcher_ = new MatchRunner(this);
   playback_ = new Playback(cursor_, this);
+  proposals_ = new ProposalSet(document_, this);
 
   connect(loader_, &TakeLoader::loaded, this,
           [this](Role role, const PreparedPtr& p, const QString& note) {

@@ -25,6 +25,7 @@ namespace md::ui {
 
 class AlignedCursor;
 class Playback;
+class ProposalSet;
 class TakeDocument;
 
 class Session : public QObject {
@@ -40,6 +41,8 @@ class Session : public QObject {
   TakeLoader* loader() const { return loader_; }
   MatchRunner* matcher() const { return matcher_; }
   Playback* playback() const { return playback_; }
+  // Segments proposed for either track until the coach accepts them.
+  ProposalSet* proposals() const { return proposals_; }
 
   // Loads `path` into `role` on a worker (segments: empty = the sibling CSV),
   // prepared with the session's settings.
@@ -129,6 +132,7 @@ class Session : public QObject {
   TakeLoader* loader_ = nullptr;
   MatchRunner* matcher_ = nullptr;
   Playback* playback_ = nullptr;
+  ProposalSet* proposals_ = nullptr;
 
   analysis::MatchSettings settings_;
   std::optional<Segment> referenceMotion_;

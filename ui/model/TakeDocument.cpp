@@ -1,8 +1,8 @@
 #include "model/TakeDocument.h"
 
 #include "analysis/PreparedTake.h"
+#include "model/SnapshotCommand.h"
 
-#include <QUndoCommand>
 #include <QUndoStack>
 
 #include <algorithm>
@@ -11,30 +11,8 @@ namespace md::ui {
 
 namespace {
 
-// One edit as a before/after snapshot of a role's list: segments and notes
-// are a few dozen entries, so a copy is cheaper than per-edit inverse logic
-// and cannot drift out of step with it.
-template <class T, void (TakeDocument::*Apply)(Role, std::vector<T>)>
-class SnapshotCommand : public QUndoCommand {
- public:
-  SnapshotCommand(TakeDocument* doc, Role role, std::vector<T> before, std::vector<T> after,
-                  const QString& text)
-      : QUndoCommand(text),
-        doc_(doc),
-        role_(role),
-        before_(std::move(before)),
-        after_(std::move(after)) {}
-  void redo() override { (doc_->*Apply)(role_, after_); }
-  void undo() override { (doc_->*Apply)(role_, before_); }
-
- private:
-  TakeDocument* doc_;
-  Role role_;
-  std::vector<T> before_, after_;
-};
-
-using SegmentsCommand = SnapshotCommand<Segment, &TakeDocument::applySegments>;
-using NotesCommand = SnapshotCommand<Note, &TakeDocument::applyNotes>;
+using SegmentsCommand = SnapshotCommand<TakeDocument, Segment, &TakeDocument::applySegments>;
+using NotesCommand = SnapshotCommand<TakeDocument, Note, &TakeDocument::applyNotes>;
 
 bool segmentLess(const Segment& a, const Segment& b) {
   if (a.start != b.start) return a.start < b.start;
@@ -83,16 +61,19 @@ void TakeDocument::setTake(Role role, PreparedPtr take) {
   emit notesChanged(role);
 }
 
-std::vector<Segment> TakeDocument::normalised(Role role, std::vector<Segment> s) const {
+bool TakeDocument::fitToTake(Role role, Segment& g) const {
   const int64_t frames = has(role) ? prepared(role)->take.frameCount() : 0;
+  if (g.start > g.end) std::swap(g.start, g.end);
+  g.start = std::clamp<int64_t>(g.start, 0, std::max<int64_t>(0, frames - 1));
+  g.end = std::clamp<int64_t>(g.end, 0, std::max<int64_t>(0, frames - 1));
+  return !g.label.empty() && frames > 0;
+}
+
+std::vector<Segment> TakeDocument::normalised(Role role, std::vector<Segment> s) const {
   std::vector<Segment> out;
   out.reserve(s.size());
-  for (Segment& g : s) {
-    if (g.start > g.end) std::swap(g.start, g.end);
-    g.start = std::clamp<int64_t>(g.start, 0, std::max<int64_t>(0, frames - 1));
-    g.end = std::clamp<int64_t>(g.end, 0, std::max<int64_t>(0, frames - 1));
-    if (!g.label.empty() && frames > 0) out.push_back(std::move(g));
-  }
+  for (Segment& g : s)
+    if (fitToTake(role, g)) out.push_back(std::move(g));
   std::stable_sort(out.begin(), out.end(), segmentLess);
   return out;
 }

@@ -57,6 +57,10 @@ class TakeDocument : public QObject {
   bool removeNote(Role role, int i);
   bool replaceNotes(Role role, std::vector<Note> notes, const QString& what);
 
+  // Puts `s` inside the take in `role` (ends swapped when reversed, then
+  // clamped); false when it cannot be kept there (no label, no frames).
+  bool fitToTake(Role role, Segment& s) const;
+
   // The coach changed this take's segments or added notes since it was loaded
   // (what replacing the take would throw away).
   bool hasEdits(Role role) const;

@@ -5,6 +5,7 @@
 #include "Theme.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
+#include "model/ProposalSet.h"
 #include "model/TakeDocument.h"
 
 #include <QContextMenuEvent>
@@ -30,7 +31,7 @@ namespace {
 constexpr int kLeft = 92;
 constexpr int kRight = 10;
 constexpr int kTicks = 18;
-constexpr int kTrack = 30;
+constexpr int kTrack = 34;
 constexpr int kGap = 32;
 constexpr int kEdge = 4;           // grab distance of a segment edge
 constexpr int kPin = 5;            // radius of a note pin's head
@@ -54,6 +55,17 @@ double tickStep(double pxPerSecond, double minPx) {
   return 1200.0;
 }
 
+Role other(Role r) { return r == Role::Reference ? Role::Target : Role::Reference; }
+
+// A menu entry with an object name (tests find it) running `fn`.
+template <class F>
+QAction* addNamed(QMenu* m, const QString& text, const char* name, F&& fn) {
+  QAction* a = m->addAction(text);
+  a->setObjectName(QString::fromLatin1(name));
+  QObject::connect(a, &QAction::triggered, m, std::forward<F>(fn));
+  return a;
+}
+
 }  // namespace
 
 AlignedTimeline::AlignedTimeline(TakeDocument* document, AlignedCursor* cursor, QWidget* parent)
@@ -75,7 +87,8 @@ AlignedTimeline::AlignedTimeline(TakeDocument* document, AlignedCursor* cursor, 
   });
   connect(doc_, &TakeDocument::segmentsChanged, this, [this](Role r) {
     // An undo during an edge drag replaced the list the drag pointed into.
-    if (drag_ != Drag::None && drag_ != Drag::Scrub && dragRole_ == r) drag_ = Drag::None;
+    if (!dragProposal_ && drag_ != Drag::None && drag_ != Drag::Scrub && dragRole_ == r)
+      drag_ = Drag::None;
     update();
   });
   connect(doc_, &TakeDocument::notesChanged, this, [this] { update(); });
@@ -89,6 +102,23 @@ AlignedTimeline::AlignedTimeline(TakeDocument* document, AlignedCursor* cursor, 
 }
 
 void AlignedTimeline::setLabelProvider(LabelProvider provider) { ask_ = std::move(provider); }
+
+void AlignedTimeline::setProposals(ProposalSet* proposals) {
+  if (proposals_) disconnect(proposals_, nullptr, this, nullptr);
+  proposals_ = proposals;
+  if (proposals_)
+    connect(proposals_, &ProposalSet::proposalsChanged, this, [this](Role r) {
+      // An undo during a proposal's edge drag replaced the list it pointed into.
+      if (dragProposal_ && drag_ != Drag::None && drag_ != Drag::Scrub && dragRole_ == r)
+        drag_ = Drag::None;
+      update();
+    });
+  update();
+}
+
+int AlignedTimeline::proposalCount(Role role) const {
+  return proposals_ ? proposals_->count(role) : 0;
+}
 
 void AlignedTimeline::setActiveRole(Role role) {
   if (role == active_) return;
@@ -164,6 +194,15 @@ QRect AlignedTimeline::trackRect(Role role) const {
   return {kLeft, y, std::max(1, width() - kLeft - kRight), kTrack};
 }
 
+QRect AlignedTimeline::laneRect(Role role, bool proposals) const {
+  const QRect inner = trackRect(role).adjusted(0, 2, 0, -2);
+  if (proposalCount(role) == 0) return proposals ? QRect() : inner;
+  const int half = inner.height() / 2;
+  return proposals
+             ? QRect(inner.left(), inner.top() + half + 1, inner.width(), inner.height() - half - 1)
+             : QRect(inner.left(), inner.top(), inner.width(), half);
+}
+
 double AlignedTimeline::timeToX(double t) const {
   const double w = std::max(1, width() - kLeft - kRight);
   return kLeft + (t - view0_) / std::max(1e-9, view1_ - view0_) * w;
@@ -200,11 +239,39 @@ QPoint AlignedTimeline::notePin(Role role, int i) const {
   return {xOfFrame(role, notes[static_cast<size_t>(i)].frame), trackRect(role).top() + kPin + 1};
 }
 
-std::pair<qint64, qint64> AlignedTimeline::shownRange(Role role, int i) const {
-  if ((drag_ == Drag::Start || drag_ == Drag::End) && role == dragRole_ && i == dragIndex_)
+std::pair<qint64, qint64> AlignedTimeline::shownRange(Role role, int i, bool proposal) const {
+  if ((drag_ == Drag::Start || drag_ == Drag::End) && role == dragRole_ && i == dragIndex_ &&
+      proposal == dragProposal_)
     return {dragStart_, dragEnd_};
-  const Segment& s = doc_->segments(role)[static_cast<size_t>(i)];
+  const Segment& s = proposal ? proposals_->proposals(role)[static_cast<size_t>(i)].segment
+                              : doc_->segments(role)[static_cast<size_t>(i)];
   return {s.start, s.end};
+}
+
+void AlignedTimeline::hitBlocks(Hit& h, QPoint pos, bool proposals) const {
+  const Role r = h.role;
+  const int n = proposals ? proposalCount(r) : static_cast<int>(doc_->segments(r).size());
+  int edgeD = kEdge + 1;
+  for (int i = 0; i < n; ++i) {
+    const auto [s, e] = shownRange(r, i, proposals);
+    const int x0 = static_cast<int>(std::lround(frameX(r, static_cast<double>(s))));
+    const int x1 = static_cast<int>(std::lround(frameX(r, static_cast<double>(e + 1))));
+    // A block too narrow for handles stays scrubbable; zoom in to resize it.
+    if (x1 - x0 < 4 * kEdge) continue;
+    if (const int d = std::abs(pos.x() - x0); d < edgeD)
+      edgeD = d, h.kind = proposals ? Hit::ProposalStart : Hit::SegmentStart, h.index = i;
+    if (const int d = std::abs(pos.x() - x1); d < edgeD)
+      edgeD = d, h.kind = proposals ? Hit::ProposalEnd : Hit::SegmentEnd, h.index = i;
+  }
+  if (h.index >= 0) return;
+  for (int i = 0; i < n; ++i) {
+    const auto [s, e] = shownRange(r, i, proposals);
+    if (h.frame >= s && h.frame <= e) {
+      h.kind = proposals ? Hit::Proposal : Hit::Segment;
+      h.index = i;
+      return;
+    }
+  }
 }
 
 AlignedTimeline::Hit AlignedTimeline::hitTest(QPoint pos) const {
@@ -234,29 +301,9 @@ AlignedTimeline::Hit AlignedTimeline::hitTest(QPoint pos) const {
       h.index = best;
       return h;
     }
-    // The nearest segment edge within reach, else the segment under the point.
-    const auto& segs = doc_->segments(r);
-    int edgeD = kEdge + 1;
-    for (int i = 0; i < static_cast<int>(segs.size()); ++i) {
-      const auto [s, e] = shownRange(r, i);
-      const int x0 = static_cast<int>(std::lround(frameX(r, static_cast<double>(s))));
-      const int x1 = static_cast<int>(std::lround(frameX(r, static_cast<double>(e + 1))));
-      // A block too narrow for handles stays scrubbable; zoom in to resize it.
-      if (x1 - x0 < 4 * kEdge) continue;
-      if (const int d = std::abs(pos.x() - x0); d < edgeD)
-        edgeD = d, h.kind = Hit::SegmentStart, h.index = i;
-      if (const int d = std::abs(pos.x() - x1); d < edgeD)
-        edgeD = d, h.kind = Hit::SegmentEnd, h.index = i;
-    }
-    if (h.index >= 0) return h;
-    for (int i = 0; i < static_cast<int>(segs.size()); ++i) {
-      const auto [s, e] = shownRange(r, i);
-      if (h.frame >= s && h.frame <= e) {
-        h.kind = Hit::Segment;
-        h.index = i;
-        return h;
-      }
-    }
+    // Segments in their lane, proposals in theirs (the lower half, when any).
+    const QRect lane = laneRect(r, true);
+    hitBlocks(h, pos, !lane.isNull() && pos.y() >= lane.top() - 1);
     return h;
   }
   return h;
@@ -281,6 +328,16 @@ QString AlignedTimeline::toolTipAt(QPoint pos) const {
   if (h.kind == Hit::Note) {
     const Note& n = doc_->notes(h.role)[static_cast<size_t>(h.index)];
     s = tr("Note at %1: %2").arg(frameText(n.frame, rate), QString::fromStdString(n.text));
+  } else if (h.kind == Hit::Proposal || h.kind == Hit::ProposalStart ||
+             h.kind == Hit::ProposalEnd) {
+    const analysis::Proposal& p = proposals_->proposals(h.role)[static_cast<size_t>(h.index)];
+    s += tr("\nProposed: %1, %2, score %3%4")
+             .arg(QString::fromStdString(p.segment.label),
+                  framesText(p.segment.start, p.segment.end, rate))
+             .arg(p.score, 0, 'f', 2)
+             .arg(p.mirrored ? tr(", mirrored") : QString());
+    s += h.kind == Hit::Proposal ? tr("\nRight-click to accept, reject, merge, split or relabel")
+                                 : tr(" (drag the edge to change)");
   } else if (h.kind != Hit::Track) {
     // The whole label, however narrow the block it is drawn in.
     const Segment& g = doc_->segments(h.role)[static_cast<size_t>(h.index)];
@@ -408,6 +465,15 @@ bool AlignedTimeline::editNote(Role role, int i) {
 
 bool AlignedTimeline::deleteNote(Role role, int i) { return doc_->removeNote(role, i); }
 
+bool AlignedTimeline::relabelProposal(Role role, int i) {
+  if (!proposals_ || i < 0 || i >= proposals_->count(role)) return false;
+  const QString old =
+      QString::fromStdString(proposals_->proposals(role)[static_cast<size_t>(i)].segment.label);
+  const QString label = ask(tr("Relabel proposal"), tr("Label:"), old);
+  if (label.isEmpty()) return false;
+  return proposals_->relabel(role, i, label.toStdString());
+}
+
 void AlignedTimeline::pickReferenceSegment(int i) {
   if (i >= 0 && i < static_cast<int>(doc_->segments(Role::Reference).size()))
     emit referenceSegmentPicked(i);
@@ -421,9 +487,7 @@ QMenu* AlignedTimeline::contextMenuAt(QPoint pos) {
   const int i = h.index;
   const qint64 f = h.frame;
   auto add = [m](const QString& text, const char* name, auto&& fn) {
-    QAction* a = m->addAction(text);
-    a->setObjectName(QString::fromLatin1(name));
-    connect(a, &QAction::triggered, m, fn);
+    return addNamed(m, text, name, fn);
   };
   switch (h.kind) {
     case Hit::Note:
@@ -443,10 +507,49 @@ QMenu* AlignedTimeline::contextMenuAt(QPoint pos) {
     case Hit::Track:
       add(tr("Add &note here\u2026"), "addNote", [this, r, f] { addNote(r, f); });
       break;
+    case Hit::Proposal:
+    case Hit::ProposalStart:
+    case Hit::ProposalEnd:
+      addProposalActions(m, h);
+      m->addSeparator();
+      add(tr("Add &note here\u2026"), "addNote", [this, r, f] { addNote(r, f); });
+      break;
     case Hit::None:
       break;
   }
+  if (proposals_ && h.kind != Hit::Note) {
+    // Proposing the track's segments: from the other take's figures, or alone.
+    m->addSeparator();
+    QAction* label = add(tr("&Label from the %1's figures\u2026").arg(roleSubject(other(r))),
+                         "labelFromOther", [this, r] { emit proposeRequested(r, false); });
+    label->setEnabled(proposals_->whyNotLabel(r).isEmpty());
+    QAction* cut = add(tr("&Cut automatically\u2026"), "cutAutomatically",
+                       [this, r] { emit proposeRequested(r, true); });
+    cut->setEnabled(proposals_->whyNotCut(r).isEmpty());
+  }
   return m;
+}
+
+void AlignedTimeline::addProposalActions(QMenu* m, const Hit& h) {
+  const Role r = h.role;
+  const int i = h.index;
+  const qint64 f = h.frame;
+  ProposalSet* ps = proposals_;
+  const auto& p = ps->proposals(r)[static_cast<size_t>(i)].segment;
+  addNamed(m, tr("&Accept %1").arg(QString::fromStdString(p.label)), "acceptProposal",
+           [ps, r, i] { ps->accept(r, i); });
+  addNamed(m, tr("Re&ject"), "rejectProposal", [ps, r, i] { ps->reject(r, i); });
+  addNamed(m, tr("Re&label\u2026"), "relabelProposal", [this, r, i] { relabelProposal(r, i); });
+  addNamed(m, tr("&Split here"), "splitProposal", [ps, r, i, f] {
+    ps->split(r, i, f);
+  })->setEnabled(p.start < f && f <= p.end);
+  addNamed(m, tr("&Merge with next"), "mergeProposal", [ps, r, i] {
+    ps->mergeWithNext(r, i);
+  })->setEnabled(i + 1 < ps->count(r));
+  m->addSeparator();
+  addNamed(m, tr("Accept all %1 proposals").arg(ps->count(r)), "acceptAllProposals",
+           [ps, r] { ps->acceptAll(r); });
+  addNamed(m, tr("Reject all proposals"), "rejectAllProposals", [ps, r] { ps->rejectAll(r); });
 }
 
 // --- input --------------------------------------------------------------------
@@ -480,10 +583,14 @@ void AlignedTimeline::mousePressEvent(QMouseEvent* e) {
   if (e->button() != Qt::LeftButton) return;
   dragRole_ = h.role;
   pressX_ = pos.x();
-  if (h.kind == Hit::SegmentStart || h.kind == Hit::SegmentEnd) {
-    drag_ = h.kind == Hit::SegmentStart ? Drag::Start : Drag::End;
+  const bool proposal = h.kind == Hit::ProposalStart || h.kind == Hit::ProposalEnd;
+  if (h.kind == Hit::SegmentStart || h.kind == Hit::SegmentEnd || proposal) {
+    drag_ = h.kind == Hit::SegmentStart || h.kind == Hit::ProposalStart ? Drag::Start : Drag::End;
+    dragProposal_ = proposal;
     dragIndex_ = h.index;
-    const Segment& s = doc_->segments(h.role)[static_cast<size_t>(h.index)];
+    const Segment& s = proposal
+                           ? proposals_->proposals(h.role)[static_cast<size_t>(h.index)].segment
+                           : doc_->segments(h.role)[static_cast<size_t>(h.index)];
     origStart_ = dragStart_ = s.start;
     origEnd_ = dragEnd_ = s.end;
     return;
@@ -513,7 +620,8 @@ void AlignedTimeline::mouseMoveEvent(QMouseEvent* e) {
     }
     case Drag::None: {
       const Hit h = hitTest(pos);
-      const bool edge = h.kind == Hit::SegmentStart || h.kind == Hit::SegmentEnd;
+      const bool edge = h.kind == Hit::SegmentStart || h.kind == Hit::SegmentEnd ||
+                        h.kind == Hit::ProposalStart || h.kind == Hit::ProposalEnd;
       setCursor(edge ? Qt::SizeHorCursor : Qt::ArrowCursor);
       return;
     }
@@ -525,7 +633,10 @@ void AlignedTimeline::mouseReleaseEvent(QMouseEvent* e) {
   const Drag d = drag_;
   drag_ = Drag::None;
   // The whole drag as one undo step, applied on release.
-  if ((d == Drag::Start || d == Drag::End) && (dragStart_ != origStart_ || dragEnd_ != origEnd_))
+  const bool moved = dragStart_ != origStart_ || dragEnd_ != origEnd_;
+  if ((d == Drag::Start || d == Drag::End) && moved && dragProposal_)
+    proposals_->setRange(dragRole_, dragIndex_, dragStart_, dragEnd_);
+  else if ((d == Drag::Start || d == Drag::End) && moved)
     doc_->setSegmentRange(dragRole_, dragIndex_, dragStart_, dragEnd_);
   else if (d == Drag::Start || d == Drag::End)
     scrubTo(dragRole_, e->position().toPoint().x());  // a click on an edge, not a drag
@@ -626,12 +737,13 @@ void AlignedTimeline::paintEvent(QPaintEvent*) {
     const auto& segs = doc_->segments(r);
     QColor fill = c;
     fill.setAlpha(70);
+    const QRect segLane = laneRect(r, false);
     for (int i = 0; i < static_cast<int>(segs.size()); ++i) {
       const auto [s, e] = shownRange(r, i);
       const int x0 = static_cast<int>(std::lround(frameX(r, static_cast<double>(s))));
       const int x1 = static_cast<int>(std::lround(frameX(r, static_cast<double>(e + 1))));
       if (x1 < band.left() || x0 > band.right()) continue;
-      const QRect box(x0, band.top() + 2, std::max(1, x1 - x0), band.height() - 4);
+      const QRect box(x0, segLane.top(), std::max(1, x1 - x0), segLane.height());
       p.fillRect(box, fill);
       const bool isAligned = aligned && s == a0 && e == a1;
       p.setPen(QPen(isAligned ? kAligned : c, isAligned ? 2 : 1));
@@ -642,6 +754,40 @@ void AlignedTimeline::paintEvent(QPaintEvent*) {
                    fm.elidedText(segmentName(segs, static_cast<size_t>(i)), Qt::ElideRight,
                                  box.width() - 5));
       }
+    }
+    // Proposals: not segments yet, so hatched with a dashed edge and an
+    // italic label, in their own lane under the segments.
+    if (const QRect lane = laneRect(r, true); !lane.isNull()) {
+      const auto& props = proposals_->proposals(r);
+      QFont italic = font();
+      italic.setItalic(true);
+      p.setFont(italic);
+      const QFontMetrics im(italic);
+      QColor hatch = c;
+      hatch.setAlpha(150);
+      for (int i = 0; i < static_cast<int>(props.size()); ++i) {
+        const auto [s, e] = shownRange(r, i, true);
+        const int x0 = static_cast<int>(std::lround(frameX(r, static_cast<double>(s))));
+        const int x1 = static_cast<int>(std::lround(frameX(r, static_cast<double>(e + 1))));
+        if (x1 < band.left() || x0 > band.right()) continue;
+        const QRect box(x0, lane.top(), std::max(1, x1 - x0), lane.height());
+        p.fillRect(box, pal.color(QPalette::Base));
+        p.fillRect(box, QBrush(hatch, Qt::BDiagPattern));
+        p.setPen(QPen(c.darker(115), 1, Qt::DashLine));
+        p.drawRect(box.adjusted(0, 0, -1, -1));
+        if (box.width() > 14) {
+          const QString label =
+              im.elidedText(QString::fromStdString(props[static_cast<size_t>(i)].segment.label),
+                            Qt::ElideRight, box.width() - 5);
+          // On a patch of the base colour: the hatching would cross the letters.
+          const QRect patch(box.left() + 2, box.top() + 1, im.horizontalAdvance(label) + 3,
+                            box.height() - 2);
+          p.fillRect(patch & box.adjusted(1, 1, -1, -1), pal.color(QPalette::Base));
+          p.setPen(text);
+          p.drawText(box.adjusted(3, 0, -2, 0), Qt::AlignLeft | Qt::AlignVCenter, label);
+        }
+      }
+      p.setFont(font());
     }
     // The aligned motion, as the slider marks it, on the side facing the links.
     if (aligned) {

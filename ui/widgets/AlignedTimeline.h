@@ -3,7 +3,9 @@
 // pins, the cursor's frame as a line; after a match the warping path links
 // the tracks and the aligned motions are marked. Scrubbing a track moves the
 // shared cursor; segment and note edits go to the TakeDocument (undoable).
-// Like every view it only shows and edits the document and the cursor.
+// Proposed segments (ProposalSet) show below a track's segments, hatched and
+// dashed, until accepted; their edits are undoable too. Like every view it
+// only shows and edits the document, the proposals and the cursor.
 #pragma once
 
 #include "model/Role.h"
@@ -20,6 +22,7 @@ class QMenu;
 namespace md::ui {
 
 class AlignedCursor;
+class ProposalSet;
 class TakeDocument;
 
 class AlignedTimeline : public QWidget {
@@ -33,15 +36,28 @@ class AlignedTimeline : public QWidget {
 
   // What lies under a point of the widget.
   struct Hit {
-    enum Kind { None, Track, Segment, SegmentStart, SegmentEnd, Note } kind = None;
+    enum Kind {
+      None,
+      Track,
+      Segment,
+      SegmentStart,
+      SegmentEnd,
+      Note,
+      Proposal,
+      ProposalStart,
+      ProposalEnd
+    } kind = None;
     Role role = Role::Reference;
-    int index = -1;     // the segment's or note's index in the document
+    int index = -1;     // the segment's or note's index in the document (proposal's in the set)
     qint64 frame = -1;  // the take's frame under the point (-1 off the tracks)
   };
 
   AlignedTimeline(TakeDocument* document, AlignedCursor* cursor, QWidget* parent = nullptr);
 
   void setLabelProvider(LabelProvider provider);
+  // The proposals shown and edited (none without; the window sets the session's).
+  void setProposals(ProposalSet* proposals);
+  ProposalSet* proposals() const { return proposals_; }
 
   // The track mark in / mark out and "Add note" at the cursor apply to: the
   // last one clicked (the reference at first).
@@ -52,6 +68,9 @@ class AlignedTimeline : public QWidget {
 
   // Geometry in widget coordinates (for tests and tools as well as painting).
   QRect trackRect(Role role) const;
+  // Where segments (proposals: false) or proposals (true) are drawn: the
+  // track without proposals, else its upper and lower half. Null when none.
+  QRect laneRect(Role role, bool proposals) const;
   int xOfFrame(Role role, qint64 frame) const;  // the frame's centre
   qint64 frameAtX(Role role, int x) const;      // clamped to the take; -1 without one
   Hit hitTest(QPoint pos) const;
@@ -92,9 +111,12 @@ class AlignedTimeline : public QWidget {
   bool deleteNote(md::ui::Role role, int i);
   // "Set as reference motion" on reference segment `i`.
   void pickReferenceSegment(int i);
+  bool relabelProposal(md::ui::Role role, int i);
 
  signals:
   void referenceSegmentPicked(int index);  // into document()->segments(Reference)
+  // "Label from the other take's figures" / "Cut automatically" on a track.
+  void proposeRequested(md::ui::Role role, bool automatic);
   void activeRoleChanged(md::ui::Role role);
   void message(const QString& text);  // for the status bar
 
@@ -125,10 +147,15 @@ class AlignedTimeline : public QWidget {
   QString ask(const QString& title, const QString& prompt, const QString& initial);
   void scrubTo(Role role, int x);
   void followCursor();
-  std::pair<qint64, qint64> shownRange(Role role, int i) const;
+  std::pair<qint64, qint64> shownRange(Role role, int i, bool proposal = false) const;
+  int proposalCount(Role role) const;
+  // The nearest block edge within reach, else the block under `pos`.
+  void hitBlocks(Hit& h, QPoint pos, bool proposals) const;
+  void addProposalActions(QMenu* m, const Hit& h);
 
   TakeDocument* doc_;
   AlignedCursor* cursor_;
+  ProposalSet* proposals_ = nullptr;
   LabelProvider ask_;
   Role active_ = Role::Reference;
   std::array<qint64, 2> markIn_{-1, -1};
@@ -140,8 +167,10 @@ class AlignedTimeline : public QWidget {
   std::vector<std::pair<qint64, qint64>> links_;
   double view0_ = 0.0, view1_ = 1.0;
 
-  // A drag in progress: scrubbing `dragRole_`, or an edge of segment dragIndex_.
+  // A drag in progress: scrubbing `dragRole_`, or an edge of segment (or,
+  // with dragProposal_, proposal) dragIndex_.
   Drag drag_ = Drag::None;
+  bool dragProposal_ = false;
   Role dragRole_ = Role::Reference;
   int dragIndex_ = -1;
   int pressX_ = 0;

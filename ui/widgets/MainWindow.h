@@ -29,6 +29,7 @@ namespace md::ui {
 class AlignedCursor;
 class AlignedTimeline;
 class Playback;  // Timelines (MainWindowTimeline.cpp)
+class ProposalBar;
 class ComparePanel;
 class CostMatrixView;
 class DifferencePlot;
@@ -100,6 +101,8 @@ class MainWindow : public QMainWindow {
   QAction* loopAction() const { return loopAction_; }  // loop the aligned pair
   QAction* markInAction() const { return markInAction_; }
   QAction* markOutAction() const { return markOutAction_; }
+  // Proposed segments: the row under the timeline (progress, Cancel, Accept all).
+  ProposalBar* proposalBar() const { return proposalBar_; }
 
   // Project (MainWindowProject.cpp)
   // The answer to "save changes?" (on close, New or Open project while the
@@ -197,6 +200,7 @@ class MainWindow : public QMainWindow {
   QAction* loopAction_ = nullptr;
   QAction* markInAction_ = nullptr;
   QAction* markOutAction_ = nullptr;
+  ProposalBar* proposalBar_ = nullptr;
 
   // Views (MainWindowViews.cpp)
   void buildViews();

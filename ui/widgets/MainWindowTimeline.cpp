@@ -1,12 +1,15 @@
 // MainWindow's timelines: the aligned-timeline widget between the 3D view and
-// the transport row, segment marking and notes, and looping the aligned pair.
+// the transport row, segment marking and notes, proposed segments (Label from
+// expert, Cut automatically, the proposal bar), and looping the aligned pair.
 // Kept apart from MainWindow.cpp so that this feature's wiring stays in one place.
 #include "model/AlignedCursor.h"
 #include "model/Playback.h"
+#include "model/ProposalSet.h"
 #include "model/TakeDocument.h"
 #include "widgets/AlignedTimeline.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/MainWindow.h"
+#include "widgets/ProposalBar.h"
 
 #include <QAction>
 #include <QBoxLayout>
@@ -25,8 +28,17 @@ void MainWindow::buildTimeline() {
   alignedTimeline_ = new AlignedTimeline(document_, cursor_, centralWidget());
   alignedTimeline_->setObjectName(QStringLiteral("alignedTimeline"));
   // Below the 3D view, above the transport row (the layout's last item).
-  if (auto* col = qobject_cast<QBoxLayout*>(centralWidget()->layout()))
+  // The proposal bar under it, shown while segments are proposed or wait.
+  alignedTimeline_->setProposals(session_->proposals());
+  proposalBar_ = new ProposalBar(session_, centralWidget());
+  if (auto* col = qobject_cast<QBoxLayout*>(centralWidget()->layout())) {
     col->insertWidget(std::max(0, col->count() - 1), alignedTimeline_);
+    col->insertWidget(col->indexOf(alignedTimeline_) + 1, proposalBar_);
+  }
+  connect(alignedTimeline_, &AlignedTimeline::proposeRequested, proposalBar_,
+          &ProposalBar::propose);
+  connect(proposalBar_, &ProposalBar::message, this,
+          [this](const QString& text, int timeout) { say(text, timeout); });
 
   loopAction_ = new QAction(tr("&Loop aligned pair"), this);
   loopAction_->setObjectName(QStringLiteral("loopAction"));
@@ -64,6 +76,42 @@ void MainWindow::buildTimeline() {
   editMenu->addAction(markInAction_);
   editMenu->addAction(markOutAction_);
   editMenu->addAction(noteAction);
+
+  // Edit > Propose segments: each track labelled from the other's segments,
+  // or cut automatically (also on the track's right-click menu).
+  QMenu* propose = editMenu->addMenu(tr("&Propose segments"));
+  propose->setObjectName(QStringLiteral("proposeMenu"));
+  struct Item {
+    Role role;
+    bool automatic;
+    const char* name;
+  };
+  for (const Item& it :
+       {Item{Role::Target, false, "labelTargetAction"}, Item{Role::Target, true, "cutTargetAction"},
+        Item{Role::Reference, false, "labelReferenceAction"},
+        Item{Role::Reference, true, "cutReferenceAction"}}) {
+    const Role other = it.role == Role::Reference ? Role::Target : Role::Reference;
+    QAction* a = propose->addAction(
+        it.automatic ? tr("Cut %1 automatically\u2026").arg(roleTitle(it.role).toLower())
+                     : tr("Label %1 from the %2's figures\u2026")
+                           .arg(roleTitle(it.role).toLower(), roleSubject(other)));
+    a->setObjectName(QString::fromLatin1(it.name));
+    connect(a, &QAction::triggered, proposalBar_,
+            [this, it] { proposalBar_->propose(it.role, it.automatic); });
+    if (it.role == Role::Target && it.automatic) propose->addSeparator();
+  }
+  connect(propose, &QMenu::aboutToShow, this, [this, propose] {
+    ProposalSet* ps = session_->proposals();
+    for (QAction* a : propose->actions()) {
+      const QString n = a->objectName();
+      if (n.isEmpty()) continue;
+      const Role r = n.contains(QLatin1String("Target")) ? Role::Target : Role::Reference;
+      const QString why =
+          n.startsWith(QLatin1String("cut")) ? ps->whyNotCut(r) : ps->whyNotLabel(r);
+      a->setEnabled(why.isEmpty());
+      a->setStatusTip(why);
+    }
+  });
 
   // Buttons: Loop beside Play, the marks at the row's end.
   if (auto* row = qobject_cast<QBoxLayout*>(playButton_->parentWidget()->layout())) {

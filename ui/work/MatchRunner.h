@@ -4,11 +4,10 @@
 #pragma once
 
 #include "work/MatchJob.h"
+#include "work/WorkerSlot.h"
 
-#include <QFutureWatcher>
 #include <QObject>
 
-#include <atomic>
 #include <memory>
 
 namespace md::ui {
@@ -25,10 +24,10 @@ class MatchRunner : public QObject {
   // Starts `request`, cancelling a match still running (its result is dropped).
   void start(MatchRequest request);
   // A match the user is waiting for (false at once after cancel()).
-  bool isRunning() const { return running_; }
+  bool isRunning() const { return slot_.isRunning(); }
   // Worker threads still computing, cancelled ones included (they stop at
   // core's next poll of the flag: within one DTW row or one marker's costs).
-  int activeWorkers() const { return workers_; }
+  int activeWorkers() const { return slot_.workers(); }
 
  public slots:
   // Raises the cancel flag and emits cancelled() at once: the window is free
@@ -45,10 +44,7 @@ class MatchRunner : public QObject {
   void workerStopped();
 
  private:
-  std::shared_ptr<std::atomic<bool>> cancel_;
-  quint64 generation_ = 0;
-  bool running_ = false;
-  int workers_ = 0;
+  WorkerSlot<MatchOutcome> slot_;
 };
 
 }  // namespace md::ui
