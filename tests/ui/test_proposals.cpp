@@ -6,10 +6,12 @@
 // relabel and dragging an end are each one undoable step; "Cut automatically"
 // names parts alike and keeps to the beats and the count asked for; Cancel
 // stops a long labelling quickly; accepted proposals are what Match ranks.
+// The proposals equal `motiondiff-cli segment --like / --auto --json`'s.
 #include "Theme.h"
 #include "UiTestSupport.h"
 #include "analysis/PreparedTake.h"
 #include "analysis/SegmentProposal.h"
+#include "io/Json.h"
 #include "model/ProposalSet.h"
 #include "model/TakeDocument.h"
 #include "segment/BeatGrid.h"
@@ -20,6 +22,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QMenu>
+#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSignalSpy>
@@ -51,6 +54,31 @@ qint64 idleGap(qint64 runMs) {
 }
 // A run's longest gap may not exceed 100 ms, or the idle gap plus 150 ms.
 qint64 gapLimit(qint64 idle) { return std::max<qint64>(100, idle + 150); }
+
+// `motiondiff-cli segment ARGS --json`, the real binary: its segments.
+md::json::Array cliSegments(QStringList args) {
+  QProcess p;
+  args.prepend(QStringLiteral("segment"));
+  args << QStringLiteral("--json");
+  p.start(QStringLiteral(MD_CLI), args);
+  if (!p.waitForFinished(180000) || p.exitCode() != 0)
+    throw std::runtime_error("motiondiff-cli " + args.join(' ').toStdString() +
+                             " failed: " + p.readAllStandardError().toStdString());
+  return md::json::parse(p.readAllStandardOutput().toStdString()).at("segments").asArray();
+}
+
+// The GUI's proposals are the CLI's, segment by segment: label, both ends and
+// the score to the bit (the JSON's numbers round-trip).
+void agreeWithCli(const std::vector<Proposal>& gui, const md::json::Array& cli) {
+  QCOMPARE(gui.size(), cli.size());
+  for (size_t i = 0; i < cli.size(); ++i) {
+    QCOMPARE(gui[i].segment.label, cli[i].at("label").asString());
+    QCOMPARE(gui[i].segment.start, cli[i].at("start_frame").asInt());
+    QCOMPARE(gui[i].segment.end, cli[i].at("end_frame").asInt());
+    QCOMPARE(gui[i].score, cli[i].at("score").asNumber());
+    QCOMPARE(gui[i].mirrored, cli[i].at("mirrored").asBool());
+  }
+}
 
 }  // namespace
 
@@ -177,6 +205,9 @@ class TestProposals : public QObject {
       QVERIFY(labels.count(proposals()[i].segment.label));
       if (i > 0) QVERIFY(proposals()[i - 1].segment.end < proposals()[i].segment.start);
     }
+    // ... and what `motiondiff-cli segment --like` proposes for the same files.
+    agreeWithCli(proposals(), cliSegments({dir_.filePath("novice.c3d"), QStringLiteral("--like"),
+                                           md::test::demoPath("15.c3d")}));
 
     // On the timeline, in their own lane under the (empty) segment lane, drawn
     // hatched in the target's colour; the bar says how many and offers Accept all.
@@ -310,6 +341,11 @@ class TestProposals : public QObject {
       if (p.segment.end + 1 < frames)
         QCOMPARE(md::segment::nearestBeatFrame(beats, rate, p.segment.end + 1), p.segment.end + 1);
     }
+    // The same as `motiondiff-cli segment --auto` with the same options.
+    agreeWithCli(proposals(), cliSegments({dir_.filePath("novice.c3d"), QStringLiteral("--auto"),
+                                           QStringLiteral("--bpm"), QStringLiteral("120"),
+                                           QStringLiteral("--first-beat"), QStringLiteral("0.3"),
+                                           QStringLiteral("--max"), QStringLiteral("12")}));
     // Replacing the labelled proposals was one step too.
     undo()->undo();
     QCOMPARE(proposalSegments(), labelled);
