@@ -16,16 +16,7 @@ void MatchRunner::start(MatchRequest request) {
         };
         promise.addResult(runMatch(rq, cancel, report));
       },
-      [this](int done, int total) { emit progress(done, total); },
-      [this](const MatchOutcome& o) {
-        if (o.result)
-          emit finished(o.result);
-        else if (o.cancelled)
-          emit cancelled();
-        else
-          emit failed(QString::fromStdString(o.error));
-      },
-      [this] { emit workerStopped(); });
+      [this](int done, int total) { emit progress(done, total); });
   emit started();
 }
 

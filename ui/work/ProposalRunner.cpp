@@ -30,16 +30,7 @@ void ProposalRunner::start(ProposalRequest request) {
         };
         promise.addResult(runProposal(rq, cancel, report));
       },
-      [this](int v, int) { emit progress(static_cast<double>(v) / kSteps); },
-      [this](const ProposalOutcome& o) {
-        if (o.result)
-          emit finished(o.result);
-        else if (o.cancelled)
-          emit cancelled();
-        else
-          emit failed(QString::fromStdString(o.error));
-      },
-      [this] { emit workerStopped(); });
+      [this](int v, int) { emit progress(static_cast<double>(v) / kSteps); });
   emit started(role, automatic);
 }
 

@@ -9,6 +9,7 @@
 
 #include <QFutureWatcher>
 #include <QObject>
+#include <QString>
 #include <QtConcurrent/QtConcurrent>
 
 #include <atomic>
@@ -21,11 +22,12 @@ template <class Outcome>
 class WorkerSlot {
  public:
   // Cancels the job still running, then runs `job(cancel, promise)` (which
-  // adds its Outcome to the promise). On `owner`'s thread: `onProgress(value,
-  // maximum)` and `onResult(outcome)` for this job only, `onStopped()` when
-  // any worker returns. `owner` outlives the workers (see stopAll).
-  template <class Job, class Progress, class Result, class Stopped>
-  void start(QObject* owner, Job job, Progress onProgress, Result onResult, Stopped onStopped) {
+  // adds its Outcome to the promise). For this job only, on `owner`'s thread:
+  // `onProgress(value, maximum)`, then owner's finished(result), cancelled()
+  // or failed(reason) signal as the outcome says; workerStopped() when any
+  // worker returns. `owner` outlives the workers (see stopAll).
+  template <class Owner, class Job, class Progress>
+  void start(Owner* owner, Job job, Progress onProgress) {
     if (cancel_) cancel_->store(true);  // the old job stops; its result is ignored
     const quint64 gen = ++generation_;
     cancel_ = std::make_shared<std::atomic<bool>>(false);
@@ -38,16 +40,20 @@ class WorkerSlot {
                      [this, watcher, gen, onProgress](int v) {
                        if (gen == generation_) onProgress(v, watcher->progressMaximum());
                      });
-    QObject::connect(watcher, &QFutureWatcherBase::finished, owner,
-                     [this, watcher, gen, onResult, onStopped] {
-                       const Outcome o = watcher->result();
-                       watcher->deleteLater();
-                       --workers_;
-                       onStopped();
-                       if (gen != generation_) return;
-                       running_ = false;
-                       onResult(o);
-                     });
+    QObject::connect(watcher, &QFutureWatcherBase::finished, owner, [this, owner, watcher, gen] {
+      const Outcome o = watcher->result();
+      watcher->deleteLater();
+      --workers_;
+      emit owner->workerStopped();
+      if (gen != generation_) return;
+      running_ = false;
+      if (o.result)
+        emit owner->finished(o.result);
+      else if (o.cancelled)
+        emit owner->cancelled();
+      else
+        emit owner->failed(QString::fromStdString(o.error));
+    });
     watcher->setFuture(
         QtConcurrent::run([job = std::move(job), flag = cancel_](QPromise<Outcome>& promise) {
           const BackgroundPriority background;
