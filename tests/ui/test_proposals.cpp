@@ -235,6 +235,8 @@ class TestProposals : public QObject {
     QVERIFY2(w_->proposalBar()->statusLabel()->text().contains(QString::number(want.size())),
              qPrintable(w_->proposalBar()->statusLabel()->text()));
     QVERIFY(!w_->proposalBar()->cancelButton()->isVisible());
+    // Until accepted they are not what Match ranks, and the bar says so.
+    QVERIFY(w_->proposalBar()->statusLabel()->toolTip().contains("accepted ones only"));
   }
 
   void acceptOneIsOneUndoableStep() {

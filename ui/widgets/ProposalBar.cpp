@@ -162,7 +162,8 @@ void ProposalBar::refresh() {
     text += tr(": right-click one to accept, reject, merge, split or relabel it; drag its ends");
   }
   status_->setText(text);
-  status_->setToolTip(text);
+  // Match ranks segments only: a proposal counts once accepted.
+  status_->setToolTip(n > 0 || m > 0 ? text + tr("\nMatch uses the accepted ones only.") : text);
   // The hint in the read-out's quiet colour; what is running or waiting in the text's.
   status_->setEnabled(running || n > 0 || m > 0);
 }
