@@ -19,8 +19,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <numbers>
+#include <string>
 
 // QTEST_MAIN creates the QApplication itself, too early for the GL format VTK
 // needs; this main sets it first.
@@ -112,6 +114,16 @@ struct LatencyProbe {
     timer.start();
   }
 };
+
+// MB of a /proc/self/status line ("VmRSS", "VmHWM"); -1 when absent.
+inline double statusMB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string k = std::string(key) + ":";
+  while (std::getline(in, line))
+    if (line.rfind(k, 0) == 0) return std::stod(line.substr(k.size())) / 1024.0;
+  return -1;
+}
 
 inline QString demoPath(const char* file) {
   return QDir(QStringLiteral(MOTIONDIFF_DEMO_DIR)).filePath(QString::fromLatin1(file));

@@ -57,16 +57,6 @@ md::Take longTake(const std::filesystem::path& p, int length) {
   return t;
 }
 
-// MB of a /proc/self/status line ("VmRSS", "VmHWM").
-double statusMB(const char* key) {
-  std::ifstream in("/proc/self/status");
-  std::string line;
-  const std::string k = std::string(key) + ":";
-  while (std::getline(in, line))
-    if (line.rfind(k, 0) == 0) return std::stod(line.substr(k.size())) / 1024.0;
-  return -1;
-}
-
 // The GUI thread's longest block: the largest gap between ticks of a 10 ms timer.
 struct BlockProbe {
   QTimer timer;
@@ -108,7 +98,7 @@ Feel feel(MainWindow& w, int length) {
     QTest::qWait(300);  // the first frames drawn with both
     f.open_block = probe.block();
   }
-  f.resident_mb = statusMB("VmRSS");
+  f.resident_mb = md::test::statusMB("VmRSS");
   auto* view = w.sceneView();
   {
     int rendered = 0;
@@ -150,7 +140,7 @@ Feel feel(MainWindow& w, int length) {
       static_cast<int>(w.document()->prepared(Role::Reference)->take.markerCount()),
       static_cast<long long>(f.open_ms), static_cast<long long>(f.open_block), f.fps, f.worst_paint,
       static_cast<long long>(f.play_block), f.scrub_mean, static_cast<long long>(f.scrub_worst),
-      static_cast<long long>(f.timeline_ms), f.resident_mb, statusMB("VmHWM"));
+      static_cast<long long>(f.timeline_ms), f.resident_mb, md::test::statusMB("VmHWM"));
   return f;
 }
 
@@ -237,7 +227,7 @@ class TestLongTake : public QObject {
         "whole-take match: %lld progress reports; cancelled, the worker returned after %lld "
         "ms; GUI thread's longest block %lld ms; process peak %.0f MB",
         static_cast<long long>(progress.count()), static_cast<long long>(stopMs),
-        static_cast<long long>(probe.block()), statusMB("VmHWM"));
+        static_cast<long long>(probe.block()), md::test::statusMB("VmHWM"));
     if (stillRunning) QCOMPARE(cancelled.count(), 1);
     // The worker stops at its next poll: between stages, and every few DTW
     // rows; the longest stage without a poll is one take's features
@@ -249,7 +239,7 @@ class TestLongTake : public QObject {
   }
 
   void memoryStaysUnderTwoGigabytes() {
-    const double peak = statusMB("VmHWM");
+    const double peak = md::test::statusMB("VmHWM");
     qInfo("process peak resident set %.0f MB", peak);
     QVERIFY2(peak < 2048, "a long session needs more than 2 GB");
   }
