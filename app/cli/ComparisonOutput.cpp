@@ -129,6 +129,7 @@ json::Value comparisonJson(const analysis::Comparison& c, const analysis::Compar
          for (const auto& l : c.left_out) a.push_back(l);
          return a;
        }()},
+      {"choice", c.choice},
       {"summary", analysis::summaryLine(c)}};
 }
 
@@ -138,8 +139,9 @@ std::string comparisonText(const analysis::Comparison& c, const analysis::Compar
   const auto& s = rq.settings;
   std::ostringstream os;
   os << "criterion " << analysis::nameOf(s.criterion.criterion) << ", " << s.criterion.markers
-     << " attention markers\n"
-     << "reference " << rq.reference->file.string() << "  " << rangeText(a.reference) << " ("
+     << " attention markers\n";
+  if (!c.choice.empty()) os << c.choice << "\n";
+  os << "reference " << rq.reference->file.string() << "  " << rangeText(a.reference) << " ("
      << a.reference.length() << " frames, " << seconds(a.reference, c.reference_rate_hz) << ")\n"
      << "target    " << rq.target->file.string() << "  " << rangeText(a.target) << " ("
      << a.target.length() << " frames, " << seconds(a.target, rq.target->take.rate_hz) << ")\n"

@@ -102,7 +102,7 @@ std::vector<features::CombinedTerm> parseWeights(const std::string& text) {
       throw ArgError("--weights: '" + item + "' is not CRITERION=WEIGHT");
     const std::string name = item.substr(0, eq), value = item.substr(eq + 1);
     const auto c = analysis::tryParseWord<features::Criterion>(name);
-    if (!c || *c == features::Criterion::Combined)
+    if (!c || *c == features::Criterion::Combined || *c == features::Criterion::Auto)
       throw ValueError("--weights: unknown criterion '" + name +
                        "' (distance, distance-variance, velocity, acceleration, angle, "
                        "angle-variance)");

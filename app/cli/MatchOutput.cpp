@@ -106,6 +106,7 @@ json::Value identifyJson(const analysis::IdentifyResult& res, int markers) {
   json::Value out = scoreJson(res.score);
   out.set("criterion", std::string(features::criterionName(res.criterion)));
   out.set("markers", markers);
+  if (!res.choice.empty()) out.set("choice", res.choice);
   out.set("ranking", std::move(ranking));
   if (!res.mirror_decisions.empty()) {
     json::Array decisions;
@@ -119,7 +120,9 @@ json::Value identifyJson(const analysis::IdentifyResult& res, int markers) {
 }
 
 void printIdentify(std::ostream& os, const analysis::IdentifyResult& res) {
-  os << "criterion " << features::criterionName(res.criterion) << ", n = " << res.markers << "\n\n";
+  os << "criterion " << features::criterionName(res.criterion) << ", n = " << res.markers << "\n";
+  if (!res.choice.empty()) os << res.choice << "\n";
+  os << "\n";
   for (const auto& r : res.ranking) {
     os << r.reference.label << " " << r.reference.file << " " << r.reference.start << ".."
        << r.reference.end << "\n";

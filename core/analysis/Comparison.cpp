@@ -1,5 +1,6 @@
 #include "analysis/Comparison.h"
 
+#include "analysis/AutoCriterion.h"
 #include "analysis/MirrorDecision.h"
 #include "analysis/MotionSearch.h"
 #include "body/CommonLandmarks.h"
@@ -112,6 +113,17 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
   const bool whole = !rq.reference_motion;
   Comparison out;
   out.left_out = std::move(leftOut);
+  if (settings.criterion.criterion == features::Criterion::Auto) {
+    // Learnt from the expert's own motions only (AutoCriterion.h).
+    PreparedTake expert = ref;
+    expert.segments = rq.reference_segments;
+    RunControl rc;
+    rc.cancel = control.cancel;
+    const AutoChoice choice = chooseAuto({expert}, settings, {}, rc);
+    poll();
+    settings = applyAuto(settings, choice);
+    out.choice = choice.reason;
+  }
   out.mode = whole                        ? ComparisonMode::WholeTakes
              : rq.target_motion           ? ComparisonMode::Picked
              : rq.target_segments.empty() ? ComparisonMode::Searched

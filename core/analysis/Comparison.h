@@ -107,6 +107,8 @@ struct Comparison {
   // (body/CommonLandmarks.h): one line per take and reason for what was left
   // out; empty when they share their markers.
   std::vector<std::string> left_out;
+  // Criterion auto: the criterion, n and mirroring used and why (AutoCriterion.h).
+  std::string choice;
   double elapsed_ms = 0.0;
 };
 

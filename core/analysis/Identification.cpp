@@ -1,5 +1,7 @@
 #include "analysis/Identification.h"
 
+#include "analysis/AutoCriterion.h"
+
 #include "analysis/detail/LocalCosts.h"
 #include "analysis/detail/Parallel.h"
 #include "features/Attention.h"
@@ -246,6 +248,13 @@ class ProgressCounter {
 IdentifyResult identify(const std::vector<PreparedTake>& references,
                         const std::vector<PreparedTake>& targets, const MatchSettings& settings,
                         const SegmentFilter& filter, const RunControl& control) {
+  if (settings.criterion.criterion == Criterion::Auto) {
+    const AutoChoice choice = chooseAuto(references, settings, filter, control);
+    IdentifyResult result =
+        identify(references, targets, applyAuto(settings, choice), filter, control);
+    result.choice = choice.reason;
+    return result;
+  }
   IdentifyResult result;
   result.criterion = settings.criterion.criterion;
   result.markers = settings.criterion.markers;
@@ -312,8 +321,11 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
 SweepResult sweep(const std::vector<PreparedTake>& references,
                   const std::vector<PreparedTake>& targets, const MatchSettings& settings,
                   const std::vector<Criterion>& criteria, int max_markers,
-                  const SegmentFilter& filter, const RunControl& control) {
+                  const SegmentFilter& filter, const RunControl& control,
+                  const std::vector<int>& only_markers) {
   if (max_markers < 1) throw std::invalid_argument("--max-markers must be at least 1");
+  if (std::find(criteria.begin(), criteria.end(), Criterion::Auto) != criteria.end())
+    throw std::invalid_argument("a sweep tries fixed criteria; 'auto' is not one");
   SweepResult out;
   Pool pool = buildPool(references, targets, settings, filter, control);
   const size_t R = pool.refs.size(), T = pool.targets.size();
@@ -321,7 +333,10 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
   // One row per (criterion, n); costs[row][r][t].
   std::vector<SweepRow> rows;
   for (Criterion c : criteria)
-    for (int n = features::isVariance(c) ? 2 : 1; n <= max_markers; ++n) rows.push_back({c, n, {}});
+    for (int n = features::isVariance(c) ? 2 : 1; n <= max_markers; ++n)
+      if (only_markers.empty() ||
+          std::find(only_markers.begin(), only_markers.end(), n) != only_markers.end())
+        rows.push_back({c, n, {}});
   auto rowOf = [&](Criterion c, int n) {
     for (size_t i = 0; i < rows.size(); ++i)
       if (rows[i].criterion == c && rows[i].markers == n) return static_cast<int>(i);
@@ -368,6 +383,7 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
           auto keep = [&](int row, double cost) { (v ? reflected : costs)[row][r][t] = cost; };
           if (c == Criterion::Combined) {
             for (int n = 1; n <= max_markers; ++n) {
+              if (rowOf(c, n) < 0) continue;
               auto o = settings.criterion;
               o.criterion = c;
               o.markers = n;
@@ -414,6 +430,11 @@ SweepResult sweep(const std::vector<PreparedTake>& references,
   };
   for (size_t i = 0; i < rows.size(); ++i) {
     if (rows[i].markers > available(rows[i].criterion)) continue;
+    if (!pool.twins.empty()) {
+      SweepRow asRecorded = rows[i];
+      asRecorded.score = score(toQueries(pool, costs[i]));
+      out.recorded_rows.push_back(std::move(asRecorded));
+    }
     const CostTable chosen =
         pool.twins.empty()
             ? std::move(costs[i])

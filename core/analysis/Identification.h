@@ -57,6 +57,9 @@ struct IdentifyResult {
   IdentificationScore score;
   std::vector<MirrorDecisionReport> mirror_decisions;  // PerTakePair only
   std::vector<ReferenceRanking> ranking;
+  // Criterion::Auto: what was chosen and why (AutoCriterion.h); criterion and
+  // markers above are the chosen ones.
+  std::string choice;
   bool cancelled = false;
 };
 
@@ -68,6 +71,8 @@ struct SweepRow {
 
 struct SweepResult {
   std::vector<SweepRow> rows;
+  // Mirror::Either: the same rows scored as recorded (computed on the way).
+  std::vector<SweepRow> recorded_rows;
   bool cancelled = false;
 };
 
@@ -85,10 +90,11 @@ IdentifyResult identify(const std::vector<PreparedTake>& references,
 // Every criterion of `criteria` x n = 1..max_markers (variance criteria from
 // n = 2, since with one marker their cost is identically 0). The nested top-n
 // attention lists let each pair's per-marker costs be computed once and
-// accumulated over n.
+// accumulated over n. `only_markers` (if not empty): just these n.
 SweepResult sweep(const std::vector<PreparedTake>& references,
                   const std::vector<PreparedTake>& targets, const MatchSettings& settings,
                   const std::vector<features::Criterion>& criteria, int max_markers,
-                  const SegmentFilter& filter = {}, const RunControl& control = {});
+                  const SegmentFilter& filter = {}, const RunControl& control = {},
+                  const std::vector<int>& only_markers = {});
 
 }  // namespace md::analysis

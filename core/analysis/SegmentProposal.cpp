@@ -1,6 +1,7 @@
 #include "analysis/SegmentProposal.h"
 
 #include "analysis/Alignment.h"
+#include "analysis/AutoCriterion.h"
 #include "analysis/detail/LocalCosts.h"
 #include "analysis/detail/Parallel.h"
 #include "body/Mirror.h"
@@ -305,9 +306,10 @@ std::vector<Segment> segmentsOf(const std::vector<Proposal>& proposals) {
 
 std::vector<Proposal> labelFromReference(const PreparedTake& reference,
                                          const std::vector<Segment>& figures,
-                                         const PreparedTake& target, const MatchSettings& settings,
+                                         const PreparedTake& target, const MatchSettings& requested,
                                          const LabelOptions& options,
                                          const ProposalControl& control) {
+  const MatchSettings settings = withoutAuto(requested);
   const Run run{control};
   if (figures.empty())
     throw std::invalid_argument(reference.file.string() + " has no figures to label with");
@@ -469,9 +471,10 @@ std::vector<Proposal> labelFromReference(const PreparedTake& reference,
   return finish(std::move(out), target, options.beats);
 }
 
-std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSettings& settings,
+std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSettings& requested,
                                        const AutoCutOptions& options,
                                        const ProposalControl& control) {
+  const MatchSettings settings = withoutAuto(requested);
   const Run run{control};
   const double rate = take.take.rate_hz;
   if (!(rate > 0)) throw std::invalid_argument(take.file.string() + " has no frame rate");

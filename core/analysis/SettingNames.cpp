@@ -20,6 +20,8 @@ const std::vector<Word<Criterion>>& words(Criterion) {
         {Criterion::Angle, "joint angles: how bent each joint is"},
         {Criterion::AngleVariance, "how unevenly the joint angles are off"},
         {Criterion::Combined, "a weighted mix of posture, speed, dynamics and joint angles"},
+        {Criterion::Auto,
+         "chosen from the expert's own repeated motions: the criterion and n that find them best"},
     };
     std::vector<Word<Criterion>> out;
     for (const auto& [c, m] : meanings) out.push_back({c, features::criterionName(c), m});

@@ -37,6 +37,8 @@ void validate(const MatchSettings& s) {
       const std::string what(nameOf(t.criterion));
       require(t.criterion != features::Criterion::Combined, "criterion.combined",
               "the combined criterion cannot contain itself");
+      require(t.criterion != features::Criterion::Auto, "criterion.combined",
+              "the combined criterion's terms are fixed criteria, not auto");
       require(finite(t.weight) && t.weight >= 0, "criterion.combined",
               "the weight of " + what + " must be a number >= 0, not " + num(t.weight));
       for (size_t q = 0; q < k; ++q)

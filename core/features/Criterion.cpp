@@ -10,7 +10,7 @@ constexpr std::pair<Criterion, std::string_view> kNames[] = {
     {Criterion::Distance, "distance"}, {Criterion::DistanceVariance, "distance-variance"},
     {Criterion::Velocity, "velocity"}, {Criterion::Acceleration, "acceleration"},
     {Criterion::Angle, "angle"},       {Criterion::AngleVariance, "angle-variance"},
-    {Criterion::Combined, "combined"},
+    {Criterion::Combined, "combined"}, {Criterion::Auto, "auto"},
 };
 }  // namespace
 

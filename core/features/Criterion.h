@@ -19,6 +19,10 @@ enum class Criterion {
   Angle,             // sum_m | theta_R,m(i) - theta_T,m(j) |            (degrees)
   AngleVariance,     // population variance over m of | theta_R - theta_T |
   Combined,          // weighted sum of the above, each divided by its CriterionScales scale
+  // Chosen from the data by analysis/AutoCriterion.h (the expert's own
+  // labelled repeats) and replaced by a base criterion and n before any cost
+  // is computed; never reaches features.
+  Auto,
 };
 
 inline constexpr Criterion kBaseCriteria[] = {Criterion::Distance, Criterion::DistanceVariance,

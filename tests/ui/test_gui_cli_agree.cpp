@@ -110,6 +110,25 @@ class TestGuiCliAgree : public QObject {
                       "on", "--json"}));
   }
 
+  void automaticChosenInThePanel() {
+    auto w = window(md::test::demoPath("15.c3d"), md::test::demoPath("ll_qq_02_2.c3d"));
+    QVERIFY(w->selectReferenceSegment(QStringLiteral("C-10")));
+    auto* combo = w->comparePanel()->findChild<QComboBox*>(QStringLiteral("criterionCombo"));
+    const int automatic = combo->findText(QStringLiteral("Automatic"));
+    QVERIFY(automatic >= 0);
+    combo->setCurrentIndex(automatic);
+    QCOMPARE(w->session()->settings().criterion.criterion, md::features::Criterion::Auto);
+    const auto g = match(*w);
+    QVERIFY(g);
+    const json::Value c =
+        runCli({"compare", md::test::demoPath("15.c3d"), md::test::demoPath("ll_qq_02_2.c3d"),
+                "--segment", "C-10", "--criterion", "auto", "--json"});
+    agree(*g, c);
+    // Both say what was chosen and why, in the same words.
+    QVERIFY(g->choice.rfind("auto: ", 0) == 0);
+    QCOMPARE(c.at("choice").asString(), g->choice);
+  }
+
   void wholeTakes() {
     auto w = window(md::test::demoPath("15.c3d"), md::test::demoPath("ll_qq_02_2.c3d"));
     w->session()->setReferenceMotion(std::nullopt);

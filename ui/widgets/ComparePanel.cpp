@@ -125,7 +125,10 @@ ComparePanel::ComparePanel(QAction* match, QAction* cancel, QWidget* parent) : Q
   // Every criterion with its plain-words meaning (analysis/SettingNames.h) as
   // its tooltip, and the chosen one's meaning on the box.
   for (const auto& w : analysis::words(features::Criterion{})) {
-    criterion_->addItem(QString::fromUtf8(w.name.data(), qsizetype(w.name.size())),
+    // auto reads as a word for people: the program chooses (analysis/AutoCriterion.h).
+    criterion_->addItem(w.value == features::Criterion::Auto
+                            ? tr("Automatic")
+                            : QString::fromUtf8(w.name.data(), qsizetype(w.name.size())),
                         static_cast<int>(w.value));
     criterion_->setItemData(criterion_->count() - 1,
                             QString::fromUtf8(w.meaning.data(), qsizetype(w.meaning.size())),

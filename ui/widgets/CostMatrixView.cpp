@@ -67,6 +67,7 @@ QString unitOf(features::Criterion c) {
     case Criterion::AngleVariance:
       return QStringLiteral("°²");
     case Criterion::Combined:
+    case Criterion::Auto:  // resolved before costs exist; kept for -Wswitch
       break;
   }
   return QStringLiteral("scaled");

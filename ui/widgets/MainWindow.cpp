@@ -568,7 +568,10 @@ void MainWindow::onResultChanged(const MatchResultPtr& r) {
     return;
   }
   const auto& a = r->alignment;
-  panel_->setStatus(tr("%1. Path of %2 points, %3 s.")
+  // Criterion auto: what was chosen and why, as the CLI prints it.
+  const QString choice = r->choice.empty() ? QString() : QString::fromStdString(r->choice) + "\n";
+  panel_->setStatus(tr("%1%2. Path of %3 points, %4 s.")
+                        .arg(choice)
                         .arg(QString::fromStdString(analysis::summaryLine(*r)))
                         .arg(a.path.size())
                         .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));
