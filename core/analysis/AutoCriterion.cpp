@@ -90,13 +90,15 @@ AutoChoice chooseAuto(const std::vector<PreparedTake>& references, const MatchSe
 
   // Trial order, which settles ties: the fixed default first, then every
   // criterion x n as recorded, then (mirroring Either) in the settings'
-  // mirroring: a target is reflected only when that finds the expert's own
-  // repeats better, since reflecting turns a left-hand motion into its
-  // right-hand twin.
+  // mirroring: with several reference takes a target is reflected only when
+  // that finds the expert's own repeats better, since reflecting turns a
+  // left-hand motion into its right-hand twin.
   auto add = [&](const std::vector<SweepRow>& rows, Mirror m) {
     for (const auto& r : rows) out.candidates.push_back({r.criterion, r.markers, m, r.score});
   };
-  add(res.recorded_rows, Mirror::Off);
+  // Within one take nothing is ever reflected (MirrorDecision.h), so the
+  // expert's repeats can tell about mirroring only across two takes or more.
+  if (refs.size() >= 2) add(res.recorded_rows, Mirror::Off);
   add(res.rows, settings.mirror);
   auto isFixed = [&](const AutoCandidate& c) {
     return c.criterion == fixed.criterion && c.markers == fixed.markers &&
@@ -118,8 +120,9 @@ AutoChoice chooseAuto(const std::vector<PreparedTake>& references, const MatchSe
   out.reason =
       "auto: " + std::string(nameOf(best->criterion)) + " n=" + std::to_string(best->markers) +
       ", " + mirrorWords(best->mirror, settings) + ", chosen from " + std::to_string(out.repeats) +
-      " repeated reference motions of " + std::to_string(out.figures) + " figures (leave-one-out " +
-      percent(best->score.rate) + " %" +
+      " repeated reference motions of " + std::to_string(out.figures) +
+      (out.figures == 1 ? " figure" : " figures") + " (leave-one-out " + percent(best->score.rate) +
+      " %" +
       (isFixed(out.candidates.front()) ? "; fixed default " + fixedWords + ": " +
                                              percent(out.candidates.front().score.rate) + " %"
                                        : "") +

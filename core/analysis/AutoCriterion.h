@@ -51,7 +51,9 @@ const std::vector<int>& autoMarkerCounts();
 
 // `references` with their segments (labels) as given; `settings` the run's
 // (its criterion may be Auto). Mirroring is a candidate too when
-// settings.mirror is Either: as recorded against the settings' choice.
+// settings.mirror is Either and there are two reference takes or more: as
+// recorded against the settings' choice (within one take nothing is reflected,
+// so one take cannot tell).
 AutoChoice chooseAuto(const std::vector<PreparedTake>& references, const MatchSettings& settings,
                       const SegmentFilter& filter = {}, const RunControl& control = {});
 

@@ -52,10 +52,12 @@ TEST(AutoCriterion, ChoosesTheSettingThatFindsTheExpertsOwnRepeatsBest) {
   // candidate; the best rate (then top-1) wins, ties keeping the fixed default.
   const features::CriterionOptions fixed;
   double bestRate = -1, bestTop1 = -1, defaultRate = -1;
+  MatchSettings s;
   for (Mirror m : {MatchSettings{}.mirror, Mirror::Off})
     for (Criterion c : autoCriteria())
       for (int n : autoMarkerCounts()) {
-        MatchSettings s = test::settingsWith(c, n);
+        s.criterion.criterion = c;
+        s.criterion.markers = n;
         s.mirror = m;
         const auto sc = identify(refs, refs, s).score;
         if (c == fixed.criterion && n == fixed.markers && m == MatchSettings{}.mirror)
