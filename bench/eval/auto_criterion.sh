@@ -8,10 +8,11 @@
 # mirroring and as recorded) on the same experiment. Takes about 20 minutes
 # on 2 cores; not a ctest.
 #
-#   bench/eval/auto_criterion.sh [path/to/motiondiff-cli] [path/to/shared/data]
+#   bench/eval/auto_criterion.sh [path/to/motiondiff-cli] [path/to/shared/data] [families, e.g. "1 3"]
 set -eu
 CLI=${1:-build/release/app/motiondiff-cli}
 DATA=${2:-../shared/data}
+FAMILIES=${3:-1 2 3}
 D=$DATA/choreonet
 B=$DATA/bandai
 TMP=$(mktemp -d)
@@ -57,7 +58,7 @@ run() { # name, reference args, target args
   done
 }
 
-for fam in 1 2 3; do
+for fam in $FAMILIES; do
   eval "A=\$F${fam}A; Bh=\$F${fam}B"
   # shellcheck disable=SC2154
   both=$(side reference $A $Bh; side target $A $Bh)

@@ -1,5 +1,7 @@
 #include "analysis/Alignment.h"
 
+#include "analysis/AutoCriterion.h"
+
 #include "analysis/detail/LocalCosts.h"
 
 #include "features/Attention.h"
@@ -102,8 +104,9 @@ AlignEstimate estimateAlignment(int64_t referenceFrames, int64_t targetFrames,
 
 Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                 const PreparedTake& target, const Segment& targetRange,
-                const MatchSettings& settings, const AlignControl& control) {
+                const MatchSettings& requested, const AlignControl& control) {
   using features::Criterion;
+  const MatchSettings settings = withoutAuto(requested);  // compare() resolves auto first
   requireInside(reference, referenceRange);
   requireInside(target, targetRange);
   // Refused before anything is computed: the sizes alone decide.

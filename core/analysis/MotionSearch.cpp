@@ -1,5 +1,7 @@
 #include "analysis/MotionSearch.h"
 
+#include "analysis/AutoCriterion.h"
+
 #include "analysis/detail/LocalCosts.h"
 
 #include "features/SegmentFeatures.h"
@@ -61,8 +63,15 @@ std::vector<Occurrence> searchOne(const PreparedTake& reference, const Segment& 
 }  // namespace
 
 std::vector<Occurrence> searchMotion(const PreparedTake& reference, const Segment& referenceRange,
-                                     const PreparedTake& target, const MatchSettings& settings,
+                                     const PreparedTake& target, const MatchSettings& requested,
                                      const SearchOptions& options) {
+  // Criterion auto: learnt from the reference take's own motions, as compare() does.
+  RunControl rc;
+  rc.cancel = options.cancel;
+  const MatchSettings settings =
+      requested.criterion.criterion == features::Criterion::Auto
+          ? applyAuto(requested, chooseAuto({reference}, requested, {}, rc))
+          : requested;
   using Mirror = MatchSettings::Mirror;
   std::vector<Occurrence> all;
   if (settings.mirror != Mirror::On)

@@ -5,6 +5,7 @@
 #include "analysis/AutoCriterion.h"
 #include "analysis/Comparison.h"
 #include "analysis/Identification.h"
+#include "analysis/MotionSearch.h"
 #include "analysis/SettingNames.h"
 
 #include <gtest/gtest.h>
@@ -135,6 +136,21 @@ TEST(AutoCriterion, CompareUsesTheChoiceIdentifyMakes) {
   ASSERT_EQ(c.ranking.size(), fixedRun.ranking.size());
   for (size_t k = 0; k < c.ranking.size(); ++k)
     EXPECT_EQ(c.ranking[k].cost, fixedRun.ranking[k].cost);
+}
+
+TEST(AutoCriterion, SearchingAMotionLearnsFromTheReferenceTakeAsCompareDoes) {
+  const PreparedTake expert = expertTake();
+  const PreparedTake& novice = test::demoTake("ll_qq_02_2");
+  SearchOptions o;
+  o.k = 1;
+  const auto found = searchMotion(expert, expert.segments[0], novice, autoSettings(), o);
+  const auto fixedRun =
+      searchMotion(expert, expert.segments[0], novice,
+                   applyAuto(autoSettings(), chooseAuto({expert}, autoSettings())), o);
+  ASSERT_EQ(found.size(), 1u);
+  ASSERT_EQ(fixedRun.size(), 1u);
+  EXPECT_EQ(found[0].span, fixedRun[0].span);
+  EXPECT_EQ(found[0].search_cost, fixedRun[0].search_cost);
 }
 
 TEST(AutoCriterion, IsAWordOfTheCriterionVocabularyButNotASweepCriterion) {
