@@ -43,6 +43,8 @@ int run(const std::vector<std::string>& argv) {
       } catch (const std::invalid_argument& e) {
         throw ArgError(e.what());
       }
+      if (criteria.back() == features::Criterion::Auto)
+        throw ArgError("--criteria: a sweep tries fixed criteria; 'auto' is not one");
       cur.clear();
     }
   }

@@ -55,6 +55,32 @@ TEST(cli_Identify, BadArgumentsExitOneAndRefusedFilesExitTwo) {
   EXPECT_EQ(md::test::lineCount(r.err), 1) << r.err;
 }
 
+TEST(cli_Identify, AutoSaysWhatItChoseAndWhy) {
+  const std::vector<std::string> args = {
+      "identify",     "--reference", demo("15.c3d"),         "--reference-segments",
+      demo("15.csv"), "--target",    demo("ll_qq_02_2.c3d"), "--criterion",
+      "auto"};
+  const auto text = runCli(args);
+  ASSERT_EQ(text.code, 0) << text.err;
+  // Learnt from performer B's own repeats: C-1, C-2, C-10 and C-11, twice each.
+  const auto at = text.out.find("\nauto: ");
+  ASSERT_NE(at, std::string::npos) << text.out;
+  const std::string line = text.out.substr(at + 1, text.out.find('\n', at + 1) - at - 1);
+  EXPECT_NE(line.find("chosen from 8 repeated reference motions of 4 figures"), std::string::npos)
+      << line;
+  auto withJson = args;
+  withJson.push_back("--json");
+  const auto j = runCli(withJson);
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto v = json::parse(j.out);
+  EXPECT_EQ(v.at("choice").asString(), line);
+  EXPECT_NE(v.at("criterion").asString(), "auto");  // the criterion used
+  EXPECT_EQ(runCli({"sweep", "--reference", demo("15.c3d"), "--target", demo("15.c3d"),
+                    "--criteria", "distance,auto"})
+                .code,
+            1);
+}
+
 TEST(cli_Sweep, JsonListsEveryCriterionAndMarkerCount) {
   auto r = runCli({"sweep", "--reference", demo("15.c3d"), "--target", demo("15.c3d"), "--criteria",
                    "distance,angle-variance", "--max-markers", "3", "--json"});
