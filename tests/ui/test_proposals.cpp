@@ -152,11 +152,11 @@ class TestProposals : public QObject {
         });
     tl_->setLabelProvider(
         [this](const QString&, const QString&, const QString&) { return answer_; });
-    // Nothing proposed yet: the bar says how to ask, with nothing to accept or cancel.
-    QVERIFY(w_->proposalBar()->isVisible());
+    // Nothing proposed yet: the bar is hidden (the 3D view keeps its height; the
+    // tracks' menus and Edit > Propose segments are where to ask).
+    QVERIFY(!w_->proposalBar()->isVisible());
     QVERIFY(!w_->proposalBar()->acceptAllButton()->isVisible());
     QVERIFY(!w_->proposalBar()->cancelButton()->isVisible());
-    QVERIFY(w_->proposalBar()->statusLabel()->text().contains("right-click"));
   }
 
   void labelFromExpertProposesOnAWorkerAsCoreDoes() {

@@ -166,6 +166,10 @@ void ProposalBar::refresh() {
   status_->setToolTip(n > 0 || m > 0 ? text + tr("\nMatch uses the accepted ones only.") : text);
   // The hint in the read-out's quiet colour; what is running or waiting in the text's.
   status_->setEnabled(running || n > 0 || m > 0);
+  // Shown only while there is something to act on: an idle bar would take a
+  // line from the 3D view for good (and the window's minimum height with it).
+  // The hint is the tracks' context menu; finished messages go to the log.
+  setVisible(running || n > 0 || m > 0);
 }
 
 }  // namespace md::ui
