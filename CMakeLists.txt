@@ -36,6 +36,11 @@ find_package(Threads REQUIRED)
 # core stages in dependency order; each is a folder of core/ and of tests/core/.
 set(MD_STAGES io signal body features match segment analysis)
 add_subdirectory(core)
+# The report library (Qt, no VTK) comes with the GUI; the report tool that
+# `motiondiff-cli report` runs links it too (app/CMakeLists.txt).
+if(MOTIONDIFF_BUILD_GUI)
+  add_subdirectory(ui/report)
+endif()
 add_subdirectory(app)
 if(MOTIONDIFF_BUILD_GUI)
   add_subdirectory(ui)

@@ -14,9 +14,11 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 set(CMAKE_AUTOMOC ON)
 set(CMAKE_AUTORCC ON)
 file(GLOB_RECURSE _ui CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/*.h)
+# ui/report is its own library (report/CMakeLists.txt, added before app/).
+list(FILTER _ui EXCLUDE REGEX "/ui/report/")
 add_library(motiondiff_ui STATIC ${_ui} ${CMAKE_SOURCE_DIR}/resources/resources.qrc)
 target_include_directories(motiondiff_ui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(motiondiff_ui PUBLIC motiondiff_core Qt6::Widgets Qt6::OpenGL
+target_link_libraries(motiondiff_ui PUBLIC motiondiff_core motiondiff_report Qt6::Widgets Qt6::OpenGL
   Qt6::OpenGLWidgets Qt6::Charts Qt6::Svg Qt6::PrintSupport Qt6::Concurrent
   PRIVATE ${VTK_LIBRARIES} ${OpenCV_LIBS})
 target_compile_definitions(motiondiff_ui PUBLIC

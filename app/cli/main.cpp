@@ -1,10 +1,9 @@
 // motiondiff-cli: the batch face of MotionDiff; every computation the GUI
 // offers is reachable here through the same core calls.
-#include "Args.h"
 #include "Command.h"
+#include "RunCommand.h"
 
 #include <algorithm>
-#include <exception>
 #include <iostream>
 
 namespace md::cli {
@@ -42,24 +41,7 @@ int main(int argc, char** argv) {
   }
   for (const auto& c : md::cli::registry()) {
     if (c.name != args[0]) continue;
-    std::vector<std::string> rest(args.begin() + 1, args.end());
-    if (std::find(rest.begin(), rest.end(), "--help") != rest.end()) {
-      std::cout << c.usage;
-      return md::cli::kOk;
-    }
-    try {
-      return c.run(rest);
-    } catch (const md::cli::ValueError& e) {
-      std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n(motiondiff-cli " << c.name
-                << " --help lists every option)\n";
-      return md::cli::kBadArguments;
-    } catch (const md::cli::ArgError& e) {
-      std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n\n" << c.usage;
-      return md::cli::kBadArguments;
-    } catch (const std::exception& e) {
-      std::cerr << "motiondiff-cli " << c.name << ": " << e.what() << "\n";
-      return md::cli::kRefused;
-    }
+    return md::cli::runCommand(c, std::vector<std::string>(args.begin() + 1, args.end()));
   }
   std::cerr << "motiondiff-cli: unknown command '" << args[0] << "'\n";
   printHelp(std::cerr);

@@ -59,8 +59,12 @@ CorridorBand corridorBand(const std::vector<double>& values, double k) {
 }
 
 std::vector<Segment> repeatsOf(const PreparedTake& reference, const Segment& motion) {
+  return repeatsOf(reference.segments, motion);
+}
+
+std::vector<Segment> repeatsOf(const std::vector<Segment>& segments, const Segment& motion) {
   std::vector<Segment> out;
-  for (const auto& s : reference.segments)
+  for (const auto& s : segments)
     if (s.label == motion.label && !(s.start == motion.start && s.end == motion.end))
       out.push_back(s);
   return out;
@@ -68,10 +72,16 @@ std::vector<Segment> repeatsOf(const PreparedTake& reference, const Segment& mot
 
 std::vector<Alignment> alignRepeats(const PreparedTake& reference, const Segment& motion,
                                     const MatchSettings& settings) {
+  return alignRepeats(reference, motion, reference.segments, settings);
+}
+
+std::vector<Alignment> alignRepeats(const PreparedTake& reference, const Segment& motion,
+                                    const std::vector<Segment>& segments,
+                                    const MatchSettings& settings) {
   AlignControl control;
   control.per_marker = false;
   std::vector<Alignment> out;
-  for (const auto& r : repeatsOf(reference, motion))
+  for (const auto& r : repeatsOf(segments, motion))
     out.push_back(align(reference, motion, reference, r, settings, control));
   return out;
 }

@@ -59,11 +59,17 @@ struct ExpertCorridor {
 // The other segments of `reference` with motion's label (the motion itself,
 // matched by its frames, left out), in file order.
 std::vector<Segment> repeatsOf(const PreparedTake& reference, const Segment& motion);
+// The same among `segments` (the take's segments as the coach has them now).
+std::vector<Segment> repeatsOf(const std::vector<Segment>& segments, const Segment& motion);
 
 // Each repeat aligned to `motion` with align() (reference = motion, target =
 // the repeat, both in the reference take, never mirrored); per-marker costs
 // are not computed.
 std::vector<Alignment> alignRepeats(const PreparedTake& reference, const Segment& motion,
+                                    const MatchSettings& settings);
+// The repeats found among `segments` instead of reference.segments.
+std::vector<Alignment> alignRepeats(const PreparedTake& reference, const Segment& motion,
+                                    const std::vector<Segment>& segments,
                                     const MatchSettings& settings);
 
 // The corridor from alignments made as alignRepeats() makes them. Throws
