@@ -95,7 +95,7 @@ void writePlot(const std::filesystem::path& path, const LinePlot& plot, const QS
 }
 
 void writeCostMatrix(const std::filesystem::path& path, const ReportInput& in) {
-  requireComplete(in);
+  requireComparison(in);
   const CostMatrixPicture picture(in.comparison);
   if (!picture.hasMatrix())
     throw std::runtime_error(path.string() + ": this comparison has no cost matrix to draw");

@@ -96,7 +96,7 @@ std::vector<int> defaultDifferenceMarkers(const analysis::Comparison& c, int n) 
 }
 
 LinePlot differencesPlot(const ReportInput& in, const std::vector<int>& markers, bool mean) {
-  requireComplete(in);
+  requireComparison(in);
   const analysis::Differences& d = in.comparison->differences;
   LinePlot plot = titled(in, QStringLiteral("Differences over aligned time"));
   plot.yLabel = QStringLiteral("distance to the expert's marker, mm");

@@ -19,9 +19,15 @@ ComparisonAnalysis analyse(const TakeRef& reference, const TakeRef& target,
   return out;
 }
 
-void requireComplete(const ReportInput& in) {
-  if (!in.reference || !in.target || !in.compared || !in.comparison || !in.findings)
+void requireComparison(const ReportInput& in) {
+  if (!in.reference || !in.target || !in.comparison)
     throw std::invalid_argument("there is nothing to export: match the takes first");
+}
+
+void requireComplete(const ReportInput& in) {
+  requireComparison(in);
+  if (!in.compared || !in.findings)
+    throw std::invalid_argument("the findings of this match could not be made");
 }
 
 }  // namespace md::report

@@ -44,7 +44,10 @@ ComparisonAnalysis analyse(const TakeRef& reference, const TakeRef& target,
                            const analysis::MatchSettings& settings,
                            const std::vector<Segment>& reference_segments);
 
-// Throws std::invalid_argument when a part is missing (what the exports need).
+// Throw std::invalid_argument when a part is missing: the takes and the
+// comparison (what the differences and cost-matrix plots need), and with them
+// the compared take and the findings (everything else).
+void requireComparison(const ReportInput& in);
 void requireComplete(const ReportInput& in);
 
 }  // namespace md::report

@@ -56,6 +56,8 @@ namespace {
 // Scene units are the take's millimetres.
 constexpr double kMarkerRadius_mm = 22.0;  // larger than a real marker: readable at full-body zoom
 constexpr double kBoneRadius_mm = 9.0;     // thinner than the markers, so the joints read
+constexpr double kHaloRadius_mm = 45.0;    // around a highlighted marker
+const QColor kHaloColor(255, 214, 10);     // yellow: neither dancer's hue nor the difference scale
 constexpr double kGridStep_mm = 500.0;
 constexpr double kGridMargin_mm = 1000.0;
 // Side by side, takes recorded on the same floor space would stand inside
@@ -98,6 +100,13 @@ struct SceneView::Impl {
     vtkNew<vtkPolyDataMapper> boneMapper;
     vtkNew<vtkActor> boneActor;
     vtkNew<vtkTextActor> legend;
+    // Highlighted markers (a finding's limb): wire spheres around them.
+    std::vector<int> highlighted;
+    vtkNew<vtkPoints> haloPoints;
+    vtkNew<vtkPolyData> haloCloud;
+    vtkNew<vtkGlyph3DMapper> haloMapper;
+    vtkNew<vtkActor> haloActor;
+    int haloCount = 0;
     int boneCount = 0;
     qint64 frame = -1;
     int visible = 0;
@@ -128,6 +137,7 @@ struct SceneView::Impl {
   vtkNew<vtkInteractorStyleTrackballCamera> style;
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkSphereSource> sphere;
+  vtkNew<vtkSphereSource> halo;
   std::array<Dancer, 2> dancers;
 
   vtkNew<vtkPolyData> grid;
@@ -178,8 +188,28 @@ struct SceneView::Impl {
     sphere->SetRadius(kMarkerRadius_mm);
     sphere->SetThetaResolution(20);
     sphere->SetPhiResolution(14);
+    halo->SetRadius(kHaloRadius_mm);
+    halo->SetThetaResolution(12);
+    halo->SetPhiResolution(8);
     int row = 0;
     for (Dancer& d : dancers) {
+      // Opaque wire spheres: no translucent pass (see applyLook), the marker
+      // shows through the gaps.
+      d.haloPoints->SetDataTypeToDouble();
+      d.haloCloud->SetPoints(d.haloPoints);
+      d.haloMapper->SetInputData(d.haloCloud);
+      d.haloMapper->SetSourceConnection(halo->GetOutputPort());
+      d.haloMapper->ScalingOff();
+      d.haloMapper->OrientOff();
+      d.haloMapper->ScalarVisibilityOff();
+      d.haloActor->SetMapper(d.haloMapper);
+      d.haloActor->GetProperty()->SetRepresentationToWireframe();
+      d.haloActor->GetProperty()->SetLineWidth(2.0);
+      d.haloActor->GetProperty()->LightingOff();
+      md::ui::setColor(d.haloActor->GetProperty(), kHaloColor);
+      d.haloActor->PickableOff();
+      d.haloActor->VisibilityOff();
+      renderer->AddActor(d.haloActor);
       d.points->SetDataTypeToDouble();
       d.cloud->SetPoints(d.points);
       d.mapper->SetInputData(d.cloud);
@@ -413,6 +443,15 @@ struct SceneView::Impl {
           d.pelvis = sum / static_cast<double>(d.points->GetNumberOfPoints());
       }
     }
+    d.haloPoints->Reset();
+    for (int m : d.highlighted)
+      if (m >= 0 && static_cast<size_t>(m) < d.shownAt.size() &&
+          std::isfinite(d.shownAt[static_cast<size_t>(m)].x()))
+        d.haloPoints->InsertNextPoint(d.shownAt[static_cast<size_t>(m)].data());
+    d.haloCount = static_cast<int>(d.haloPoints->GetNumberOfPoints());
+    d.haloPoints->Modified();
+    d.haloCloud->Modified();
+    d.haloActor->SetVisibility(d.haloCount > 0);
     d.visible = static_cast<int>(d.points->GetNumberOfPoints());
     d.boneCount = static_cast<int>(d.boneLines->GetNumberOfCells());
     d.cloud->GetPointData()->SetScalars(d.colors.Get());
@@ -722,8 +761,9 @@ void SceneView::setDefaultSurfaceFormat() {
 void SceneView::setTake(Role role, TakePtr take) {
   Impl::Dancer& dn = d->dancer(role);
   dn.take = std::move(take);
-  dn.links.clear();  // bones, colours and waist belonged to the old take
+  dn.links.clear();  // bones, colours, highlights and waist belonged to the old take
   dn.markerColors.clear();
+  dn.highlighted.clear();
   dn.waist = {};
   dn.labBounds = dn.take ? takeBounds(*dn.take) : Bounds{};
   d->bindWaist(dn);
@@ -773,6 +813,21 @@ void SceneView::setMarkerColors(Role role, std::vector<QRgb> colors) {
   d->showFrame(dn, dn.frame);
   update();
 }
+
+void SceneView::setHighlightedMarkers(Role role, std::vector<int> markers) {
+  Impl::Dancer& dn = d->dancer(role);
+  dn.highlighted = std::move(markers);
+  d->showFrame(dn, dn.frame);
+  update();
+}
+
+const std::vector<int>& SceneView::highlightedMarkers(Role role) const {
+  return d->dancers[index(role)].highlighted;
+}
+
+int SceneView::visibleHighlightCount(Role role) const { return d->dancers[index(role)].haloCount; }
+
+QColor SceneView::highlightColor() { return kHaloColor; }
 
 QColor SceneView::color(Role role) const { return d->dancers[index(role)].color; }
 

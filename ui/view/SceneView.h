@@ -66,6 +66,12 @@ class SceneView : public QOpenGLWidget {
   // alpha 0 also falls back to the dancer's colour.
   void setMarkerColors(Role role, std::vector<QRgb> colors);
   QColor color(Role role) const;
+  // Take markers of `role` to point out (a finding's limb): a yellow wire
+  // sphere around each one drawn at the displayed frame; empty: none.
+  void setHighlightedMarkers(Role role, std::vector<int> markers);
+  const std::vector<int>& highlightedMarkers(Role role) const;
+  int visibleHighlightCount(Role role) const;  // rings drawn at the displayed frame
+  static QColor highlightColor();
 
   void setLayout(Layout layout);
   Layout layout() const;

@@ -6,9 +6,9 @@
 // cached, so following the cursor repaints only the marker.
 #pragma once
 
+#include "report/CostMatrixPicture.h"
 #include "work/MatchRunner.h"
 
-#include <QImage>
 #include <QPixmap>
 #include <QWidget>
 
@@ -28,9 +28,9 @@ class CostMatrixView : public QWidget {
 
   // The colour of a cost (the scale runs from the matrix's minimum to its
   // 98th percentile, so a few extreme cells do not wash the rest out).
-  QColor colorOf(float cost) const;
-  double scaleLow() const { return lo_; }
-  double scaleHigh() const { return hi_; }
+  QColor colorOf(float cost) const { return picture_.colorOf(cost); }
+  double scaleLow() const { return picture_.low(); }
+  double scaleHigh() const { return picture_.high(); }
 
   // The heat map's area and where things are drawn in it (widget coordinates).
   QRectF plotRect() const;
@@ -42,7 +42,9 @@ class CostMatrixView : public QWidget {
   // The path point the marker is drawn at (-1: none, the cursor is elsewhere).
   qint64 markedPathIndex() const { return marked_; }
 
-  // PNG, written atomically (QSaveFile), at the widget's size or 800 x 600 at least.
+  // PNG, SVG or PDF by the suffix, drawn for handing over (ui/report: titled
+  // with the takes, motion and criterion, units, the date, no cursor
+  // marker), written atomically.
   bool exportImage(const QString& path, QString* error = nullptr) const;
 
   QSize sizeHint() const override { return {480, 360}; }
@@ -55,21 +57,18 @@ class CostMatrixView : public QWidget {
   void mouseMoveEvent(QMouseEvent*) override;
 
  private:
-  QRectF plotRectFor(const QSize& size) const;
-  QPointF pointOfFramesIn(const QRectF& plot, double i, double j) const;
-  void paintStatic(QPainter& p, const QSize& size) const;
+  report::CostMatrixPicture::Text caption() const;
+  report::CostMatrixPicture::Style style() const;
   void paintMarker(QPainter& p, const QRectF& plot) const;
   QRect markerRect(qint64 p) const;
-  QRgb rgbOf(float cost) const;
   void onStep();
   bool cursorOnOurPath() const;
   void seekTo(const QPointF& pos);
 
   AlignedCursor* cursor_;
   MatchResultPtr result_;
-  QImage heat_;    // one pixel per cell: x = reference cells, y = target cells (up)
-  QPixmap cache_;  // heat map, path, axes and legend at the current size
-  double lo_ = 0.0, hi_ = 1.0;
+  report::CostMatrixPicture picture_;  // the heat map and its scale, drawn as exports draw it
+  QPixmap cache_;                      // the picture at the current size
   qint64 marked_ = -1;
 };
 

@@ -2,41 +2,35 @@
 
 #include "analysis/DifferenceTable.h"
 #include "model/AlignedCursor.h"
+#include "report/Colors.h"
+#include "report/Describe.h"
+#include "report/PlotFile.h"
+#include "report/Plots.h"
 
 #include <QChart>
 #include <QChartView>
 #include <QFile>
-#include <QFileInfo>
-#include <QGraphicsLayout>
 #include <QGraphicsLineItem>
-#include <QGraphicsScene>
+#include <QGraphicsRectItem>
 #include <QHBoxLayout>
-#include <QImage>
 #include <QLabel>
 #include <QLegend>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPainter>
-#include <QSaveFile>
 #include <QSignalBlocker>
 #include <QSplitter>
-#include <QSvgGenerator>
 #include <QValueAxis>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <limits>
 
 namespace md::ui {
 
 namespace {
-
-// Qualitative colours that keep clear of the dancers' blue and orange.
-const QColor kColors[] = {QColor(0xd6, 0x27, 0x28), QColor(0x2c, 0xa0, 0x2c),
-                          QColor(0x94, 0x67, 0xbd), QColor(0x8c, 0x56, 0x4b),
-                          QColor(0xe3, 0x77, 0xc2), QColor(0x17, 0xbe, 0xcf),
-                          QColor(0xbc, 0xbd, 0x22), QColor(0x7f, 0x7f, 0x7f)};
 
 // Long paths (whole takes) are thinned for drawing to the minimum and maximum
 // of each of kBuckets runs of points, so peaks survive and a repaint along the
@@ -93,7 +87,13 @@ DifferencePlot::DifferencePlot(AlignedCursor* cursor, QWidget* parent)
   line_->setPen(QPen(QColor(20, 20, 20), 1.5));
   line_->setZValue(100);
   line_->hide();
+  span_ = new QGraphicsRectItem(chart_);
+  span_->setPen(QPen(QColor(0xd8, 0x14, 0x5a), 1.5, Qt::DashLine));
+  span_->setBrush(report::spanColor());
+  span_->setZValue(90);
+  span_->hide();
   connect(chart_, &QChart::plotAreaChanged, this, &DifferencePlot::updateCursorLine);
+  connect(chart_, &QChart::plotAreaChanged, this, &DifferencePlot::updateHighlight);
 
   view_ = new QChartView(chart_);
   view_->setRenderHint(QPainter::Antialiasing);
@@ -131,6 +131,7 @@ DifferencePlot::DifferencePlot(AlignedCursor* cursor, QWidget* parent)
 
 void DifferencePlot::setResult(MatchResultPtr result) {
   result_ = std::move(result);
+  highlight_.reset();
   times_.clear();
   byMean_.clear();
   {
@@ -138,20 +139,8 @@ void DifferencePlot::setResult(MatchResultPtr result) {
     filling_ = true;
     list_->clear();
     if (result_) {
-      const auto& path = result_->alignment.path;
       const auto& d = result_->differences;
-      const double rate = result_->reference_rate_hz > 0 ? result_->reference_rate_hz : 1.0;
-      const double start = static_cast<double>(result_->alignment.reference.start);
-      times_.assign(path.size(), 0.0);
-      // Runs of equal reference frames share that frame's time slot evenly.
-      for (size_t lo = 0; lo < path.size();) {
-        size_t hi = lo;
-        while (hi < path.size() && path[hi].first == path[lo].first) ++hi;
-        const double base = (start + static_cast<double>(path[lo].first)) / rate;
-        for (size_t p = lo; p < hi; ++p)
-          times_[p] = base + static_cast<double>(p - lo) / static_cast<double>(hi - lo) / rate;
-        lo = hi;
-      }
+      times_ = report::pathTimes(result_->alignment, result_->reference_rate_hz);
       std::vector<double> means(static_cast<size_t>(d.markers));
       for (int m = 0; m < d.markers; ++m) {
         means[static_cast<size_t>(m)] = markerMean(d, m);
@@ -260,7 +249,8 @@ void DifferencePlot::rebuildSeries() {
       s->setPen(QPen(QColor(30, 30, 30), 2.5, Qt::DashLine));
     } else {
       s->setName(QString::fromStdString(result_->differences.names[static_cast<size_t>(c.marker)]));
-      s->setPen(QPen(kColors[colour++ % std::size(kColors)], 1.6));
+      // The colours of the exported plot, in the same order.
+      s->setPen(QPen(report::curveColor(colour++), 1.6));
     }
     chart_->addSeries(s);
     s->attachAxis(axisX_);
@@ -269,6 +259,25 @@ void DifferencePlot::rebuildSeries() {
   }
   emit shownMarkersChanged();
   updateCursorLine();
+  updateHighlight();
+}
+
+void DifferencePlot::setHighlight(std::optional<std::pair<double, double>> span) {
+  highlight_ = span;
+  updateHighlight();
+}
+
+void DifferencePlot::updateHighlight() {
+  if (!highlight_ || !result_) {
+    span_->hide();
+    return;
+  }
+  const QRectF area = chart_->plotArea();
+  const double a = std::clamp(toChart(highlight_->first, 0).x(), area.left(), area.right());
+  const double b = std::clamp(toChart(highlight_->second, 0).x(), area.left(), area.right());
+  span_->setRect(
+      QRectF(QPointF(std::min(a, b), area.top()), QPointF(std::max(a, b), area.bottom())));
+  span_->show();
 }
 
 double DifferencePlot::timeOfPathIndex(qint64 p) const {
@@ -355,56 +364,24 @@ bool DifferencePlot::exportImage(const QString& path, QString* error) const {
     return false;
   };
   if (!result_) return fail(tr("There is no plot to export: match the takes first."));
-  const QString suffix = QFileInfo(path).suffix().toLower();
-  if (suffix != QLatin1String("png") && suffix != QLatin1String("svg"))
-    return fail(tr("%1: choose a .png or .svg file name").arg(path));
-  // Laid out afresh at the export size (a docked plot may be short), then
-  // given back its on-screen geometry.
-  const QSize size = view_->size().expandedTo(QSize(1000, 500));
-  QSaveFile file(path);
-  if (!file.open(QIODevice::WriteOnly))
-    return fail(tr("%1: cannot write: %2").arg(path, file.errorString()));
-  const QRectF onScreen = chart_->geometry();
-  chart_->setGeometry(QRectF(QPointF(0, 0), QSizeF(size)));
-  chart_->layout()->activate();
-  auto draw = [&](QPainter& p, const QRectF& target) {
-    p.setRenderHint(QPainter::Antialiasing);
-    chart_->scene()->render(&p, target, chart_->sceneBoundingRect());
-  };
-  bool ok = true;
-  QString why;
-  if (suffix == QLatin1String("png")) {
-    // Twice the size in pixels: sharp when printed or put in a report.
-    QImage img(size * 2, QImage::Format_ARGB32_Premultiplied);
-    img.fill(Qt::white);
-    {
-      QPainter p(&img);
-      draw(p, QRectF(QPointF(0, 0), QSizeF(img.size())));
-    }
-    ok = img.save(&file, "PNG");
-    if (!ok) why = tr("%1: the image could not be encoded").arg(path);
-  } else {
-    QSvgGenerator svg;
-    svg.setOutputDevice(&file);
-    svg.setSize(size);
-    svg.setViewBox(QRect(QPoint(0, 0), size));
-    svg.setTitle(tr("Differences over time"));
-    QPainter p;
-    ok = p.begin(&svg);
-    if (ok) {
-      draw(p, QRectF(QPointF(0, 0), QSizeF(size)));
-      p.end();
-    } else {
-      why = tr("%1: the SVG could not be started").arg(path);
-    }
+  const std::filesystem::path file = QFile::encodeName(path).toStdString();
+  if (!report::imageFormatOf(file))
+    return fail(tr("%1: choose a .png, .svg or .pdf file name").arg(path));
+  // The curves shown here, drawn for handing over (ui/report): titled, with
+  // units, the full legend and the date, and no cursor line.
+  std::vector<int> markers;
+  bool mean = false;
+  for (int m : shownMarkers()) {
+    if (m == kMean)
+      mean = true;
+    else
+      markers.push_back(m);
   }
-  chart_->setGeometry(onScreen);
-  chart_->layout()->activate();
-  if (!ok) {
-    file.cancelWriting();
-    return fail(why);
+  try {
+    report::writePlot(file, report::differencesPlot(reportInput(result_), markers, mean));
+  } catch (const std::exception& e) {
+    return fail(QString::fromStdString(e.what()));
   }
-  if (!file.commit()) return fail(tr("%1: cannot write: %2").arg(path, file.errorString()));
   return true;
 }
 

@@ -15,11 +15,14 @@
 #include <QString>
 #include <QWidget>
 
+#include <optional>
+#include <utility>
 #include <vector>
 
 class QChart;
 class QChartView;
 class QGraphicsLineItem;
+class QGraphicsRectItem;
 class QLabel;
 class QLineSeries;
 class QListWidget;
@@ -60,13 +63,19 @@ class DifferencePlot : public QWidget {
   QChart* chart() const { return chart_; }
   QChartView* chartView() const { return view_; }
   QListWidget* markerList() const { return list_; }
+  // A span (seconds of the expert's clock) shaded over the plot: the finding
+  // picked in the Findings panel; nullopt clears.
+  void setHighlight(std::optional<std::pair<double, double>> span);
+  std::optional<std::pair<double, double>> highlight() const { return highlight_; }
   // The line's x in seconds, and whether it is shown (the cursor on our path).
   bool cursorLineVisible() const;
   double cursorLineTime() const { return lineTime_; }
   // Where the plot shows (t_s, mm), in chartView() viewport coordinates.
   QPoint viewportPosition(double t_s, double mm) const;
 
-  // PNG or SVG by the suffix of `path`, written atomically (QSaveFile).
+  // PNG, SVG or PDF by the suffix of `path`, the markers shown drawn for
+  // handing over (report::differencesPlot: titled, units, legend, date, no
+  // cursor line), written atomically.
   bool exportImage(const QString& path, QString* error = nullptr) const;
   // The differences of every marker along the path as CSV
   // (analysis/DifferenceTable.h), written atomically.
@@ -81,6 +90,7 @@ class DifferencePlot : public QWidget {
  private:
   void rebuildSeries();
   void updateCursorLine();
+  void updateHighlight();
   bool cursorOnOurPath() const;
   QPointF toChart(double t_s, double mm) const;
   void seekTo(const QPoint& viewportPos);
@@ -95,6 +105,8 @@ class DifferencePlot : public QWidget {
   QValueAxis* axisX_ = nullptr;
   QValueAxis* axisY_ = nullptr;
   QGraphicsLineItem* line_ = nullptr;
+  QGraphicsRectItem* span_ = nullptr;
+  std::optional<std::pair<double, double>> highlight_;
   QListWidget* list_ = nullptr;
   QLabel* empty_ = nullptr;
   double lineTime_ = 0.0;

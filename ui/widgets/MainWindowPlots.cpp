@@ -1,15 +1,29 @@
-// The main window's plot docks ("Differences over time" and "Cost matrix") and
-// their File > Export items, kept out of MainWindow.cpp. Both widgets observe
-// the cursor themselves; the window only feeds them each finished match and
-// clears them when a take changes.
+// The main window's plot docks ("Differences over time", "Joint angles",
+// "Cost matrix", and beside them "Findings") and their exports, kept out of
+// MainWindow.cpp. The plots observe the cursor themselves; the window feeds
+// them each finished match, clears them when a take changes, and turns a
+// click on a finding into the cursor at its span, its curve and span in the
+// plots and its markers ringed in the 3D view. Every export goes through
+// ui/report, the code `motiondiff-cli report` runs, so both write the same.
 #include "widgets/MainWindow.h"
 
+#include "analysis/ComparisonFindings.h"
+#include "model/AlignedCursor.h"
+#include "model/TakeDocument.h"
+#include "report/Describe.h"
+#include "report/PdfReport.h"
+#include "view/SceneView.h"
+#include "widgets/AnglePlot.h"
 #include "widgets/CostMatrixView.h"
 #include "widgets/DifferencePlot.h"
+#include "widgets/DisplayText.h"
+#include "widgets/FindingsPanel.h"
+#include "widgets/ReportExport.h"
 
 #include <QAction>
 #include <QDir>
 #include <QDockWidget>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
@@ -18,35 +32,94 @@
 
 namespace md::ui {
 
+namespace {
+
+// The coach's notes for the report: those pinned inside the aligned motion
+// of either take, with whose and when.
+std::vector<std::string> coachNotes(const TakeDocument& doc, const MatchResult& r) {
+  std::vector<std::string> out;
+  for (Role role : kRoles) {
+    const Segment& range = role == Role::Reference ? r.alignment.reference : r.alignment.target;
+    const double rate = role == Role::Reference ? r.reference_rate_hz
+                        : r.findings            ? r.findings->quantities.target_rate_hz
+                                                : 0.0;
+    for (const Note& n : doc.notes(role))
+      if (n.frame >= range.start && n.frame <= range.end)
+        out.push_back((role == Role::Reference ? "Expert, " : "Novice, ") +
+                      frameText(n.frame, rate).toStdString() + ": " + n.text);
+  }
+  return out;
+}
+
+}  // namespace
+
 void MainWindow::buildPlots() {
   plot_ = new DifferencePlot(cursor_, this);
   costView_ = new CostMatrixView(cursor_, this);
+  auto* angles = new AnglePlot(cursor_, this);
+  angles->setObjectName(QStringLiteral("anglePlot"));
+  auto* findings = new FindingsPanel(this);
+  findings->setObjectName(QStringLiteral("findingsPanel"));
   auto* plotDock = new QDockWidget(tr("Differences over time"), this);
   plotDock->setObjectName(QStringLiteral("differencesDock"));
   plotDock->setWidget(plot_);
+  auto* angleDock = new QDockWidget(tr("Joint angles"), this);
+  angleDock->setObjectName(QStringLiteral("anglesDock"));
+  angleDock->setWidget(angles);
   auto* costDock = new QDockWidget(tr("Cost matrix"), this);
   costDock->setObjectName(QStringLiteral("costMatrixDock"));
   costDock->setWidget(costView_);
+  auto* findingsDock = new QDockWidget(tr("Findings"), this);
+  findingsDock->setObjectName(QStringLiteral("findingsDock"));
+  findingsDock->setWidget(findings);
   addDockWidget(Qt::BottomDockWidgetArea, plotDock);
+  // Findings beside the plots (split before tabifying: a tabbed dock cannot split).
+  splitDockWidget(plotDock, findingsDock, Qt::Horizontal);
+  tabifyDockWidget(plotDock, angleDock);
   tabifyDockWidget(plotDock, costDock);
   plotDock->raise();
   // The 3D view stays the largest thing on screen; the coach drags for more.
   resizeDocks({plotDock}, {210}, Qt::Vertical);
+  resizeDocks({plotDock, findingsDock}, {640, 360}, Qt::Horizontal);
 
   QMenu* menu = exportMenu_;
-  QAction* table = menu->addAction(tr("Export difference &table\u2026"));
-  table->setObjectName(QStringLiteral("exportDifferenceTable"));
-  table->setStatusTip(tr("Every marker's difference along the aligned pair, as CSV"));
-  QAction* plotImage = menu->addAction(tr("Export difference &plot\u2026"));
-  plotImage->setObjectName(QStringLiteral("exportDifferencePlot"));
-  plotImage->setStatusTip(tr("The differences-over-time plot as PNG or SVG"));
-  QAction* costImage = menu->addAction(tr("Export &cost matrix\u2026"));
-  costImage->setObjectName(QStringLiteral("exportCostMatrix"));
-  costImage->setStatusTip(tr("The cost-matrix heat map with the path, as PNG"));
-  auto enable = [table, plotImage, costImage](bool on) {
-    for (QAction* a : {table, plotImage, costImage}) a->setEnabled(on);
+  auto add = [menu](const QString& text, const char* name, const QString& tip) {
+    QAction* a = menu->addAction(text);
+    a->setObjectName(QString::fromLatin1(name));
+    a->setStatusTip(tip);
+    return a;
   };
-  enable(false);
+  QAction* table = add(tr("Export difference &table\u2026"), "exportDifferenceTable",
+                       tr("Every marker's difference along the aligned pair, as CSV"));
+  QAction* plotImage = add(tr("Export difference &plot\u2026"), "exportDifferencePlot",
+                           tr("The differences-over-time plot as PNG, SVG or PDF"));
+  QAction* angleImage = add(tr("Export &joint-angle plot\u2026"), "exportAnglePlot",
+                            tr("Both dancers' angle of the joint shown, with the expert "
+                               "corridor, as PNG, SVG or PDF"));
+  QAction* costImage = add(tr("Export &cost matrix\u2026"), "exportCostMatrix",
+                           tr("The cost-matrix heat map with the path, as PNG, SVG or PDF"));
+  QAction* everything =
+      add(tr("Export &everything\u2026"), "exportEverything",
+          tr("Plots, values, findings, aligned motions, video and report into one folder, as "
+             "motiondiff-cli report writes them"));
+  // File > Export report… (PDF), right after the Export menu.
+  auto* reportAction = new QAction(tr("Export &report\u2026 (PDF)"), this);
+  reportAction->setObjectName(QStringLiteral("exportReport"));
+  reportAction->setStatusTip(
+      tr("The A4 report for the dancer: the takes, a key frame, the top "
+         "findings with their plots, your notes"));
+  {
+    const QList<QAction*> file = fileMenu_->actions();
+    const qsizetype at = file.indexOf(exportMenu_->menuAction());
+    fileMenu_->insertAction(at >= 0 && at + 1 < file.size() ? file[at + 1] : nullptr, reportAction);
+  }
+  const QList<QAction*> all = {table, plotImage, angleImage, costImage, everything, reportAction};
+  auto enable = [all](const MatchResultPtr& r) {
+    for (QAction* a : all) a->setEnabled(r != nullptr);
+    // What needs the findings waits for them.
+    for (QAction* a : {all[2], all[4], all[5]}) a->setEnabled(r && r->findings);
+  };
+  enable(nullptr);
 
   // Asks for a file name, then writes with `write` (bool(path, error*)).
   auto exportWith = [this](const QString& title, const QString& name, const QString& filter,
@@ -68,27 +141,107 @@ void MainWindow::buildPlots() {
     else
       reporter_(title, error);
   };
+  const QString images = tr("PNG image (*.png);;SVG drawing (*.svg);;PDF document (*.pdf)");
   connect(table, &QAction::triggered, this, [this, exportWith] {
     exportWith(tr("Export difference table"), QStringLiteral("differences.csv"),
                tr("CSV table (*.csv)"),
                [this](const QString& p, QString* e) { return plot_->exportTable(p, e); });
   });
-  connect(plotImage, &QAction::triggered, this, [this, exportWith] {
-    exportWith(tr("Export difference plot"), QStringLiteral("differences.png"),
-               tr("PNG image (*.png);;SVG drawing (*.svg)"),
+  connect(plotImage, &QAction::triggered, this, [this, exportWith, images] {
+    exportWith(tr("Export difference plot"), QStringLiteral("differences.png"), images,
                [this](const QString& p, QString* e) { return plot_->exportImage(p, e); });
   });
-  connect(costImage, &QAction::triggered, this, [this, exportWith] {
-    exportWith(tr("Export cost matrix"), QStringLiteral("cost-matrix.png"), tr("PNG image (*.png)"),
+  connect(angleImage, &QAction::triggered, this, [exportWith, images, angles] {
+    exportWith(tr("Export joint-angle plot"), QStringLiteral("angles.png"), images,
+               [angles](const QString& p, QString* e) { return angles->exportImage(p, e); });
+  });
+  connect(costImage, &QAction::triggered, this, [this, exportWith, images] {
+    exportWith(tr("Export cost matrix"), QStringLiteral("cost-matrix.png"), images,
                [this](const QString& p, QString* e) { return costView_->exportImage(p, e); });
   });
+  // The input of every report export: the last match and the coach's notes.
+  auto input = [this] {
+    report::ReportInput in = reportInput(session_->result());
+    if (const auto r = session_->result()) in.notes = coachNotes(*document_, *r);
+    return in;
+  };
+  connect(reportAction, &QAction::triggered, this, [this, exportWith, input] {
+    exportWith(tr("Export report"), QStringLiteral("report.pdf"), tr("PDF document (*.pdf)"),
+               [input](const QString& p, QString* e) {
+                 try {
+                   report::writeReportPdf(QFile::encodeName(p).toStdString(), input());
+                 } catch (const std::exception& x) {
+                   if (e) *e = QString::fromStdString(x.what());
+                   return false;
+                 }
+                 return true;
+               });
+  });
+  auto* exporter = new ReportExporter(this);
+  exporter->setObjectName(QStringLiteral("reportExporter"));
+  connect(everything, &QAction::triggered, this, [this, exporter, input] {
+    const QString dir =
+        QFileDialog::getExistingDirectory(this, tr("Export everything into a folder"), lastDir_);
+    if (dir.isEmpty()) return;
+    lastDir_ = dir;
+    QString error;
+    if (!exporter->start(input(), dir, {}, this, &error)) reporter_(tr("Export everything"), error);
+  });
+  connect(exporter, &ReportExporter::finished, this,
+          [this](bool ok, const QString& message, const QStringList& files) {
+            if (ok)
+              say(tr("Saved %n file(s)", nullptr, static_cast<int>(files.size())) +
+                      (message.isEmpty() ? QString() : QStringLiteral(" \u2014 ") + message),
+                  8000);
+            else if (message != tr("cancelled"))
+              reporter_(tr("Export everything"), message);
+          });
+
+  // A finding picked: the cursor to its span, its curve and span in the
+  // plots, its markers ringed on both dancers.
+  connect(findings, &FindingsPanel::findingActivated, this,
+          [this, findings, angles, plotDock, angleDock](int k) {
+            const MatchResultPtr r = findings->result();
+            const analysis::Finding* f = findings->finding(k);
+            if (!r || !f || r != session_->result()) return;
+            const std::vector<double> t = report::pathTimes(r->alignment, r->reference_rate_hz);
+            if (t.empty()) return;
+            const size_t a = std::min(f->first_point, t.size() - 1);
+            const size_t b = std::min(f->last_point, t.size() - 1);
+            plot_->setHighlight(std::pair{t[a], t[b]});
+            angles->setHighlight(report::Span{t[a], t[b]});
+            using analysis::Quantity;
+            if (f->quantity == Quantity::Angle) {
+              angles->setJoint(f->item);
+              angleDock->raise();
+            } else {
+              if (f->quantity == Quantity::Position || f->quantity == Quantity::Speed) {
+                const int m =
+                    r->findings->quantities.markers[static_cast<size_t>(f->item)].novice_marker;
+                QList<int> shown = plot_->shownMarkers();
+                if (m >= 0 && !shown.contains(m)) plot_->setShownMarkers(shown << m);
+              }
+              plotDock->raise();
+            }
+            const analysis::FindingMarkers hl =
+                analysis::findingMarkers(*r->findings, *f, *r->reference, *r->compared);
+            view_->setHighlightedMarkers(Role::Reference, hl.reference);
+            view_->setHighlightedMarkers(Role::Target, hl.novice);
+            cursor_->setStep(cursor_->stepOfPathIndex(static_cast<qint64>(a)));
+            say(QString::fromStdString(f->text), 0);
+          });
 
   // A new result, or none (a take changed: the old match no longer applies).
-  connect(session_, &Session::resultChanged, this, [this, enable](const MatchResultPtr& r) {
-    plot_->setResult(r);
-    costView_->setResult(r);
-    enable(r != nullptr);
-  });
+  connect(session_, &Session::resultChanged, this,
+          [this, enable, angles, findings](const MatchResultPtr& r) {
+            plot_->setResult(r);
+            costView_->setResult(r);
+            angles->setResult(r);
+            findings->setResult(r);
+            view_->setHighlightedMarkers(Role::Reference, {});
+            view_->setHighlightedMarkers(Role::Target, {});
+            enable(r);
+          });
 }
 
 }  // namespace md::ui

@@ -26,14 +26,42 @@ MatchOutcome runMatch(const MatchRequest& rq, const std::atomic<bool>& cancel,
     return out;
   }
   try {
-    out.result = std::make_shared<const MatchResult>(
-        analysis::compare(comparisonRequest(rq), {&cancel, progress}));
+    auto r = std::make_shared<MatchResult>();
+    static_cast<analysis::Comparison&>(*r) =
+        analysis::compare(comparisonRequest(rq), {&cancel, progress});
+    if (cancel.load()) throw match::Cancelled();
+    r->reference = rq.reference;
+    r->target = rq.target;
+    r->settings = rq.settings;
+    r->compared = rq.target;
+    // The findings, once per result: the comparison stands without them.
+    try {
+      const report::ComparisonAnalysis a =
+          report::analyse(rq.reference, rq.target, *r, rq.settings, rq.referenceSegments);
+      r->compared = a.compared;
+      r->findings = a.findings;
+    } catch (const std::exception& e) {
+      r->findings_error = e.what();
+    }
+    out.result = std::move(r);
   } catch (const match::Cancelled&) {
     out.cancelled = true;
   } catch (const std::exception& e) {
     out.error = e.what();
   }
   return out;
+}
+
+report::ReportInput reportInput(const std::shared_ptr<const MatchResult>& result) {
+  report::ReportInput in;
+  if (!result) return in;
+  in.reference = result->reference;
+  in.target = result->target;
+  in.compared = result->compared;
+  in.comparison = result;
+  in.findings = result->findings;
+  in.settings = result->settings;
+  return in;
 }
 
 }  // namespace md::ui

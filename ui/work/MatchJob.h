@@ -1,11 +1,14 @@
 // One "Match" of the GUI on a worker thread: analysis::compare, the one core
-// call `motiondiff-cli compare` makes too, with the takes kept alive by
-// shared pointers for as long as the worker runs. No Qt widgets here.
+// call `motiondiff-cli compare` makes too, then the findings of that
+// comparison (report::analyse, as `motiondiff-cli report`), with the takes
+// kept alive by shared pointers for as long as the worker runs. No Qt
+// widgets here.
 #pragma once
 
 #include "analysis/Comparison.h"
 #include "analysis/MatchSettings.h"
 #include "model/Role.h"
+#include "report/ReportInput.h"
 #include "segment/Segment.h"
 
 #include <atomic>
@@ -30,8 +33,15 @@ struct MatchRequest {
   analysis::MatchSettings settings;
 };
 
-// What the GUI shows of a match is exactly core's comparison.
-using MatchResult = analysis::Comparison;
+// What the GUI shows of a match is exactly core's comparison, with what the
+// findings and every export are made from, computed once on the worker.
+struct MatchResult : analysis::Comparison {
+  PreparedPtr reference, target;  // the takes compared (the novice as recorded)
+  PreparedPtr compared;           // the take aligned: target, or its mirrored copy
+  std::shared_ptr<const analysis::Findings> findings;  // null when they could not be made
+  std::string findings_error;                          // ... and why
+  analysis::MatchSettings settings;                    // the request's
+};
 using RankedTarget = analysis::RankedCandidate;
 
 inline constexpr int kCostMatrixSide = 512;
@@ -51,5 +61,9 @@ struct MatchOutcome {
 // total)` is called on the calling thread.
 MatchOutcome runMatch(const MatchRequest& request, const std::atomic<bool>& cancel,
                       const std::function<void(int done, int total)>& progress = {});
+
+// What the exports of `result` are made from (its comparison, takes and
+// findings); the coach's notes and the date are the caller's to add.
+report::ReportInput reportInput(const std::shared_ptr<const MatchResult>& result);
 
 }  // namespace md::ui
