@@ -49,6 +49,7 @@ int run(const std::vector<std::string>& argv) {
   const ComparedPair pair = comparedPair(a, matchSettings(a));
   const analysis::ComparisonRequest& rq = pair.request;
   const analysis::Comparison c = runCompare(rq);
+  reportLeftOut(c);
   if (a.flag("json")) {
     std::cout << json::write(comparisonJson(c, rq, static_cast<size_t>(top)), 1) << "\n";
     return kOk;

@@ -3,6 +3,7 @@
 // findings of that comparison, and every export through ui/report, the
 // GUI's code path. Qt runs on its offscreen platform: no display needed.
 #include "ComparePair.h"
+#include "ComparisonOutput.h"
 #include "MatchArgs.h"
 #include "ReportArgs.h"
 #include "RunCommand.h"
@@ -76,6 +77,7 @@ int runReport(const std::vector<std::string>& argv) {
   const analysis::MatchSettings settings = matchSettings(a);
   const ComparedPair pair = comparedPair(a, settings);
   const auto comparison = std::make_shared<const analysis::Comparison>(runCompare(pair.request));
+  reportLeftOut(*comparison);
 
   const auto qt = startQt();
   report::ReportInput in;

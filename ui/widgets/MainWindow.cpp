@@ -5,12 +5,15 @@
 #include "analysis/PreparedTake.h"
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
+#include "model/Autosave.h"
 #include "model/Playback.h"
 #include "model/TakeDocument.h"
 #include "view/SceneView.h"
 #include "widgets/AboutDialog.h"
+#include "widgets/AlignedTimeline.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/DisplayText.h"
+#include "widgets/MarkerMappingDialog.h"
 #include "widgets/TakeLegend.h"
 #include "widgets/TimelineSlider.h"
 
@@ -74,6 +77,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   lastDir_ = QStringLiteral(MOTIONDIFF_DEMO_DIR);
   if (!QFileInfo(lastDir_).isDir()) lastDir_ = QDir::homePath();
 
+  autosave_ = new Autosave(session_, QString(), 0, this);  // off until enableAutosave()
   buildUi();
   buildMenus();
   buildProjectActions();
@@ -227,6 +231,8 @@ void MainWindow::buildUi() {
   frameStatus_->setContentsMargins(14, 0, 14, 4);
   frameStatus_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   frameStatus_->setStyleSheet(QStringLiteral("color: palette(mid);"));
+  // Never widens the window (its text changes every frame).
+  frameStatus_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Fixed);
   col->addWidget(frameStatus_);
   setCentralWidget(central);
 
@@ -352,6 +358,13 @@ void MainWindow::buildMenus() {
   QMenu* analysis = menuBar()->addMenu(tr("&Analysis"));
   analysis->addAction(matchAction_);
   analysis->addAction(cancelAction_);
+  analysis->addSeparator();
+  mapMarkersAction_ =
+      analysis->addAction(tr("Map the take's &markers\u2026"), this, [this] { mapMarkers(); });
+  mapMarkersAction_->setObjectName(QStringLiteral("mapMarkersAction"));
+  mapMarkersAction_->setStatusTip(
+      tr("Tell MotionDiff which of the active take's markers are the pelvis (and name them): "
+         "saved as your own marker set and used for takes with these labels"));
 
   QMenu* play = playMenu_ = menuBar()->addMenu(tr("&Playback"));
   play->setObjectName(QStringLiteral("playbackMenu"));
@@ -382,6 +395,33 @@ void MainWindow::openTake(Role role, const QString& path, const QString& segment
 }
 
 void MainWindow::setErrorReporter(ErrorReporter reporter) { reporter_ = std::move(reporter); }
+
+void MainWindow::setUserMarkerSetFolder(const QString& folder) {
+  session_->loader()->setUserMarkerSetFolder(folder);
+}
+
+bool MainWindow::mapMarkers(std::optional<Role> which) {
+  const Role role = which ? *which : alignedTimeline_->activeRole();
+  const PreparedPtr p = document_->prepared(role);
+  if (!p) return false;
+  QString folder = session_->loader()->userMarkerSetFolder();
+  if (folder.isEmpty()) folder = MarkerMappingDialog::defaultFolder();
+  QStringList labels;
+  for (const auto& n : p->take.names) labels << QString::fromStdString(n);
+  MarkerMappingDialog dialog(labels, folder, this);
+  dialog.setWindowTitle(tr("Map the %1 take's markers").arg(roleTitle(role).toLower()));
+  if (mappingShown_) mappingShown_(dialog);  // tests fill it in
+  if (dialog.result() != QDialog::Accepted && dialog.exec() != QDialog::Accepted) return false;
+  if (dialog.savedFile().isEmpty() || !mayReplace(role)) return false;
+  // The same file again: the loader now finds the coach's set for its labels.
+  session_->loader()->setUserMarkerSetFolder(folder);
+  say(tr("Saved your marker set %1; reopening %2 with it")
+          .arg(QDir::toNativeSeparators(dialog.savedFile()),
+               QFileInfo(document_->path(role)).fileName()),
+      8000);
+  openTake(role, document_->path(role));
+  return true;
+}
 
 void MainWindow::chooseAndOpen(Role role) {
   const QString path = QFileDialog::getOpenFileName(
@@ -499,6 +539,7 @@ bool MainWindow::selectReferenceSegment(const QString& label) {
 }
 
 void MainWindow::updateActions() {
+  mapMarkersAction_->setEnabled(document_->has(Role::Reference) || document_->has(Role::Target));
   const bool running = session_->matcher()->isRunning();
   const bool canMatch = document_->hasModel(Role::Reference) && document_->hasModel(Role::Target);
   matchAction_->setEnabled(canMatch && !running);

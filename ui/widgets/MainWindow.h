@@ -28,8 +28,10 @@ namespace md::ui {
 
 class AlignedCursor;
 class AlignedTimeline;
+class Autosave;
 class Playback;  // Timelines (MainWindowTimeline.cpp)
 class ComparePanel;
+class MarkerMappingDialog;
 class CostMatrixView;
 class DifferencePlot;
 class SceneView;
@@ -56,6 +58,17 @@ class MainWindow : public QMainWindow {
   // `segments`: the take's segment file (empty: PATH.csv beside it, if any).
   void openTake(Role role, const QString& path, const QString& segments = {});
   void setErrorReporter(ErrorReporter reporter);
+  // Where the coach's own marker sets live (the mapping dialog saves there,
+  // loading looks there); empty: none. restoreSettings() sets the user's
+  // config folder; tests set their own.
+  void setUserMarkerSetFolder(const QString& folder);
+  // Opens the mapping dialog for `role` (default: the timeline's active
+  // track); once saved, the take is opened again with the new set. Tests
+  // install `shown` to fill the dialog in and save it without a click.
+  bool mapMarkers(std::optional<Role> role = std::nullopt);
+  void setMappingShown(std::function<void(MarkerMappingDialog&)> shown) {
+    mappingShown_ = std::move(shown);
+  }
 
   // The whole window as the user sees it, the GL view included (QWidget::grab
   // alone may leave the OpenGL area empty).
@@ -63,6 +76,18 @@ class MainWindow : public QMainWindow {
   bool saveScreenshot(const QString& path, QString* error = nullptr);
 
   Session* session() const { return session_; }
+  Autosave* autosave() const { return autosave_; }
+  // Crash safety (model/Autosave.h): recovery files in `folder` every
+  // `interval_ms` while something is unsaved; "" turns it off (the default:
+  // tests that do not test it never write).
+  void enableAutosave(const QString& folder, int interval_ms);
+  // After a crash: offers to restore each session left in the autosave
+  // folder (RestoreQuestion; the default asks with a message box). A file
+  // that cannot be restored is reported and set aside. Returns whether a
+  // session was restored.
+  using RestoreQuestion = std::function<bool(const QString& savedAt, const QString& project)>;
+  void setRestoreQuestion(RestoreQuestion q) { restoreQuestion_ = std::move(q); }
+  bool offerRecovery();
   TakeDocument* document() const { return session_->document(); }
   AlignedCursor* cursor() const { return session_->cursor(); }
   TakeLoader* loader() const { return session_->loader(); }
@@ -165,6 +190,9 @@ class MainWindow : public QMainWindow {
   void updateActions();
 
   Session* session_ = nullptr;
+  Autosave* autosave_ = nullptr;
+  RestoreQuestion restoreQuestion_;
+  QString suggestedProject_;          // where a restored session came from (Save proposes it)
   TakeDocument* document_ = nullptr;  // session_'s, for brevity
   AlignedCursor* cursor_ = nullptr;   // session_'s
   SceneView* view_ = nullptr;
@@ -182,6 +210,8 @@ class MainWindow : public QMainWindow {
   DifferencePlot* plot_ = nullptr;
   CostMatrixView* costView_ = nullptr;
   QAction* matchAction_ = nullptr;
+  QAction* mapMarkersAction_ = nullptr;
+  std::function<void(MarkerMappingDialog&)> mappingShown_;
   QAction* cancelAction_ = nullptr;
   QComboBox* speed_ = nullptr;
   QString lastDir_;
