@@ -1,7 +1,7 @@
 # QtTest GUI tests: one executable per file. They draw the 3D view, so the
 # test command runs ctest under `xvfb-run -a` (packaging/test.sh).
 find_package(Qt6 REQUIRED COMPONENTS Test Widgets)
-# test_video writes and reads test videos itself. Components listed, or
+# test_video writes and reads test videos itself, test_report decodes the report's. Components listed, or
 # OpenCV_LIBS pulls highgui which links Qt5 (platform.md).
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 file(GLOB _uitests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
@@ -12,7 +12,7 @@ foreach(src IN LISTS _uitests)
   set(exe ui_${name})
   add_executable(${exe} ${src})
   target_link_libraries(${exe} PRIVATE motiondiff_ui Qt6::Test)
-  if(name STREQUAL "test_video")
+  if(name STREQUAL "test_video" OR name STREQUAL "test_report")
     target_link_libraries(${exe} PRIVATE ${OpenCV_LIBS})
   endif()
   target_include_directories(${exe} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

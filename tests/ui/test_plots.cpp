@@ -306,16 +306,32 @@ class TestPlots : public QObject {
     QVERIFY2(view->exportImage(heat, &error), qPrintable(error));
     const QImage heatImg(heat);
     QVERIFY(heatImg.width() >= 800 && heatImg.height() >= 600);
+    // PDF for every plot, SVG for the cost matrix too.
+    for (const char* name : {"plot.pdf", "cost.svg", "cost.pdf"}) {
+      const QString path = dir_.filePath(QString::fromLatin1(name));
+      const bool ok = QString::fromLatin1(name).startsWith(QLatin1String("plot"))
+                          ? plot->exportImage(path, &error)
+                          : view->exportImage(path, &error);
+      QVERIFY2(ok, qPrintable(error));
+      QFile f(path);
+      QVERIFY(f.open(QIODevice::ReadOnly));
+      const QByteArray bytes = f.readAll();
+      if (path.endsWith(QLatin1String(".pdf")))
+        QVERIFY(bytes.startsWith("%PDF-") && bytes.trimmed().endsWith("%%EOF") &&
+                bytes.count("/Type /Page\n") == 1);
+      else
+        QVERIFY(QSvgRenderer(path).isValid());
+    }
 
     // Refusals: a clear message, no file.
     QVERIFY(!plot->exportImage(dir_.filePath(QStringLiteral("plot.bmp")), &error));
     QVERIFY(error.contains(QLatin1String(".png")));
-    QVERIFY(!view->exportImage(dir_.filePath(QStringLiteral("cost.svg")), &error));
-    QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("cost.svg"))));
+    QVERIFY(!view->exportImage(dir_.filePath(QStringLiteral("cost.bmp")), &error));
+    QVERIFY(!QFile::exists(dir_.filePath(QStringLiteral("cost.bmp"))));
     QVERIFY(!plot->exportTable(QStringLiteral("/nonexistent/dir/t.csv"), &error));
     QVERIFY2(error.contains(QLatin1String("/nonexistent/dir/t.csv")), qPrintable(error));
     // Only the files asked for: no temporaries left behind.
-    QCOMPARE(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden).size(), 4);
+    QCOMPARE(QDir(dir_.path()).entryList(QDir::Files | QDir::Hidden).size(), 7);
   }
 
   void aWholeTakeMatchIsReducedForDrawing() {

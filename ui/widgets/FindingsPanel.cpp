@@ -98,6 +98,9 @@ void FindingsPanel::setResult(MatchResultPtr result) {
       F.corridor
           ? tr("judged against the expert's own %1 performances").arg(F.corridor->performances)
           : tr("judged against fixed thresholds (one expert performance)");
+  // Said in the heading, not only the tooltip: they change what left and right mean.
+  if (F.mirrored) how += tr("; the novice mirrored, their left as the expert's right");
+  if (F.size_normalised) how += tr("; body sizes normalised");
   heading_->setText(F.findings.empty()
                         ? tr("No finding: the novice stays within what the expert varies by "
                              "(%1).")

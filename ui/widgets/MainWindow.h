@@ -32,8 +32,11 @@ class Autosave;
 class Playback;  // Timelines (MainWindowTimeline.cpp)
 class ComparePanel;
 class MarkerMappingDialog;
+class AnglePlot;  // Plots and findings (MainWindowPlots.cpp)
 class CostMatrixView;
 class DifferencePlot;
+class FindingsPanel;
+class ReportExporter;
 class SceneView;
 class TakeDocument;
 class TakeLegend;
@@ -104,6 +107,14 @@ class MainWindow : public QMainWindow {
   ComparePanel* comparePanel() const { return panel_; }
   DifferencePlot* differencePlot() const { return plot_; }
   CostMatrixView* costMatrixView() const { return costView_; }
+  AnglePlot* anglePlot() const { return angles_; }
+  FindingsPanel* findingsPanel() const { return findings_; }
+  ReportExporter* reportExporter() const { return exporter_; }
+  // What File > Export report… and Export > Everything write once a file or
+  // folder is chosen, on the exporter's worker (its finished signal tells
+  // the end): the last match with the coach's notes in its span.
+  bool exportEverything(const QString& dir, QString* error = nullptr);
+  bool exportReport(const QString& file, QString* error = nullptr);
   QAction* matchAction() const { return matchAction_; }
   QAction* cancelAction() const { return cancelAction_; }
   QComboBox* speedCombo() const { return speed_; }
@@ -209,6 +220,9 @@ class MainWindow : public QMainWindow {
   ComparePanel* panel_ = nullptr;
   DifferencePlot* plot_ = nullptr;
   CostMatrixView* costView_ = nullptr;
+  AnglePlot* angles_ = nullptr;
+  FindingsPanel* findings_ = nullptr;
+  ReportExporter* exporter_ = nullptr;
   QAction* matchAction_ = nullptr;
   QAction* mapMarkersAction_ = nullptr;
   std::function<void(MarkerMappingDialog&)> mappingShown_;

@@ -56,9 +56,9 @@ std::vector<std::string> coachNotes(const TakeDocument& doc, const MatchResult& 
 void MainWindow::buildPlots() {
   plot_ = new DifferencePlot(cursor_, this);
   costView_ = new CostMatrixView(cursor_, this);
-  auto* angles = new AnglePlot(cursor_, this);
+  auto* angles = angles_ = new AnglePlot(cursor_, this);
   angles->setObjectName(QStringLiteral("anglePlot"));
-  auto* findings = new FindingsPanel(this);
+  auto* findings = findings_ = new FindingsPanel(this);
   findings->setObjectName(QStringLiteral("findingsPanel"));
   auto* plotDock = new QDockWidget(tr("Differences over time"), this);
   plotDock->setObjectName(QStringLiteral("differencesDock"));
@@ -159,33 +159,25 @@ void MainWindow::buildPlots() {
     exportWith(tr("Export cost matrix"), QStringLiteral("cost-matrix.png"), images,
                [this](const QString& p, QString* e) { return costView_->exportImage(p, e); });
   });
-  // The input of every report export: the last match and the coach's notes.
-  auto input = [this] {
-    report::ReportInput in = reportInput(session_->result());
-    if (const auto r = session_->result()) in.notes = coachNotes(*document_, *r);
-    return in;
-  };
-  connect(reportAction, &QAction::triggered, this, [this, exportWith, input] {
-    exportWith(tr("Export report"), QStringLiteral("report.pdf"), tr("PDF document (*.pdf)"),
-               [input](const QString& p, QString* e) {
-                 try {
-                   report::writeReportPdf(QFile::encodeName(p).toStdString(), input());
-                 } catch (const std::exception& x) {
-                   if (e) *e = QString::fromStdString(x.what());
-                   return false;
-                 }
-                 return true;
-               });
-  });
-  auto* exporter = new ReportExporter(this);
+  auto* exporter = exporter_ = new ReportExporter(this);
   exporter->setObjectName(QStringLiteral("reportExporter"));
-  connect(everything, &QAction::triggered, this, [this, exporter, input] {
+  connect(everything, &QAction::triggered, this, [this] {
     const QString dir =
         QFileDialog::getExistingDirectory(this, tr("Export everything into a folder"), lastDir_);
     if (dir.isEmpty()) return;
     lastDir_ = dir;
     QString error;
-    if (!exporter->start(input(), dir, {}, this, &error)) reporter_(tr("Export everything"), error);
+    if (!exportEverything(dir, &error)) reporter_(tr("Export everything"), error);
+  });
+  connect(reportAction, &QAction::triggered, this, [this] {
+    QString path = QFileDialog::getSaveFileName(
+        this, tr("Export report"), QDir(lastDir_).filePath(QStringLiteral("report.pdf")),
+        tr("PDF document (*.pdf)"));
+    if (path.isEmpty()) return;
+    if (QFileInfo(path).suffix().isEmpty()) path += QStringLiteral(".pdf");
+    lastDir_ = QFileInfo(path).absolutePath();
+    QString error;
+    if (!exportReport(path, &error)) reporter_(tr("Export report"), error);
   });
   connect(exporter, &ReportExporter::finished, this,
           [this](bool ok, const QString& message, const QStringList& files) {
@@ -194,7 +186,7 @@ void MainWindow::buildPlots() {
                       (message.isEmpty() ? QString() : QStringLiteral(" \u2014 ") + message),
                   8000);
             else if (message != tr("cancelled"))
-              reporter_(tr("Export everything"), message);
+              reporter_(tr("Export"), message);
           });
 
   // A finding picked: the cursor to its span, its curve and span in the
@@ -242,6 +234,21 @@ void MainWindow::buildPlots() {
             view_->setHighlightedMarkers(Role::Target, {});
             enable(r);
           });
+}
+
+// The input of every report export: the last match and the coach's notes.
+static report::ReportInput exportInput(const Session& session, const TakeDocument& doc) {
+  report::ReportInput in = reportInput(session.result());
+  if (const auto r = session.result()) in.notes = coachNotes(doc, *r);
+  return in;
+}
+
+bool MainWindow::exportEverything(const QString& dir, QString* error) {
+  return exporter_->start(exportInput(*session_, *document_), dir, {}, this, error);
+}
+
+bool MainWindow::exportReport(const QString& file, QString* error) {
+  return exporter_->startPdf(exportInput(*session_, *document_), file, {}, this, error);
 }
 
 }  // namespace md::ui

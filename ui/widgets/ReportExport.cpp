@@ -28,6 +28,42 @@ ReportExporter::~ReportExporter() {
 
 bool ReportExporter::start(const report::ReportInput& in, const QString& dir,
                            report::ReportOptions options, QWidget* dialogParent, QString* error) {
+  if (options.formats.count(report::Format::Mp4)) {
+    try {
+      report::validate(options.video);
+    } catch (const std::exception& e) {
+      if (error) *error = QString::fromStdString(e.what());
+      return false;
+    }
+  }
+  const std::filesystem::path folder = QFile::encodeName(dir).toStdString();
+  return launch(
+      in, tr("Export everything"), tr("Writing the report files\u2026"),
+      [in, folder, options](const report::VideoControl& control) {
+        report::ReportOptions o = options;
+        o.video_control = control;
+        return report::writeReport(in, folder, o);
+      },
+      dialogParent, error);
+}
+
+bool ReportExporter::startPdf(const report::ReportInput& in, const QString& file,
+                              report::PdfOptions options, QWidget* dialogParent, QString* error) {
+  const std::filesystem::path path = QFile::encodeName(file).toStdString();
+  return launch(
+      in, tr("Export report"), tr("Writing the report\u2026"),
+      [in, path, options](const report::VideoControl&) {
+        report::WrittenReport w;
+        report::writeReportPdf(path, in, options);
+        w.files.push_back(path);
+        return w;
+      },
+      dialogParent, error);
+}
+
+bool ReportExporter::launch(const report::ReportInput& in, const QString& title,
+                            const QString& label, Work work, QWidget* dialogParent,
+                            QString* error) {
   auto fail = [&](const QString& why) {
     if (error) *error = why;
     return false;
@@ -35,7 +71,6 @@ bool ReportExporter::start(const report::ReportInput& in, const QString& dir,
   if (running_) return fail(tr("An export is already running."));
   try {
     report::requireComplete(in);
-    if (options.formats.count(report::Format::Mp4)) report::validate(options.video);
   } catch (const std::exception& e) {
     return fail(QString::fromStdString(e.what()));
   }
@@ -43,17 +78,18 @@ bool ReportExporter::start(const report::ReportInput& in, const QString& dir,
   job_ = job;
   running_ = true;
   if (dialogParent) {
-    dialog_ =
-        new QProgressDialog(tr("Writing the report files\u2026"), tr("Cancel"), 0, 0, dialogParent);
-    dialog_->setWindowTitle(tr("Export everything"));
+    // A busy bar until the video reports its frames.
+    dialog_ = new QProgressDialog(label, tr("Cancel"), 0, 0, dialogParent);
+    dialog_->setWindowTitle(title);
     dialog_->setMinimumDuration(300);
     dialog_->setAutoClose(false);
     dialog_->setAutoReset(false);
     connect(dialog_, &QProgressDialog::canceled, this, &ReportExporter::cancel);
   }
-  options.video_control.cancel = &job->cancel;
+  report::VideoControl control;
+  control.cancel = &job->cancel;
   QPointer<ReportExporter> self(this);
-  options.video_control.progress = [self](int done, int total) {
+  control.progress = [self](int done, int total) {
     // From the worker: shown by the GUI thread.
     QMetaObject::invokeMethod(
         self.data(),
@@ -67,7 +103,6 @@ bool ReportExporter::start(const report::ReportInput& in, const QString& dir,
         },
         Qt::QueuedConnection);
   };
-  const std::filesystem::path folder = QFile::encodeName(dir).toStdString();
   auto* watcher = new QFutureWatcher<void>(this);
   connect(watcher, &QFutureWatcher<void>::finished, this, [this, watcher, job] {
     watcher->deleteLater();
@@ -85,9 +120,9 @@ bool ReportExporter::start(const report::ReportInput& in, const QString& dir,
     else
       emit finished(true, notes.join(QLatin1Char('\n')), files);
   });
-  job->future = QtConcurrent::run([job, in, folder, options] {
+  job->future = QtConcurrent::run([job, work = std::move(work), control] {
     try {
-      job->written = report::writeReport(in, folder, options);
+      job->written = work(control);
     } catch (const match::Cancelled&) {
       job->cancelled = true;
     } catch (const std::exception& e) {
