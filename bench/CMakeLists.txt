@@ -1,6 +1,13 @@
 # Google Benchmark programs: one per file. Figures go into docs/performance.md.
 find_package(benchmark REQUIRED)
 file(GLOB _bench CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# bench_report draws with Qt (the report library comes with the GUI) and has its own main.
+list(REMOVE_ITEM _bench ${CMAKE_CURRENT_SOURCE_DIR}/bench_report.cpp)
+if(MOTIONDIFF_BUILD_GUI)
+  add_executable(bench_report bench_report.cpp)
+  target_link_libraries(bench_report PRIVATE motiondiff_report benchmark::benchmark)
+  target_compile_definitions(bench_report PRIVATE MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}")
+endif()
 foreach(src IN LISTS _bench)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
