@@ -20,11 +20,13 @@
 #include "report/PdfReport.h"
 #include "report/Plots.h"
 #include "widgets/AnglePlot.h"
+#include "widgets/CostMatrixView.h"
 #include "widgets/DifferencePlot.h"
 #include "widgets/FindingsPanel.h"
 #include "widgets/ReportExport.h"
 
 #include <QComboBox>
+#include <QDate>
 #include <QDockWidget>
 #include <QFile>
 #include <QListWidget>
@@ -246,6 +248,21 @@ class TestReport : public QObject {
     }
     QCOMPARE(QImage(dir_.filePath(QStringLiteral("angle-a.png"))),
              QImage(dir_.filePath(QStringLiteral("angle-b.png"))));
+    // And so the differences plot and the cost matrix.
+    for (const char* stem : {"diff", "cost"}) {
+      const QString a = dir_.filePath(QLatin1String(stem) + QStringLiteral("-a.png"));
+      const QString b = dir_.filePath(QLatin1String(stem) + QStringLiteral("-b.png"));
+      auto write = [&](const QString& path) {
+        return QLatin1String(stem) == QLatin1String("diff")
+                   ? w_->differencePlot()->exportImage(path, &error)
+                   : w_->costMatrixView()->exportImage(path, &error);
+      };
+      w_->cursor()->setStep(w_->cursor()->stepOfPathIndex(2));
+      QVERIFY2(write(a), qPrintable(error));
+      w_->cursor()->setStep(w_->cursor()->stepOfPathIndex(static_cast<qint64>(mid)));
+      QVERIFY2(write(b), qPrintable(error));
+      QCOMPARE(readAll(a), readAll(b));
+    }
   }
 
   void exportReportRunsOnTheWorker() {
@@ -300,6 +317,22 @@ class TestReport : public QObject {
       } else if (name.endsWith(QLatin1String(".svg"))) {
         QSvgRenderer svg(path);
         QVERIFY2(svg.isValid() && svg.defaultSize().width() > 0, qPrintable(name));
+        // Ready for a coach: the takes and the motion in the title, axes
+        // with their units, a legend, the date.
+        const QString text = QString::fromUtf8(readAll(path));
+        const QString today = QDate::currentDate().toString(Qt::ISODate);
+        for (const QString& want : {QStringLiteral("15.c3d"), QStringLiteral("ll_qq_02_2.c3d"),
+                                    QStringLiteral("motion C-10"), QStringLiteral("Made ") + today})
+          QVERIFY2(text.contains(want), qPrintable(name + QStringLiteral(": no ") + want));
+        const QString unit = name.startsWith(QLatin1String("angles")) ? QStringLiteral("degrees")
+                             : name.startsWith(QLatin1String("cost")) ? QStringLiteral("mm/s")
+                                                                      : QStringLiteral(", mm");
+        QVERIFY2(text.contains(unit), qPrintable(name + QStringLiteral(": no unit ") + unit));
+        const QString legend = name.startsWith(QLatin1String("angles")) ? QStringLiteral(">expert<")
+                               : name.startsWith(QLatin1String("cost"))
+                                   ? QStringLiteral(">warping path")
+                                   : QStringLiteral(">mean of all markers<");
+        QVERIFY2(text.contains(legend), qPrintable(name + QStringLiteral(": no legend")));
         ++svgs;
       } else if (name.endsWith(QLatin1String(".pdf"))) {
         const int pages = pdfPages(path);
