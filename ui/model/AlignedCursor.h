@@ -43,6 +43,15 @@ class AlignedCursor : public QObject {
   void clearAlignment();
   bool isAligned() const { return !path_.empty(); }
   const Path& path() const { return path_; }
+  // Whether the cursor walks `path` (a WarpingPath: same length and ends). A
+  // view's result may arrive while the cursor still has the previous alignment.
+  template <class OtherPath>
+  bool follows(const OtherPath& path) const {
+    return isAligned() && !path.empty() && path_.size() == path.size() &&
+           path_.front().first == path.front().first &&
+           path_.front().second == path.front().second && path_.back().first == path.back().first &&
+           path_.back().second == path.back().second;
+  }
   qint64 alignedStart(Role role) const { return start_[index(role)]; }
 
   qint64 stepCount() const { return stepCount_; }  // 0 when no take is set

@@ -103,13 +103,7 @@ QRectF AnglePlot::plotArea() const {
 QPointF AnglePlot::position(double t_s, double degrees) const { return frame_.map(t_s, degrees); }
 
 bool AnglePlot::cursorOnOurPath() const {
-  if (!result_ || !cursor_->isAligned()) return false;
-  const auto& ours = result_->alignment.path;
-  const auto& theirs = cursor_->path();
-  return !ours.empty() && theirs.size() == ours.size() &&
-         theirs.front().first == ours.front().first &&
-         theirs.front().second == ours.front().second && theirs.back().first == ours.back().first &&
-         theirs.back().second == ours.back().second;
+  return result_ && cursor_->follows(result_->alignment.path);
 }
 
 void AnglePlot::onStep() {

@@ -95,14 +95,7 @@ qint64 CostMatrixView::nearestPathIndex(const QPointF& pos) const {
 }
 
 bool CostMatrixView::cursorOnOurPath() const {
-  // The cursor may still hold the previous alignment when our result arrives.
-  if (!result_ || !cursor_->isAligned()) return false;
-  const auto& ours = result_->alignment.path;
-  const auto& theirs = cursor_->path();
-  return !ours.empty() && theirs.size() == ours.size() &&
-         theirs.front().first == ours.front().first &&
-         theirs.front().second == ours.front().second && theirs.back().first == ours.back().first &&
-         theirs.back().second == ours.back().second;
+  return result_ && cursor_->follows(result_->alignment.path);
 }
 
 QRect CostMatrixView::markerRect(qint64 p) const {

@@ -295,15 +295,7 @@ qint64 DifferencePlot::pathIndexAtTime(double t) const {
 }
 
 bool DifferencePlot::cursorOnOurPath() const {
-  // The cursor may still carry the previous alignment when our result
-  // arrives; its path must be ours before its index means anything here.
-  if (!result_ || !cursor_->isAligned()) return false;
-  const auto& ours = result_->alignment.path;
-  const auto& theirs = cursor_->path();
-  return theirs.size() == ours.size() && !ours.empty() &&
-         theirs.front().first == ours.front().first &&
-         theirs.front().second == ours.front().second && theirs.back().first == ours.back().first &&
-         theirs.back().second == ours.back().second;
+  return result_ && cursor_->follows(result_->alignment.path);
 }
 
 // By the axes' ranges, which hold with or without series (QChart::mapToPosition
