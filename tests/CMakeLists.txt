@@ -29,6 +29,9 @@ if(_app_tests)
     MD_SHARED_DATA="${MOTIONDIFF_SHARED_DATA}" MD_TEST_DATA="${MD_TEST_DATA}"
     MD_SOURCE_DIR="${CMAKE_SOURCE_DIR}" MD_CLI="$<TARGET_FILE:motiondiff-cli>")
   add_dependencies(test_cli motiondiff-cli)
+  if(TARGET motiondiff-report)  # `motiondiff-cli report` runs it (built with the GUI)
+    add_dependencies(test_cli motiondiff-report)
+  endif()
   gtest_discover_tests(test_cli DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endif()
 

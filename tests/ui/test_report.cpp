@@ -29,6 +29,7 @@
 #include <QDate>
 #include <QDockWidget>
 #include <QFile>
+#include <QLabel>
 #include <QListWidget>
 #include <QProcess>
 #include <QSvgRenderer>
@@ -110,6 +111,11 @@ class TestReport : public QObject {
  private slots:
   void initTestCase() {
     QVERIFY(dir_.isValid());
+    // For a look at the window and the exported files: MD_KEEP_TEST_OUTPUT=1 keeps them.
+    if (qEnvironmentVariableIsSet("MD_KEEP_TEST_OUTPUT")) {
+      dir_.setAutoRemove(false);
+      qInfo("output kept in %s", qPrintable(dir_.path()));
+    }
     w_ = std::make_unique<MainWindow>();
     w_->setErrorReporter([this](const QString&, const QString& text) { reported_ << text; });
     w_->resize(1400, 900);
@@ -143,6 +149,11 @@ class TestReport : public QObject {
                   .contains(QString::fromStdString(F[k].text)));
       if (k > 0) QVERIFY(F[k - 1].severity >= F[k].severity);
     }
+    // The heading keeps all its lines above the list in the low dock.
+    auto* heading = panel->findChild<QLabel*>();
+    QVERIFY(heading);
+    QVERIFY(heading->height() >= heading->heightForWidth(heading->width()));
+    QVERIFY(panel->list()->y() >= heading->geometry().bottom());
     // The heading says how the pair was judged (mirrored here).
     QVERIFY2(panel->heading().contains(QLatin1String("mirror"), Qt::CaseInsensitive),
              qPrintable(panel->heading()));
@@ -186,6 +197,7 @@ class TestReport : public QObject {
     }
     // The rings are drawn in the 3D view: its yellow is there.
     const QImage shot = w_->sceneView()->grabFramebuffer();
+    if (!dir_.autoRemove()) w_->grab().save(dir_.filePath(QStringLiteral("window.png")));
     QVERIFY(md::test::countHue(shot, md::ui::SceneView::highlightColor()) > 20);
   }
 

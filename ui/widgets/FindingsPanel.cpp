@@ -55,6 +55,7 @@ FindingsPanel::FindingsPanel(QWidget* parent) : QWidget(parent) {
   heading_ = new QLabel(tr("No match yet: the findings of a match appear here."));
   heading_->setWordWrap(true);
   list_ = new QListWidget;
+  list_->setMinimumHeight(40);
   list_->setObjectName(QStringLiteral("findingsList"));
   list_->setWordWrap(true);
   list_->setAlternatingRowColors(true);
@@ -85,12 +86,14 @@ void FindingsPanel::setResult(MatchResultPtr result) {
   if (!result_) {
     heading_->setText(tr("No match yet: the findings of a match appear here."));
     heading_->setToolTip({});
+    fitHeading();
     return;
   }
   if (!result_->findings) {
     heading_->setText(tr("The findings of this match could not be made: %1")
                           .arg(QString::fromStdString(result_->findings_error)));
     heading_->setToolTip({});
+    fitHeading();
     return;
   }
   const analysis::Findings& F = *result_->findings;
@@ -111,6 +114,7 @@ void FindingsPanel::setResult(MatchResultPtr result) {
   QStringList notes;
   for (const auto& n : F.notes) notes << QString::fromStdString(n);
   heading_->setToolTip(notes.join(QLatin1Char('\n')));
+  fitHeading();
   for (size_t k = 0; k < F.findings.size(); ++k) {
     const auto& f = F.findings[k];
     auto* item = new QListWidgetItem(
@@ -124,6 +128,21 @@ const analysis::Finding* FindingsPanel::finding(int row) const {
       static_cast<size_t>(row) >= result_->findings->findings.size())
     return nullptr;
   return &result_->findings->findings[static_cast<size_t>(row)];
+}
+
+// A dock does not ask a wrapping label for its height at the dock's width:
+// the heading is given the lines it needs, the list gives up height instead.
+void FindingsPanel::fitHeading() {
+  const int w = width() - layout()->contentsMargins().left() - layout()->contentsMargins().right();
+  const int h = w > 0 ? heading_->heightForWidth(w) : -1;
+  if (h <= 0 || h == heading_->height()) return;
+  heading_->setFixedHeight(h);
+  layout()->activate();  // now: the list moves down at once, not at the next resize
+}
+
+void FindingsPanel::resizeEvent(QResizeEvent* e) {
+  QWidget::resizeEvent(e);
+  fitHeading();
 }
 
 QString FindingsPanel::heading() const { return heading_->text(); }

@@ -36,7 +36,12 @@ class FindingsPanel : public QWidget {
   // The coach picked finding `index` (into Findings::findings).
   void findingActivated(int index);
 
+ protected:
+  void resizeEvent(QResizeEvent* e) override;
+
  private:
+  void fitHeading();
+
   MatchResultPtr result_;
   QLabel* heading_ = nullptr;
   QListWidget* list_ = nullptr;
