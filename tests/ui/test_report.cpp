@@ -32,6 +32,7 @@
 #include <QLabel>
 #include <QListWidget>
 #include <QProcess>
+#include <QProgressDialog>
 #include <QSvgRenderer>
 #include <QTimer>
 
@@ -95,13 +96,22 @@ class TestReport : public QObject {
 
   md::report::ReportInput input() const { return md::ui::reportInput(w_->lastMatch()); }
 
-  // Waits for the exporter, counting the GUI thread's timer ticks meanwhile.
-  bool waitForExport(int* ticks, QList<QVariant>* result) {
+  // Waits for the exporter, counting the GUI thread's timer ticks meanwhile
+  // and noting the largest total its progress dialog showed.
+  bool waitForExport(int* ticks, QList<QVariant>* result, int* progressTotal = nullptr) {
     auto* ex = w_->reportExporter();
     QSignalSpy done(ex, &md::ui::ReportExporter::finished);
     QTimer timer;
     *ticks = 0;
-    connect(&timer, &QTimer::timeout, this, [ticks] { ++*ticks; });
+    int total = 0;
+    connect(&timer, &QTimer::timeout, this, [this, ticks, &total] {
+      ++*ticks;
+      for (auto* d : w_->findChildren<QProgressDialog*>()) total = std::max(total, d->maximum());
+    });
+    if (progressTotal) *progressTotal = 0;
+    QObject::connect(ex, &md::ui::ReportExporter::finished, &timer, [&total, progressTotal] {
+      if (progressTotal) *progressTotal = total;
+    });
     timer.start(10);
     if (!done.wait(120000)) return false;
     *result = done.first();
@@ -303,13 +313,34 @@ class TestReport : public QObject {
     QString error;
     QVERIFY2(w_->exportEverything(guiDir_, &error), qPrintable(error));
     QVERIFY(w_->reportExporter()->isRunning());
+    int ticks = 0, total = 0;
+    QList<QVariant> result;
+    QVERIFY(waitForExport(&ticks, &result, &total));
+    QVERIFY2(result.at(0).toBool(), qPrintable(result.at(1).toString()));
+    // The GUI thread kept turning while the video was encoded (10 ms timer),
+    // and the progress dialog counted the video's frames.
+    QVERIFY2(ticks > 10, qPrintable(QStringLiteral("%1 ticks").arg(ticks)));
+    QCOMPARE(total, static_cast<int>(md::report::videoFrames(input(), 30.0).size()));
+    QVERIFY(result.at(2).toStringList().size() >= 10);
+  }
+
+  void cancelStopsTheVideoAndLeavesNoPart() {
+    const QString dir = dir_.filePath(QStringLiteral("cancelled"));
+    QString error;
+    QVERIFY2(w_->exportEverything(dir, &error), qPrintable(error));
+    w_->reportExporter()->cancel();
     int ticks = 0;
     QList<QVariant> result;
     QVERIFY(waitForExport(&ticks, &result));
-    QVERIFY2(result.at(0).toBool(), qPrintable(result.at(1).toString()));
-    // The GUI thread kept turning while the video was encoded (10 ms timer).
-    QVERIFY2(ticks > 10, qPrintable(QStringLiteral("%1 ticks").arg(ticks)));
-    QVERIFY(result.at(2).toStringList().size() >= 10);
+    QVERIFY(!result.at(0).toBool());
+    QCOMPARE(result.at(1).toString(), QStringLiteral("cancelled"));
+    // What was written before the video stays; no video, no temporary file.
+    const QStringList left = QDir(dir).entryList(QDir::Files | QDir::Hidden);
+    QVERIFY(!left.isEmpty());
+    for (const QString& name : left)
+      QVERIFY2(!name.contains(QLatin1String("video")) && !name.startsWith(QLatin1Char('.')),
+               qPrintable(name));
+    QVERIFY(!w_->reportExporter()->isRunning());
   }
 
   void everyExportedFileIsChecked() {
