@@ -29,12 +29,14 @@
 #include <QDate>
 #include <QDockWidget>
 #include <QFile>
+#include <QHelpEvent>
 #include <QLabel>
 #include <QListWidget>
 #include <QProcess>
 #include <QProgressDialog>
 #include <QSvgRenderer>
 #include <QTimer>
+#include <QToolTip>
 
 #include <opencv2/videoio.hpp>
 
@@ -159,6 +161,21 @@ class TestReport : public QObject {
                   .contains(QString::fromStdString(F[k].text)));
       if (k > 0) QVERIFY(F[k - 1].severity >= F[k].severity);
     }
+    // A row's tooltip: its numbers, frames and times.
+    // Rows are laid out in batches between events (FindingsPanel.cpp): all of them soon.
+    auto* list = panel->list();
+    QTRY_VERIFY(list->visualItemRect(list->item(list->count() - 1)).height() > 0);
+    QTRY_VERIFY(list->visualItemRect(list->item(0)).height() > 0);
+    const auto& f0 = F.front();
+    QVERIFY(
+        panel->rowDetails(0).contains(QStringLiteral("Expert frames %1").arg(f0.reference_first)));
+    const QRect r0 = panel->list()->visualItemRect(panel->list()->item(0));
+    QHelpEvent help(QEvent::ToolTip, r0.center(),
+                    panel->list()->viewport()->mapToGlobal(r0.center()));
+    QCoreApplication::sendEvent(panel->list()->viewport(), &help);
+    QTRY_VERIFY(QToolTip::isVisible());
+    QCOMPARE(QToolTip::text(), panel->rowDetails(0));
+    QToolTip::hideText();
     // The heading keeps all its lines above the list in the low dock.
     auto* heading = panel->findChild<QLabel*>();
     QVERIFY(heading);
@@ -184,6 +201,7 @@ class TestReport : public QObject {
       const auto& f = F[static_cast<size_t>(row)];
       auto* list = panel->list();
       list->scrollToItem(list->item(row));
+      QTRY_VERIFY(list->visualItemRect(list->item(row)).height() > 0);
       QTest::mouseClick(list->viewport(), Qt::LeftButton, {},
                         list->visualItemRect(list->item(row)).center());
       QCOMPARE(w_->cursor()->pathIndex(), static_cast<qint64>(f.first_point));

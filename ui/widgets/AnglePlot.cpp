@@ -82,6 +82,10 @@ void AnglePlot::rebuild() {
   plot_.reset();
   times_.clear();
   cache_ = QPixmap();
+  // A tab behind the differences most of the time: the curves are made
+  // when it shows, not on the GUI thread's turn that brings a match.
+  stale_ = !isVisible();
+  if (stale_) return;
   if (result_ && result_->findings && joint() >= 0) {
     report::LinePlot p = report::anglePlot(reportInput(result_), joint());
     // On screen the dock says what and the window which pair: the curves only.
@@ -119,6 +123,10 @@ void AnglePlot::onStep() {
   if (cursorX_) update(QRectF(*cursorX_ - 3, 0, 6, h).toAlignedRect());
   cursorX_ = x;
   if (cursorX_) update(QRectF(*cursorX_ - 3, 0, 6, h).toAlignedRect());
+}
+
+void AnglePlot::showEvent(QShowEvent*) {
+  if (stale_) rebuild();
 }
 
 void AnglePlot::resizeEvent(QResizeEvent*) {

@@ -49,6 +49,7 @@ class AnglePlot : public QWidget {
  protected:
   void paintEvent(QPaintEvent*) override;
   void resizeEvent(QResizeEvent*) override;
+  void showEvent(QShowEvent*) override;
   void mousePressEvent(QMouseEvent*) override;
   void mouseMoveEvent(QMouseEvent*) override;
 
@@ -70,6 +71,7 @@ class AnglePlot : public QWidget {
   std::optional<report::Span> highlight_;
   std::optional<double> cursorX_;
   double cursorTime_ = 0.0;
+  bool stale_ = false;  // plot_ not made for the result yet (hidden meanwhile)
 };
 
 }  // namespace md::ui

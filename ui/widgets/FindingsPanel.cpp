@@ -4,9 +4,11 @@
 #include "analysis/Findings.h"
 
 #include <QGuiApplication>
+#include <QHelpEvent>
 #include <QLabel>
 #include <QListWidget>
 #include <QSignalBlocker>
+#include <QToolTip>
 #include <QVBoxLayout>
 
 #include <cmath>
@@ -59,6 +61,12 @@ FindingsPanel::FindingsPanel(QWidget* parent) : QWidget(parent) {
   list_->setObjectName(QStringLiteral("findingsList"));
   list_->setWordWrap(true);
   list_->setAlternatingRowColors(true);
+  // Wrapped rows are measured one by one: a whole-take match's thousand and
+  // more would hold the GUI thread for a fifth of a second at once, so they
+  // are laid out in batches between events.
+  list_->setLayoutMode(QListView::Batched);
+  list_->setBatchSize(40);
+  list_->viewport()->installEventFilter(this);
   list_->setToolTip(
       tr("Click a finding to see it: the cursor goes to its span, the plot shows "
          "it and the 3D view rings its markers"));
@@ -115,12 +123,30 @@ void FindingsPanel::setResult(MatchResultPtr result) {
   for (const auto& n : F.notes) notes << QString::fromStdString(n);
   heading_->setToolTip(notes.join(QLatin1Char('\n')));
   fitHeading();
-  for (size_t k = 0; k < F.findings.size(); ++k) {
-    const auto& f = F.findings[k];
-    auto* item = new QListWidgetItem(
-        QStringLiteral("%1. %2").arg(k + 1).arg(QString::fromStdString(f.text)), list_);
-    item->setToolTip(details(f, F));
+  // One insertion for the whole list (whole takes give a thousand and more);
+  // each row's details are made when its tooltip is asked for (eventFilter).
+  QStringList rows;
+  rows.reserve(static_cast<qsizetype>(F.findings.size()));
+  for (size_t k = 0; k < F.findings.size(); ++k)
+    rows << QStringLiteral("%1. %2").arg(k + 1).arg(QString::fromStdString(F.findings[k].text));
+  list_->addItems(rows);
+}
+
+bool FindingsPanel::eventFilter(QObject* watched, QEvent* e) {
+  if (watched == list_->viewport() && e->type() == QEvent::ToolTip) {
+    const auto* help = static_cast<QHelpEvent*>(e);
+    const QString text = rowDetails(list_->row(list_->itemAt(help->pos())));
+    if (!text.isEmpty()) {
+      QToolTip::showText(help->globalPos(), text, list_->viewport());
+      return true;
+    }
   }
+  return QWidget::eventFilter(watched, e);
+}
+
+QString FindingsPanel::rowDetails(int row) const {
+  const analysis::Finding* f = finding(row);
+  return f ? details(*f, *result_->findings) : QString();
 }
 
 const analysis::Finding* FindingsPanel::finding(int row) const {

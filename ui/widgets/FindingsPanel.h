@@ -30,6 +30,8 @@ class FindingsPanel : public QWidget {
   // The finding on `row` of the list (rows follow the ranking); null if none.
   const analysis::Finding* finding(int row) const;
   QListWidget* list() const { return list_; }
+  // The tooltip of a row: the finding's numbers, frames and times.
+  QString rowDetails(int row) const;
   QString heading() const;
 
  signals:
@@ -38,6 +40,7 @@ class FindingsPanel : public QWidget {
 
  protected:
   void resizeEvent(QResizeEvent* e) override;
+  bool eventFilter(QObject* watched, QEvent* e) override;
 
  private:
   void fitHeading();
