@@ -1,6 +1,7 @@
 #include "analysis/SegmentProposal.h"
 
 #include "analysis/Alignment.h"
+#include "analysis/AutoCriterion.h"
 #include "analysis/detail/LocalCosts.h"
 #include "analysis/detail/Parallel.h"
 #include "body/Mirror.h"
@@ -88,13 +89,17 @@ features::CriterionOptions attentionOf(const SegmentFeatures& R,
   return fixed;
 }
 
+// The local costs as a row filler: the DTW computes each row into its own
+// buffers, so memory is O(M) however long the target (the cells are the
+// same bits however the rows are cut, features/detail/CostKernels.h). The
+// DTW polls the cancel flag (subsequenceOptions, DtwOptions::cancel).
 template <class Use>
 void withCosts(const SegmentFeatures& R, const SegmentFeatures& T,
                const features::CriterionOptions& opts, const std::string& file, const Run& run,
                Use&& use) {
-  detail::withLocalCosts(
-      R, T, opts, file, [&] { run.poll(); }, [] {},
-      [&](const double* d) { use(match::CostView::raw(d, R.frames, T.frames, T.frames)); });
+  run.poll();
+  const features::LocalCostRows rows = detail::localCostRows(R, T, opts, file);
+  use(detail::costView(rows));
 }
 
 match::SubsequenceOptions subsequenceOptions(const Run& run) {
@@ -219,7 +224,9 @@ void spotRoutine(const Take& coarseReference, const body::BodyModel& model,
         if (i < a || i > b) continue;
         if (js < 0) js = j;
         je = j;
-        sum += d.data[i * d.stride + j];
+        double cell = 0;
+        d.fill(i, j, j, &cell);
+        sum += cell;
       }
       if (js < 0) continue;
       Spot s;
@@ -305,9 +312,10 @@ std::vector<Segment> segmentsOf(const std::vector<Proposal>& proposals) {
 
 std::vector<Proposal> labelFromReference(const PreparedTake& reference,
                                          const std::vector<Segment>& figures,
-                                         const PreparedTake& target, const MatchSettings& settings,
+                                         const PreparedTake& target, const MatchSettings& requested,
                                          const LabelOptions& options,
                                          const ProposalControl& control) {
+  const MatchSettings settings = withoutAuto(requested);
   const Run run{control};
   if (figures.empty())
     throw std::invalid_argument(reference.file.string() + " has no figures to label with");
@@ -469,9 +477,10 @@ std::vector<Proposal> labelFromReference(const PreparedTake& reference,
   return finish(std::move(out), target, options.beats);
 }
 
-std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSettings& settings,
+std::vector<Proposal> cutAutomatically(const PreparedTake& take, const MatchSettings& requested,
                                        const AutoCutOptions& options,
                                        const ProposalControl& control) {
+  const MatchSettings settings = withoutAuto(requested);
   const Run run{control};
   const double rate = take.take.rate_hz;
   if (!(rate > 0)) throw std::invalid_argument(take.file.string() + " has no frame rate");

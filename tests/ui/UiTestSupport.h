@@ -10,14 +10,19 @@
 #include <QApplication>
 #include <QColor>
 #include <QDir>
+#include <QElapsedTimer>
 #include <QImage>
 #include <QSignalSpy>
 #include <QTemporaryDir>
+#include <QTimer>
 #include <QtTest>
 
+#include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <memory>
 #include <numbers>
+#include <string>
 
 // QTEST_MAIN creates the QApplication itself, too early for the GL format VTK
 // needs; this main sets it first.
@@ -88,6 +93,36 @@ inline int countHue(const QImage& image, const QColor& ref, QRect region = {}, i
     }
   }
   return n;
+}
+
+// The longest gap between the ticks of a 10 ms timer on the GUI thread while
+// it lives: how long the window could not respond.
+struct LatencyProbe {
+  QTimer timer;
+  QElapsedTimer clock;
+  qint64 last = 0, maxGap = 0;
+  int ticks = 0;
+  LatencyProbe() {
+    timer.setInterval(10);
+    QObject::connect(&timer, &QTimer::timeout, [this] {
+      const qint64 now = clock.elapsed();
+      maxGap = std::max(maxGap, now - last);
+      last = now;
+      ++ticks;
+    });
+    clock.start();
+    timer.start();
+  }
+};
+
+// MB of a /proc/self/status line ("VmRSS", "VmHWM"); -1 when absent.
+inline double statusMB(const char* key) {
+  std::ifstream in("/proc/self/status");
+  std::string line;
+  const std::string k = std::string(key) + ":";
+  while (std::getline(in, line))
+    if (line.rfind(k, 0) == 0) return std::stod(line.substr(k.size())) / 1024.0;
+  return -1;
 }
 
 inline QString demoPath(const char* file) {

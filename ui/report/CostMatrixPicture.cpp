@@ -79,6 +79,7 @@ QString costUnit(features::Criterion c) {
     case Criterion::AngleVariance:
       return QStringLiteral("°²");
     case Criterion::Combined:
+    case Criterion::Auto:  // resolved before costs exist; kept for -Wswitch
       break;
   }
   return QStringLiteral("scaled");

@@ -440,6 +440,10 @@ void MainWindow::onTakeChanged(Role role) {
   if (prepared) view_->setBones(role, prepared->model.links);
   if (prepared) view_->setWaist(role, prepared->model.waist);  // Overlay / Ghost layouts
   legend_->setTake(role, take);
+  // The cursor may have placed the frames before the view had the take (the
+  // session hears of a new take first): show them now, or the dancer stays
+  // undrawn until the cursor next moves.
+  onFramesChanged(cursor_->frame(Role::Reference), cursor_->frame(Role::Target));
   updateActions();
   updateTitle();
 }
@@ -568,7 +572,10 @@ void MainWindow::onResultChanged(const MatchResultPtr& r) {
     return;
   }
   const auto& a = r->alignment;
-  panel_->setStatus(tr("%1. Path of %2 points, %3 s.")
+  // Criterion auto: what was chosen and why, as the CLI prints it.
+  const QString choice = r->choice.empty() ? QString() : QString::fromStdString(r->choice) + "\n";
+  panel_->setStatus(tr("%1%2. Path of %3 points, %4 s.")
+                        .arg(choice)
                         .arg(QString::fromStdString(analysis::summaryLine(*r)))
                         .arg(a.path.size())
                         .arg(r->elapsed_ms / 1000.0, 0, 'f', 1));

@@ -30,6 +30,7 @@ class AlignedCursor;
 class AlignedTimeline;
 class Autosave;
 class Playback;  // Timelines (MainWindowTimeline.cpp)
+class ProposalBar;
 class ComparePanel;
 class MarkerMappingDialog;
 class AnglePlot;  // Plots and findings (MainWindowPlots.cpp)
@@ -136,6 +137,8 @@ class MainWindow : public QMainWindow {
   QAction* loopAction() const { return loopAction_; }  // loop the aligned pair
   QAction* markInAction() const { return markInAction_; }
   QAction* markOutAction() const { return markOutAction_; }
+  // Proposed segments: the row under the timeline (progress, Cancel, Accept all).
+  ProposalBar* proposalBar() const { return proposalBar_; }
 
   // Project (MainWindowProject.cpp)
   // The answer to "save changes?" (on close, New or Open project while the
@@ -241,6 +244,7 @@ class MainWindow : public QMainWindow {
   QAction* loopAction_ = nullptr;
   QAction* markInAction_ = nullptr;
   QAction* markOutAction_ = nullptr;
+  ProposalBar* proposalBar_ = nullptr;
 
   // Views (MainWindowViews.cpp)
   void buildViews();

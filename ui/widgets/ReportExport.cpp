@@ -1,6 +1,7 @@
 #include "widgets/ReportExport.h"
 
 #include "match/Cancelled.h"
+#include "work/WorkerPool.h"
 
 #include <QFile>
 #include <QFutureWatcher>
@@ -120,7 +121,9 @@ bool ReportExporter::launch(const report::ReportInput& in, const QString& title,
     else
       emit finished(true, notes.join(QLatin1Char('\n')), files);
   });
-  job->future = QtConcurrent::run([job, work = std::move(work), control] {
+  // MotionDiff's pool, never the global one the raster painter (drawing the
+  // report on this very worker, and the window meanwhile) waits on.
+  job->future = QtConcurrent::run(workerPool(), [job, work = std::move(work), control] {
     try {
       job->written = work(control);
     } catch (const match::Cancelled&) {
