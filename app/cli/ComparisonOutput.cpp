@@ -99,8 +99,9 @@ json::Value comparisonJson(const analysis::Comparison& c, const analysis::Compar
   target.set("mirrored", c.mirrored);
   return Object{
       {"mode", modeName(c.mode)},
-      {"criterion", std::string(analysis::nameOf(s.criterion.criterion))},
-      {"markers", s.criterion.markers},
+      // The criterion used (auto resolved; "choice" says why), as identify does.
+      {"criterion", std::string(analysis::nameOf(c.criterion.criterion))},
+      {"markers", c.criterion.markers},
       {"mirror", Object{{"mode", std::string(analysis::nameOf(s.mirror))},
                         {"choice", std::string(analysis::nameOf(s.mirror_choice))},
                         {"decided_by", c.mirror.decided_by},
@@ -138,7 +139,7 @@ std::string comparisonText(const analysis::Comparison& c, const analysis::Compar
   const auto& a = c.alignment;
   const auto& s = rq.settings;
   std::ostringstream os;
-  os << "criterion " << analysis::nameOf(s.criterion.criterion) << ", " << s.criterion.markers
+  os << "criterion " << analysis::nameOf(c.criterion.criterion) << ", " << c.criterion.markers
      << " attention markers\n";
   if (!c.choice.empty()) os << c.choice << "\n";
   os << "reference " << rq.reference->file.string() << "  " << rangeText(a.reference) << " ("

@@ -124,6 +124,7 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
     settings = applyAuto(settings, choice);
     out.choice = choice.reason;
   }
+  out.criterion = settings.criterion;
   out.mode = whole                        ? ComparisonMode::WholeTakes
              : rq.target_motion           ? ComparisonMode::Picked
              : rq.target_segments.empty() ? ComparisonMode::Searched

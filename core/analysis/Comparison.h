@@ -109,6 +109,9 @@ struct Comparison {
   std::vector<std::string> left_out;
   // Criterion auto: the criterion, n and mirroring used and why (AutoCriterion.h).
   std::string choice;
+  // The criterion options the alignment used (auto resolved): what later steps
+  // on this result (the findings' expert corridor) align with.
+  features::CriterionOptions criterion;
   double elapsed_ms = 0.0;
 };
 

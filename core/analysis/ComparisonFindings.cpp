@@ -22,10 +22,14 @@ Findings comparisonFindings(const PreparedTake& reference, const PreparedTake& c
   }
   const PreparedTake& ref = refCommon ? *refCommon : reference;
   const PreparedTake& cmp = cmpCommon ? *cmpCommon : compared;
+  // The expert's repeats aligned as the pair was: with criterion auto, by the
+  // criterion compare() chose, not the fixed default.
+  MatchSettings used = settings;
+  if (used.criterion.criterion == features::Criterion::Auto) used.criterion = c.criterion;
   const std::vector<Alignment> repeats =
       c.wholeTakes() ? std::vector<Alignment>{}
-                     : alignRepeats(ref, c.alignment.reference, reference_segments, settings);
-  return computeFindings(ref, cmp, c.alignment, c.mirrored, settings, repeats, options);
+                     : alignRepeats(ref, c.alignment.reference, reference_segments, used);
+  return computeFindings(ref, cmp, c.alignment, c.mirrored, used, repeats, options);
 }
 
 namespace {

@@ -18,9 +18,9 @@ namespace md::analysis {
 // `compared` is the take the comparison aligned: the novice's take, or
 // mirroredCopy() of it when c.mirrored. `reference_segments` are the expert's
 // motions as the coach has them (the request's); the repeats of the compared
-// motion among them are aligned with `settings` (those of the request) for
-// the expert corridor. Whole takes have no repeats. Throws
-// std::invalid_argument when the comparison does not fit the takes.
+// motion among them are aligned with `settings` (those of the request; with
+// criterion auto, the criterion c used) for the expert corridor. Whole takes have no repeats.
+// Throws std::invalid_argument when the comparison does not fit the takes.
 Findings comparisonFindings(const PreparedTake& reference, const PreparedTake& compared,
                             const Comparison& c, const MatchSettings& settings,
                             const std::vector<Segment>& reference_segments,

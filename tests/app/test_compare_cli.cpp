@@ -9,6 +9,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 using md::test::runCli;
 namespace json = md::json;
@@ -131,4 +132,24 @@ TEST(cli_Compare, ALabelWithAnIndexPicksThatRepeat) {
   const auto three = runCli({"compare", demo("15.c3d"), demo("15.c3d"), "--segment", "C-10#3"});
   EXPECT_EQ(three.code, 1);
   EXPECT_NE(three.err.find("labelled 'C-10', not 3"), std::string::npos) << three.err;
+}
+
+TEST(cli_Compare, AutoNamesTheCriterionItUsed) {
+  // Text and JSON give the criterion and n the alignment used, as identify
+  // does; the "auto:" line says why.
+  const std::vector<std::string> args = {
+      "compare", demo("15.c3d"), demo("ll_qq_02_2.c3d"), "--segment", "C-1", "--criterion", "auto"};
+  const auto text = runCli(args);
+  ASSERT_EQ(text.code, 0) << text.err;
+  EXPECT_EQ(text.out.find("criterion auto"), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("\nauto: "), std::string::npos) << text.out;
+  auto withJson = args;
+  withJson.push_back("--json");
+  const auto j = runCli(withJson);
+  ASSERT_EQ(j.code, 0) << j.err;
+  const auto v = md::json::parse(j.out);
+  EXPECT_NE(v.at("criterion").asString(), "auto");
+  const std::string first = text.out.substr(0, text.out.find('\n'));
+  EXPECT_EQ(first, "criterion " + v.at("criterion").asString() + ", " +
+                       std::to_string(v.at("markers").asInt()) + " attention markers");
 }

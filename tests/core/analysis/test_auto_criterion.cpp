@@ -4,6 +4,7 @@
 // same choice in compare() as in identify().
 #include "analysis/AutoCriterion.h"
 #include "analysis/Comparison.h"
+#include "analysis/ComparisonFindings.h"
 #include "analysis/Identification.h"
 #include "analysis/MotionSearch.h"
 #include "analysis/SettingNames.h"
@@ -136,6 +137,35 @@ TEST(AutoCriterion, CompareUsesTheChoiceIdentifyMakes) {
   ASSERT_EQ(c.ranking.size(), fixedRun.ranking.size());
   for (size_t k = 0; k < c.ranking.size(); ++k)
     EXPECT_EQ(c.ranking[k].cost, fixedRun.ranking[k].cost);
+}
+
+TEST(AutoCriterion, FindingsAlignTheExpertsRepeatsWithTheChosenCriterion) {
+  // The corridor's repeats are aligned as the pair was: with auto, the findings
+  // equal those of a fixed run with the chosen setting.
+  const PreparedTake expert = expertTake();
+  const PreparedTake& novice = test::demoTake("ll_qq_02_2");
+  ComparisonRequest rq = requestFor(expert, novice, autoSettings(), expert.segments[0]);
+  rq.cost_matrix_side = 0;
+  const Comparison c = compare(rq);
+  const MatchSettings chosen = applyAuto(autoSettings(), chooseAuto({expert}, autoSettings()));
+  ASSERT_NE(chosen.criterion.criterion, Criterion::Auto);
+  EXPECT_EQ(c.criterion.criterion, chosen.criterion.criterion);
+  EXPECT_EQ(c.criterion.markers, chosen.criterion.markers);
+  rq.settings = chosen;
+  const Comparison fixedRun = compare(rq);
+  ASSERT_EQ(c.mirrored, fixedRun.mirrored);
+  const PreparedTake compared = c.mirrored ? mirroredCopy(novice) : novice;
+  const Findings a = comparisonFindings(expert, compared, c, autoSettings(), expert.segments);
+  const Findings b = comparisonFindings(expert, compared, fixedRun, chosen, expert.segments);
+  ASSERT_EQ(a.corridor.has_value(), b.corridor.has_value());
+  if (a.corridor) {
+    EXPECT_EQ(a.corridor->performances, b.corridor->performances);
+  }
+  ASSERT_EQ(a.findings.size(), b.findings.size());
+  for (size_t k = 0; k < a.findings.size(); ++k) {
+    EXPECT_EQ(a.findings[k].text, b.findings[k].text);
+    EXPECT_EQ(a.findings[k].severity, b.findings[k].severity);
+  }
 }
 
 TEST(AutoCriterion, SearchingAMotionLearnsFromTheReferenceTakeAsCompareDoes) {
