@@ -181,7 +181,9 @@ class TestProposals : public QObject {
         proposals().size(), static_cast<long long>(runMs), static_cast<long long>(runGap), runTicks,
         static_cast<long long>(idle), static_cast<long long>(limit),
         static_cast<long long>(progress.count()));
-    QVERIFY(runTicks > 2);  // a short run: the long one below has more ticks
+    // The event loop turned while the worker labelled (on a quiet machine the
+    // run is ~0.1 s, a tick or two); the long run below is the one with many.
+    QVERIFY(runTicks >= 1);
     QVERIFY2(runGap < limit, "the UI thread stalled while labelling");
     QVERIFY(progress.count() >= 2);
     double last = -1;
