@@ -113,6 +113,8 @@ struct LatencyProbe {
     clock.start();
     timer.start();
   }
+  // The longest gap so far, counting the one still open.
+  qint64 block() const { return std::max(maxGap, clock.elapsed() - last); }
 };
 
 // MB of a /proc/self/status line ("VmRSS", "VmHWM"); -1 when absent.

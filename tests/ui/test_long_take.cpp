@@ -57,24 +57,6 @@ md::Take longTake(const std::filesystem::path& p, int length) {
   return t;
 }
 
-// The GUI thread's longest block: the largest gap between ticks of a 10 ms timer.
-struct BlockProbe {
-  QTimer timer;
-  QElapsedTimer clock;
-  qint64 last = 0, longest = 0;
-  BlockProbe() {
-    timer.setInterval(10);
-    QObject::connect(&timer, &QTimer::timeout, [this] {
-      const qint64 now = clock.elapsed();
-      longest = std::max(longest, now - last);
-      last = now;
-    });
-    clock.start();
-    timer.start();
-  }
-  qint64 block() const { return std::max(longest, clock.elapsed() - last); }
-};
-
 // What the coach feels with one pair of takes of a given length.
 struct Feel {
   qint64 open_ms = 0, open_block = 0;  // opening both; the GUI thread's longest block
@@ -90,7 +72,7 @@ Feel feel(MainWindow& w, int length) {
   Feel f;
   QSignalSpy idle(w.loader(), &TakeLoader::idle);
   {
-    BlockProbe probe;
+    md::test::LatencyProbe probe;
     w.openTake(Role::Reference, md::test::demoPath("15.c3d"), QStringLiteral("/none.csv"));
     w.openTake(Role::Target, md::test::demoPath("ll_qq_02_2.c3d"), QStringLiteral("/none.csv"));
     if (!(w.loader()->pending() == 0 || idle.wait(300000)) || !w.document()->hasBoth()) return f;
@@ -106,7 +88,7 @@ Feel feel(MainWindow& w, int length) {
       ++rendered;
       f.worst_paint = std::max(f.worst_paint, view->lastTiming().paint_ms);
     });
-    BlockProbe probe;
+    md::test::LatencyProbe probe;
     w.playback()->play();
     QTest::qWait(3000);
     w.playback()->stop();
@@ -206,13 +188,13 @@ class TestLongTake : public QObject {
     w_->session()->setReferenceMotion(std::nullopt);
     qint64 idleBlock = 0;
     {
-      BlockProbe idle;
+      md::test::LatencyProbe idle;
       QTest::qWait(1000);
       idleBlock = idle.block();
     }
     QSignalSpy progress(w_->matcher(), &MatchRunner::progress);
     QSignalSpy cancelled(w_->matcher(), &MatchRunner::cancelled);
-    BlockProbe probe;
+    md::test::LatencyProbe probe;
     w_->startMatch();
     QVERIFY(w_->matcher()->isRunning());
     QTRY_VERIFY_WITH_TIMEOUT(progress.count() > 0, 20000);
