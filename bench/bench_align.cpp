@@ -103,9 +103,8 @@ void BM_WholeTakes(benchmark::State& st) {
   st.counters["path"] = static_cast<double>(pathLength);
   st.counters["load"] = md::bench::loadAverage();
   st.SetLabel(std::string(st.range(1) == 1 ? "distance n=8" : "acceleration n=8") +
-              (st.range(2) == 1 ? ", 1 worker" : ", all cores") +
-              (est.divide_and_conquer ? ", divide and conquer" : ", directions") + ", cost " +
-              std::to_string(cost));
+              (st.range(2) == 1 ? ", 1 worker" : ", all cores") + ", " +
+              md::match::toString(est.path_method) + ", cost " + std::to_string(cost));
 }
 BENCHMARK(BM_WholeTakes)
     ->ArgsProduct({{5, 25, 50, 100}, {0, 1}, {0}})

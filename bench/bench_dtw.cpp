@@ -256,22 +256,27 @@ void BM_SquareRootsOnly(benchmark::State& st) {
 }
 BENCHMARK(BM_SquareRootsOnly)->Unit(benchmark::kMillisecond);
 
-// Two workers on one DTW (parallel strips), distance n = 8, 10 % band on
-// 20,000 x 20,000 (wall time: use --benchmark_filter and compare with 1).
+// Workers on one DTW (parallel strips), n = 8, 10 % band on N x N (wall
+// time): range(0) criterion (0 distance, 3 acceleration), range(1) N,
+// range(2) workers; compare 1 with 2. Path: the same with the path (range(3)).
 void BM_CostInLoopThreads(benchmark::State& st) {
-  static const SegmentFeatures a = syntheticFeatures(20000, 8, 21),
-                               b = syntheticFeatures(20000, 8, 22);
-  const md::features::LocalCostRows rows(a, b, {{Criterion::Distance, firstN(8), 1.0}});
+  const int c = static_cast<int>(st.range(0));
+  const Index n = st.range(1);
+  const SegmentFeatures a = syntheticFeatures(n, 8, 21), b = syntheticFeatures(n, 8, 22);
+  const md::features::LocalCostRows rows(a, b, termsFor(c, 8));
   DtwOptions o;
   o.band_percent = 10;
-  o.threads = static_cast<unsigned>(st.range(0));
-  for (auto _ : st) benchmark::DoNotOptimize(dtwCost(view(rows), o).cost);
-  setCells(st, Band(20000, 20000, 10).cells());
-  st.SetLabel(std::to_string(st.range(0)) + " worker(s)");
+  o.threads = static_cast<unsigned>(st.range(2));
+  const bool path = st.range(3) != 0;
+  for (auto _ : st)
+    benchmark::DoNotOptimize(path ? dtwPath(view(rows), o).cost : dtwCost(view(rows), o).cost);
+  setCells(st, Band(n, n, 10).cells());
+  st.SetLabel(criterionLabel(c) + (path ? ", path, " : ", cost, ") + std::to_string(st.range(2)) +
+              " worker(s)");
 }
 BENCHMARK(BM_CostInLoopThreads)
-    ->Arg(1)
-    ->Arg(2)
+    ->ArgsProduct({{0, 3}, {20000}, {1, 2}, {0, 1}})
+    ->ArgsProduct({{3}, {60000, 120000}, {1, 2}, {0}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1);

@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cstdio>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <stdexcept>
@@ -81,6 +82,13 @@ class RowProgress {
   int done_ = 0;
 };
 
+// What computeFeatures holds at its peak for a range: the waist-frame block of
+// every marker, then speeds, accelerations and angles.
+double featureBytes(const PreparedTake& p, const Segment& range) {
+  const double markers = p.take.markerCount(), joints = static_cast<double>(p.model.joints.size());
+  return static_cast<double>(range.length()) * (5 * markers + joints) * sizeof(double);
+}
+
 }  // namespace
 
 AlignEstimate estimateAlignment(int64_t referenceFrames, int64_t targetFrames,
@@ -91,14 +99,16 @@ AlignEstimate estimateAlignment(int64_t referenceFrames, int64_t targetFrames,
   AlignEstimate e;
   e.cells = band.cells();
   e.path_bytes = plan.bytes;
-  e.divide_and_conquer = plan.method == match::PathMethod::DivideAndConquer;
+  e.path_method = plan.method;
   // The copies of the attention columns: at most every marker's positions.
   e.cost_bytes = static_cast<std::size_t>(referenceFrames + targetFrames) * 3 *
                  static_cast<std::size_t>(std::max(settings.criterion.markers, 1)) * sizeof(double);
   const unsigned workers =
       dtw.threads == 0 ? std::max(1u, std::thread::hardware_concurrency()) : dtw.threads;
-  // Divide and conquer adds about one cost pass per level (one or two).
-  e.seconds = e.cells * (e.divide_and_conquer ? 2.0 : 1.0) / kNominalCellsPerSecond / workers;
+  // Divide and conquer adds about one cost pass per level (one or two);
+  // crossings only small blocks along the path.
+  const double passes = plan.method == match::PathMethod::DivideAndConquer ? 2.0 : 1.0;
+  e.seconds = e.cells * passes / kNominalCellsPerSecond / workers;
   return e;
 }
 
@@ -140,6 +150,18 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   // The reference's features, then only the markers and joints the costs and
   // the differences use: a whole take's features are large, and the target's
   // are computed next.
+  // The target's features beside the reference's on a second core when both
+  // fit the budget together (else one after the other: long takes).
+  auto targetFeatures = [&] {
+    return features::computeFeatures(target.take, target.model, targetRange.start, targetRange.end,
+                                     settings.features);
+  };
+  const bool together =
+      control.threads != 1 && std::thread::hardware_concurrency() > 1 &&
+      featureBytes(reference, referenceRange) + featureBytes(target, targetRange) <=
+          kAlignFeatureBudget;
+  std::future<features::SegmentFeatures> targetFull;
+  if (together) targetFull = std::async(std::launch::async, targetFeatures);
   std::vector<features::CostTerm> terms;
   std::vector<int> idx;  // the shown markers, indices into R below
   features::SegmentFeatures R;
@@ -170,8 +192,7 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
   }
   features::SegmentFeatures T;
   {
-    const auto full = features::computeFeatures(target.take, target.model, targetRange.start,
-                                                targetRange.end, settings.features);
+    const auto full = together ? targetFull.get() : targetFeatures();
     poll();
     // The same markers and joints by name, in R's order.
     std::vector<int> markers(static_cast<size_t>(R.markers)), joints(static_cast<size_t>(R.joints));

@@ -5,6 +5,7 @@
 
 #include "analysis/MatchSettings.h"
 #include "analysis/PreparedTake.h"
+#include "match/PathMethod.h"
 #include "match/WarpingPath.h"
 #include "segment/Segment.h"
 
@@ -53,7 +54,7 @@ struct AlignControl {
 struct AlignEstimate {
   double cells = 0;
   std::size_t path_bytes = 0, cost_bytes = 0;
-  bool divide_and_conquer = false;
+  match::PathMethod path_method = match::PathMethod::DirectionMatrix;
   double seconds = 0;  // at kNominalCellsPerSecond per worker
 };
 inline constexpr double kNominalCellsPerSecond = 2e8;
@@ -61,6 +62,10 @@ inline constexpr double kNominalCellsPerSecond = 2e8;
 // settings.dtw.path_memory_limit if smaller), else divide and conquer: the
 // directions of a whole take would otherwise outweigh the takes themselves.
 inline constexpr std::size_t kAlignPathBudget = std::size_t{256} << 20;
+// align() computes both takes' features at once (two cores) when together
+// they need at most this; longer takes one after the other, so two 10-minute
+// 200 Hz takes align within 1 GB and two 30-minute ones within 2 GB.
+inline constexpr double kAlignFeatureBudget = 512.0 * (1 << 20);
 AlignEstimate estimateAlignment(int64_t referenceFrames, int64_t targetFrames,
                                 const MatchSettings& settings, const AlignControl& control = {});
 

@@ -1,5 +1,8 @@
 #include "match/Dtw.h"
 
+#include <cstdint>
+#include <limits>
+
 namespace md::match {
 
 namespace {
@@ -36,6 +39,16 @@ PathPlan planPath(Index n, Index m, const DtwOptions& o) {
     p.method = PathMethod::DirectionMatrix;
     p.bytes = direct;
     return p;
+  }
+  if (m < std::numeric_limits<std::int32_t>::max()) {
+    const detail::CrossingPlan c =
+        detail::planCrossings(n, width, static_cast<int>(threads), common, o);
+    if (c.period > 0) {
+      p.method = PathMethod::Crossings;
+      p.bytes = common + c.bytes;
+      p.period = c.period;
+      return p;
+    }
   }
   const std::size_t leaf = detail::leafCells(o);
   const std::size_t leafRows = std::max<std::size_t>(8, leaf / std::max<std::size_t>(uw, 1));

@@ -6,6 +6,7 @@
 #include "match/CostSource.h"
 #include "match/DtwKernels.h"
 #include "match/DtwOptions.h"
+#include "match/PathMethod.h"
 #include "match/WarpingPath.h"
 
 #include <cstddef>
@@ -18,17 +19,12 @@ struct DtwResult {
   double normalized = detail::kInf;  // cost / normaliser(step, N, M)
 };
 
-// DirectionMatrix: 2 bits per allowed cell, one forward pass. DivideAndConquer
-// (when those do not fit in DtwOptions::path_memory_limit): checkpoint rows
-// of g and small direction blocks, about one more forward pass per level
-// (docs/dtw.md); the same path.
-enum class PathMethod { DirectionMatrix, DivideAndConquer };
-
 // What path recovery will do and the bytes it allocates (peak, estimated from
 // the buffer sizes; the path vector itself included).
 struct PathPlan {
   PathMethod method = PathMethod::DirectionMatrix;
   std::size_t bytes = 0;
+  Index period = 0;  // Crossings: rows between two checkpoint rows
 };
 PathPlan planPath(Index n, Index m, const DtwOptions& opts = {});
 

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <memory>
 #include <stdexcept>
 #include <type_traits>
 #include <vector>
@@ -131,6 +132,36 @@ inline std::size_t leafCells(const DtwOptions& o) {
 // level (one more cost pass) only whole matrices of that size.
 inline std::size_t checkpointBytes(const DtwOptions& o) { return o.path_memory_limit / 16; }
 
+// Crossings (PathMethod::Crossings): one forward pass that carries each
+// cell's origin keeps, every `period` rows, the origins of a checkpoint row
+// (4 bytes a cell); a block between two checkpoints is then solved with
+// directions on at most period x width cells. The period: the smallest
+// multiple of 8 whose checkpoint rows need at most a quarter of the budget
+// left after the buffers every method needs (`fixed`), the worst block's
+// directions and the origin rows fitting in the rest; 0 when none does.
+struct CrossingPlan {
+  Index period = 0;
+  std::size_t bytes = 0;  // checkpoint rows + the worst block + origin rows
+};
+inline CrossingPlan planCrossings(Index rows, Index width, int threads, std::size_t fixed,
+                                  const DtwOptions& o) {
+  CrossingPlan c;
+  if (o.step == StepPattern::Asymmetric || rows < 16 || o.path_memory_limit <= fixed) return c;
+  const std::size_t avail = o.path_memory_limit - fixed, uw = static_cast<std::size_t>(width);
+  const std::size_t origins =
+      (static_cast<std::size_t>(threads) + 1) * (uw + 4) * sizeof(Index) + (uw + 4) * sizeof(Index);
+  for (Index period = 8; period < rows; period += 8) {
+    const std::size_t cps = static_cast<std::size_t>((rows - 1) / period);
+    const std::size_t store = cps * (uw * sizeof(std::int32_t) + 64);
+    if (store > avail / 4) continue;
+    const std::size_t block = PackedDirs::bytes(
+        static_cast<double>(period) * static_cast<double>(width), static_cast<std::size_t>(period));
+    if (store + block + origins <= avail) c = {period, store + block + origins};
+    return c;
+  }
+  return c;
+}
+
 // How divide and conquer cuts `rows` rows of width `width` into blocks: their
 // count and rows per block (a multiple of 8, one strip, so the cost pass has a
 // strip end at every block boundary). blocks == 1: a leaf.
@@ -173,10 +204,12 @@ class PathSolver {
 
   // Appends the path from (b, jEnd) back to its start, reversed; returns its
   // raw cost (kInf when there is none).
-  double solveAll(Index b, Index jEnd, bool direct) {
+  double solveAll(Index b, Index jEnd, PathMethod method, Index period) {
     double cost = kInf;
-    if (direct)
+    if (method == PathMethod::DirectionMatrix)
       cost = leafPass(0, b, jEnd, nullptr, nullptr);
+    else if (method == PathMethod::Crossings && crossings(b + 1, jEnd + 1, period, cost))
+      return cost;
     else
       trace(0, b, jEnd, nullptr, &cost);
     return cost;
@@ -224,6 +257,84 @@ class PathSolver {
     }
   }
 
+  // PathMethod::Crossings over the whole n x m problem: false (nothing
+  // appended) when the blocks disagree with the forward pass, which the
+  // argument in planCrossings' comment rules out; divide and conquer then runs.
+  // Within a block's rectangle [x0, x1] (the path's crossings of the
+  // checkpoint rows around it), from the exact g of the crossing cell, every
+  // g is at least the whole problem's and equal on the path, so the
+  // comparisons name the same predecessors, ties included: the same path.
+  bool crossings(Index n, Index m, Index period, double& cost) {
+    if constexpr (P == StepPattern::Asymmetric) {
+      return false;
+    } else {
+      std::vector<Index> cps;  // checkpoint rows: the last of every period
+      for (Index r = period; r < n; r += period) cps.push_back(r - 1);
+      // Each checkpoint row's origins, allocated (not cleared) as its strip
+      // ends: the pass touches that memory once, and stays cancellable.
+      struct Cross {
+        Index lo = 0, len = 0;
+        std::unique_ptr<std::int32_t[]> o;
+      };
+      std::vector<Cross> store(cps.size());
+      const Ranges rg{&band_, 0, m - 1};
+      StripWork& wk = strip_;
+      wk.reset(0, m - 1, Src::kFills, false, threads_, true);
+      auto none = [](Index, Index, Index, const std::uint8_t*) {};
+      auto keep = [&](Index i, const double*, Index lo, Index hi, const Index* org) {
+        if ((i + 1) % period == 0 && i + 1 < n) {
+          Cross& c = store[static_cast<std::size_t>((i + 1) / period - 1)];
+          c.lo = lo;
+          c.len = hi - lo + 1;
+          c.o.reset(new std::int32_t[static_cast<std::size_t>(c.len)]);
+          for (Index j = lo; j <= hi; ++j) c.o[j - lo] = static_cast<std::int32_t>(org[j]);
+        }
+        return true;
+      };
+      const double total = stripForward<P, false, true>(src_, 0, n - 1, rg, wk, none, keep,
+                                                        o_.cancel, false, n - 1, period)[m - 1];
+      if (!(total < kInf)) {
+        cost = kInf;
+        return true;
+      }
+      // The path's last column in each checkpoint row, from the end back.
+      std::vector<Index> x(cps.size());
+      Index o = wk.origins(wk.cur)[m - 1];
+      for (std::size_t q = cps.size(); q-- > 0;) {
+        const Cross& c = store[q];
+        if (!c.o || o < c.lo || o >= c.lo + c.len) return false;
+        x[q] = o;
+        o = c.o[o - c.lo];
+      }
+      store = std::vector<Cross>();  // freed before the blocks
+      // The blocks first to last, each traced into its own piece.
+      std::vector<WarpingPath> pieces(cps.size() + 1);
+      WarpingPath& out = rev_;
+      const std::size_t keepSize = out.size();
+      double g = 0;
+      for (std::size_t q = 0; q <= cps.size(); ++q) {
+        const Index a = q == 0 ? 0 : cps[q - 1] + 1, b = q < cps.size() ? cps[q] : n - 1;
+        const Index x0 = q == 0 ? 0 : x[q - 1], x1 = q < cps.size() ? x[q] : m - 1;
+        if (x1 < x0) return false;
+        Row start;
+        start.lo = start.hi = x0;
+        start.g.assign(1, g);
+        Index enter = -1;
+        rev_.swap(pieces[q]);
+        g = leafPass(a, b, x1, q == 0 ? nullptr : &start, &enter, q == 0 ? 0 : x0,
+                     stripThreads(threads_, b - a + 1, x1 - x0 + 1));
+        rev_.swap(pieces[q]);
+        if (!(g < kInf) || (q > 0 && enter != x0)) return false;
+      }
+      if (g != total) return false;
+      out.resize(keepSize);
+      for (std::size_t q = pieces.size(); q-- > 0;)
+        out.insert(out.end(), pieces[q].begin(), pieces[q].end());
+      cost = total;
+      return true;
+    }
+  }
+
   // A checkpoint into a fresh (+inf) g row of columns up to j1.
   static void load(const Row* r, double* g, Index j1) {
     if (r && r->lo <= j1)
@@ -233,14 +344,16 @@ class PathSolver {
   // Rows a..b with directions from `start` (g of row a-1) or from the path
   // start, then the path from (b, jEnd) back to row a; *enter: the column
   // it enters row a - 1 at. Returns g(b, jEnd) (kInf: no path, none traced).
-  double leafPass(Index a, Index b, Index jEnd, const Row* start, Index* enter) {
-    const Ranges rg{&band_, 0, jEnd};
+  // j0 > 0 (crossings): columns from j0 only, `start` then holding g at j0.
+  double leafPass(Index a, Index b, Index jEnd, const Row* start, Index* enter, Index j0 = 0,
+                  int threads = 0) {
+    const Ranges rg{&band_, j0, jEnd};
     PackedDirs& dirs = dirs_;
     dirs.reset(rg, a, b);
     double cost;
     if constexpr (P != StepPattern::Asymmetric) {
       StripWork& wk = strip_;
-      wk.reset(0, jEnd, Src::kFills, true, threads_);
+      wk.reset(j0, jEnd, Src::kFills, true, threads > 0 ? threads : threads_);
       load(start, wk.row(0), jEnd);
       auto dirRow = [&](Index i, Index lo, Index hi, const std::uint8_t* dir) {
         dirs.setRow(i, lo, hi, dir);
@@ -250,7 +363,7 @@ class PathSolver {
                                    b)[jEnd];
     } else {
       Work& wk = rows_;
-      wk.reset(0, jEnd);
+      wk.reset(j0, jEnd);
       load(start, wk.ga(), jEnd);
       auto hook = [&](Index i, const double*, Index lo, Index hi, const std::uint8_t* dir) {
         dirs.setRow(i, lo, hi, dir);
@@ -332,7 +445,7 @@ DtwPathResult pathImpl(const Src& src, Index n, Index m, const DtwOptions& o) {
   const int threads = stripThreads(o.threads, n, widestRow(rg, 0, n - 1));
   const double raw = withPattern(o.step, [&]<StepPattern P>(PatternTag<P>) {
     PathSolver<P, Src> solver(src, band, o, threads, r.path);
-    return solver.solveAll(n - 1, m - 1, r.plan.method == PathMethod::DirectionMatrix);
+    return solver.solveAll(n - 1, m - 1, r.plan.method, r.plan.period);
   });
   if (!(raw < kInf)) {
     r.path.clear();

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdint>
 #include <exception>
 #include <limits>
@@ -166,9 +167,15 @@ inline constexpr Index kTile = 256;
 // +inf. prev: g of the row above the strip (+inf outside its range, g[lo-1]
 // included); out receives g of the strip's last row on its range.
 // tile.before(ta, tb) runs before steps ta..tb, tile.after(tb) after them.
-template <StepPattern P, int K, bool Dirs, class Tile>
+// Orig: each cell also carries its origin, the column at which its optimal
+// path left a reference row above the strip (chosen by the same comparisons
+// as the direction codes, so ties go the same way): prevO holds the origins
+// of the row above (the column itself when that row is the reference row),
+// outO receives those of the strip's last row.
+template <StepPattern P, int K, bool Dirs, bool Orig, class Tile>
 void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn,
-               const double* prev, double* out, std::uint8_t* const* dirsIn, Tile& tile) {
+               const double* prev, double* out, std::uint8_t* const* dirsIn, const Index* prevO,
+               Index* outO, Tile& tile) {
   // Local copies: byte stores (directions) may alias anything reachable
   // through a pointer, which would force reloads every step.
   const double* rows[K];
@@ -181,14 +188,20 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
     hi[r] = hiIn[r];
   }
   double v1[K], v2[K];  // g of each strip row at steps t-1 and t-2
-  for (int r = 0; r < K; ++r) v1[r] = v2[r] = kInf;
+  Index o1[K], o2[K];   // their origins (Orig)
+  for (int r = 0; r < K; ++r) {
+    v1[r] = v2[r] = kInf;
+    o1[r] = o2[r] = 0;
+  }
   auto step = [&]<bool Checked>(Index t) {
     double n[K];
+    Index on[K];
 #pragma GCC unroll 16
     for (int r = 0; r < K; ++r) {
       const Index c = t - r;
       if (Checked && (c < lo[r] || c > hi[r])) {
         n[r] = kInf;
+        if constexpr (Orig) on[r] = 0;
         continue;
       }
       const double up = r == 0 ? prev[c] : v1[r - 1];
@@ -203,6 +216,13 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
         const unsigned vt = a > up, hz = v1[r] < mm;
         dirs[r][c] = static_cast<std::uint8_t>(vt | hz << 1);
         n[r] = d + std::min(mm, v1[r]);
+      } else if constexpr (Orig) {
+        // The predecessor the direction code would name, by the same tests.
+        const double mm = std::min(up, a);
+        const Index upO = r == 0 ? prevO[c] : o1[r - 1];
+        const Index diagO = r == 0 ? prevO[c - 1] : o2[r - 1];
+        on[r] = v1[r] < mm ? o1[r] : a > up ? upO : diagO;
+        n[r] = d + std::min(mm, v1[r]);
       } else {
         n[r] = d + std::min(std::min(up, a), v1[r]);
       }
@@ -211,9 +231,16 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
     for (int r = 0; r < K; ++r) {
       v2[r] = v1[r];
       v1[r] = n[r];
+      if constexpr (Orig) {
+        o2[r] = o1[r];
+        o1[r] = on[r];
+      }
     }
     const Index c = t - (K - 1);
-    if (!Checked || (c >= lo[K - 1] && c <= hi[K - 1])) out[c] = n[K - 1];
+    if (!Checked || (c >= lo[K - 1] && c <= hi[K - 1])) {
+      out[c] = n[K - 1];
+      if constexpr (Orig) outO[c] = on[K - 1];
+    }
   };
   // All rows are inside their range for t in [t0, t1] (lo[r] + r and
   // hi[r] + r increase with r since lo, hi are non-decreasing).
@@ -244,9 +271,11 @@ struct StripWork {
   int threads = 1;
   int cur = 0;  // the g row holding the last finished row
   std::vector<std::vector<double>> g;
+  std::vector<std::vector<Index>> og;  // the origins of each g row (Orig only)
   std::vector<double> cost;
   std::vector<std::uint8_t> dir;
-  void reset(Index lo, Index hi, bool needCost, bool needDirs, int nthreads = 1) {
+  void reset(Index lo, Index hi, bool needCost, bool needDirs, int nthreads = 1,
+             bool needOrigins = false) {
     j0 = lo;
     w = hi - lo + 1;
     threads = std::max(1, nthreads);
@@ -256,12 +285,15 @@ struct StripWork {
     // StripWork (divide and conquer's blocks) touches no fresh pages.
     g.resize(static_cast<std::size_t>(threads) + 1);
     for (auto& r : g) r.assign(uw + 4, kInf);
+    og.resize(needOrigins ? g.size() : 0);
+    for (auto& r : og) r.assign(uw + 4, 0);
     const std::size_t per = KMax * uw * static_cast<std::size_t>(threads);
     cost.assign(needCost ? per : 0, 0.0);
     dir.assign(needDirs ? per : 0, 0);
   }
   int buffers() const { return threads + 1; }
   double* row(int b) { return g[static_cast<std::size_t>(b)].data() + 2 - j0; }
+  Index* origins(int b) { return og[static_cast<std::size_t>(b)].data() + 2 - j0; }
   double* costRow(int worker, int r) {
     return cost.data() + (static_cast<std::ptrdiff_t>(worker) * KMax + r) * w - j0;
   }
@@ -279,20 +311,34 @@ inline int stripThreads(unsigned wanted, Index rows, Index width) {
   return static_cast<int>(std::min<unsigned>(t, 64));
 }
 
+inline void cpuRelax() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+
 // The progress of parallel strips: the last column of its last row each strip
 // has finished (max once its guards are written too).
 class StripSync {
  public:
   explicit StripSync(std::size_t strips) : done_(strips) {
-    for (auto& d : done_) d.store(kNone, std::memory_order_relaxed);
+    for (auto& d : done_) d.v.store(kNone, std::memory_order_relaxed);
   }
-  bool ready(std::size_t s, Index c) const { return done_[s].load(std::memory_order_acquire) >= c; }
-  // Blocks until strip s has finished its last row up to column c: spins a
-  // little (the strip above is usually one tile ahead), then sleeps.
+  bool ready(std::size_t s, Index c) const {
+    return done_[s].v.load(std::memory_order_acquire) >= c;
+  }
+  // Blocks until strip s has finished its last row up to column c: spins up
+  // to kSpinUs (the strip above is usually just ahead: two workers at the
+  // same pace meet at every tile), then sleeps (a descheduled worker).
   void wait(std::size_t s, Index c) {
-    std::atomic<Index>& d = done_[s];
-    for (int spin = 0; spin < 4000; ++spin)
+    std::atomic<Index>& d = done_[s].v;
+    if (d.load(std::memory_order_acquire) >= c) return check();
+    const auto until = std::chrono::steady_clock::now() + std::chrono::microseconds(kSpinUs);
+    for (int spin = 1;; ++spin) {
       if (d.load(std::memory_order_acquire) >= c) return check();
+      cpuRelax();
+      if (spin % 64 == 0 && std::chrono::steady_clock::now() > until) break;
+    }
     sleepers_.fetch_add(1);  // seq_cst: publish() sees it, or wait() sees the new value
     for (Index v; (v = d.load()) < c;) d.wait(v);
     sleepers_.fetch_sub(1);
@@ -301,29 +347,38 @@ class StripSync {
   // Wakes sleepers only when there are some: a wake is a system call, and
   // strips publish once per tile.
   void publish(std::size_t s, Index c) {
-    done_[s].store(c);
-    if (sleepers_.load() > 0) done_[s].notify_all();
+    done_[s].v.store(c);
+    if (sleepers_.load() > 0) done_[s].v.notify_all();
   }
   // Stops every worker (abandoned, cancelled or failed): waiters wake and
   // leave by Stopped.
   void stop() {
     stopped_.store(true);
     for (auto& d : done_) {
-      d.store(kAll);
-      if (sleepers_.load() > 0) d.notify_all();
+      d.v.store(kAll);
+      if (sleepers_.load() > 0) d.v.notify_all();
     }
   }
   bool stopped() const { return stopped_.load(std::memory_order_relaxed); }
   struct Stopped {};
   static constexpr Index kNone = std::numeric_limits<Index>::min();
+  // Spin this long before sleeping: the strip above is usually a fraction of
+  // a tile ahead, and a sleep costs a system call on each side plus a wake-up
+  // (tens of microseconds in a VM), more than a tile's work.
+  static constexpr int kSpinUs = 200;
   static constexpr Index kAll = std::numeric_limits<Index>::max();
 
  private:
   void check() const {
     if (stopped()) throw Stopped{};
   }
-  std::vector<std::atomic<Index>> done_;
-  std::atomic<int> sleepers_{0};
+  // One cache line per strip: neighbouring strips run on different workers,
+  // and a shared line would move between their cores at every publish.
+  struct alignas(64) Slot {
+    std::atomic<Index> v;
+  };
+  std::vector<Slot> done_;
+  alignas(64) std::atomic<int> sleepers_{0};
   std::atomic<bool> stopped_{false};
 };
 
@@ -339,10 +394,17 @@ class StripSync {
 // each strip and returns false to abandon (-> nullptr). With several workers
 // both are called from the workers (for different rows at once), and so is
 // the row source. Returns the last row's g (in wk.row(wk.cur)).
-template <StepPattern P, bool Dirs, class Src, class DirRow, class StripEnd>
+// Orig (wk reset with origins, no resume): the cells also carry their
+// origins (stripRows) with respect to reference rows i0 - 1 and
+// i0 + q * period - 1 (q >= 1; period a multiple of 8, so each is the last
+// row of a strip); stripEnd then also receives the last row's origins,
+// stripEnd(i, g, lo, hi, origins), and the last row's are in
+// wk.origins(wk.cur).
+template <StepPattern P, bool Dirs, bool Orig = false, class Src, class DirRow, class StripEnd>
 const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg, StripWork& wk,
                            DirRow&& dirRow, StripEnd&& stripEnd, const std::atomic<bool>* cancel,
-                           bool resume = false, Index iLast = -1) {
+                           bool resume = false, Index iLast = -1, Index period = 0) {
+  static_assert(!(Orig && Dirs), "origins replace the directions");
   constexpr int KMax = StripWork::KMax;
   if (!resume) wk.cur = 0;
   if (iLast < 0) iLast = i1;
@@ -363,15 +425,30 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
   const bool parallel = wk.threads > 1 && strips.size() > 1;
   StripSync sync(parallel ? strips.size() : 0);
 
-  auto buffer = [&](std::size_t s) {
-    return wk.row(static_cast<int>((static_cast<std::size_t>(start) + s) % nb));
+  auto slot = [&](std::size_t s) {
+    return static_cast<int>((static_cast<std::size_t>(start) + s) % nb);
   };
+  auto buffer = [&](std::size_t s) { return wk.row(slot(s)); };
+  // Origins of a reference row: the column itself (guards included).
+  std::vector<Index> identity;
+  if constexpr (Orig) {
+    identity.resize(static_cast<std::size_t>(wk.w) + 4);
+    for (std::size_t k = 0; k < identity.size(); ++k)
+      identity[k] = wk.j0 - 2 + static_cast<Index>(k);
+  }
   // Runs strip s on `worker`; false: abandoned.
   auto runStrip = [&](std::size_t s, int worker) {
     const Index i = strips[s].i;
     const int K = strips[s].k;
     const double* prev = buffer(s);
     double* out = buffer(s + 1);
+    const Index* prevO = nullptr;
+    Index* outO = nullptr;
+    if constexpr (Orig) {
+      const bool fresh = i == i0 || (period > 0 && (i - i0) % period == 0);
+      prevO = fresh ? identity.data() + 2 - wk.j0 : wk.origins(slot(s));
+      outO = wk.origins(slot(s + 1));
+    }
     double* scratch[KMax];
     const double* rows[KMax];
     std::uint8_t* dirs[KMax];
@@ -426,23 +503,28 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
     for (int r = 0; r < K; ++r) tile.filled[r] = lo[r] - 1;
     switch (K) {
       case 8:
-        stripRows<P, 8, Dirs>(rows, lo, hi, prev, out, dirs, tile);
+        stripRows<P, 8, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
         break;
       case 4:
-        stripRows<P, 4, Dirs>(rows, lo, hi, prev, out, dirs, tile);
+        stripRows<P, 4, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
         break;
       case 2:
-        stripRows<P, 2, Dirs>(rows, lo, hi, prev, out, dirs, tile);
+        stripRows<P, 2, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
         break;
       default:
-        stripRows<P, 1, Dirs>(rows, lo, hi, prev, out, dirs, tile);
+        stripRows<P, 1, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
         break;
     }
     // Guards right of the last row: cells the next strip reads but this one
     // did not write.
     if (li < iLast)
       for (Index j = lhi + 1, e = rg.hi(li + 1); j <= e; ++j) out[j] = kInf;
-    const bool more = stripEnd(li, static_cast<const double*>(out), llo, lhi);
+    bool more;
+    if constexpr (Orig)
+      more =
+          stripEnd(li, static_cast<const double*>(out), llo, lhi, static_cast<const Index*>(outO));
+    else
+      more = stripEnd(li, static_cast<const double*>(out), llo, lhi);
     if (parallel) sync.publish(s, StripSync::kAll);
     if constexpr (Dirs)
       for (int r = 0; r < K; ++r) dirRow(i + r, lo[r], hi[r], dirs[r]);

@@ -81,12 +81,20 @@ TEST(AlignmentScale, WorkersAndPathMethodsDoNotChangeTheAlignment) {
   const Alignment a = align(expert(), wholeTake(expert()), novice(), wholeTake(novice()), s, one);
   AlignControl two;
   two.threads = 2;
-  s.dtw.path_memory_limit = 64 << 10;  // divide and conquer
-  ASSERT_TRUE(estimateAlignment(900, 700, s, two).divide_and_conquer);
-  const Alignment b = align(expert(), wholeTake(expert()), novice(), wholeTake(novice()), s, two);
-  EXPECT_EQ(a.cost, b.cost);
-  EXPECT_EQ(a.path, b.path);
-  EXPECT_EQ(a.per_marker, b.per_marker);
+  // Budgets that give crossings and divide and conquer on these takes.
+  const int64_t n = expert().take.frameCount(), m = novice().take.frameCount();
+  int methods = 0;
+  for (std::size_t limit : {std::size_t{96} << 10, std::size_t{64} << 10, std::size_t{1} << 10}) {
+    s.dtw.path_memory_limit = limit;
+    const match::PathMethod method = estimateAlignment(n, m, s, two).path_method;
+    if (method == match::PathMethod::DirectionMatrix) continue;
+    methods |= method == match::PathMethod::Crossings ? 1 : 2;
+    const Alignment b = align(expert(), wholeTake(expert()), novice(), wholeTake(novice()), s, two);
+    EXPECT_EQ(a.cost, b.cost) << match::toString(method);
+    EXPECT_EQ(a.path, b.path) << match::toString(method);
+    EXPECT_EQ(a.per_marker, b.per_marker) << match::toString(method);
+  }
+  EXPECT_EQ(methods, 3);  // both were tried
 }
 
 TEST(AlignmentScale, DifferencesAlongThePathAreEachMarkersCost) {
@@ -121,9 +129,10 @@ TEST(AlignmentScale, MemoryGrowsWithTheBandNotTheMatrix) {
   const AlignEstimate narrow = estimateAlignment(n, n, s);
   EXPECT_NEAR(wide.cells / narrow.cells, 10.0, 0.5);  // cells: the band's area
   EXPECT_LT(wide.cells, 0.21 * static_cast<double>(n) * static_cast<double>(n));
-  EXPECT_TRUE(wide.divide_and_conquer);  // the directions alone would be 0.7 GB
+  // The directions alone would be 0.7 GB: crossings.
+  EXPECT_EQ(wide.path_method, match::PathMethod::Crossings);
   EXPECT_LE(wide.path_bytes, kAlignPathBudget);
-  EXPECT_FALSE(narrow.divide_and_conquer);
+  EXPECT_EQ(narrow.path_method, match::PathMethod::DirectionMatrix);
   EXPECT_LE(narrow.path_bytes, kAlignPathBudget);
   s.dtw.band_percent = 0;
   const AlignEstimate none = estimateAlignment(n, n, s);

@@ -221,7 +221,14 @@ TEST(Dtw, MemoryPlanForTwoTenMinuteTakes) {
   const PathPlan full = planPath(n, n, unlimited);
   EXPECT_EQ(full.method, PathMethod::DirectionMatrix);
   EXPECT_GT(static_cast<double>(full.bytes), 3.5e9);  // 2 bits x 1.44e10 cells
-  const PathPlan dc = planPath(n, n, o);
+  // Without a band: crossings within the budget (a quarter of it for the
+  // checkpoint rows), or divide and conquer under a tight one.
+  const PathPlan cr = planPath(n, n, o);
+  EXPECT_EQ(cr.method, PathMethod::Crossings);
+  EXPECT_LT(static_cast<double>(cr.bytes), 0.3 * gib);
+  DtwOptions tight = o;
+  tight.path_memory_limit = std::size_t{64} << 20;
+  const PathPlan dc = planPath(n, n, tight);
   EXPECT_EQ(dc.method, PathMethod::DivideAndConquer);
   EXPECT_LT(static_cast<double>(dc.bytes), 0.1 * gib);
   o.band_percent = 1;
@@ -232,15 +239,18 @@ TEST(Dtw, MemoryPlanForTwoTenMinuteTakes) {
   const PathPlan wide = planPath(n, n, o);
   EXPECT_EQ(wide.method, PathMethod::DirectionMatrix);
   EXPECT_LT(static_cast<double>(wide.bytes), gib);
-  std::printf("120k x 120k path bytes: full %.3g, d&c %.3g, band 1%% %.3g, band 10%% %.3g\n",
-              static_cast<double>(full.bytes), static_cast<double>(dc.bytes),
-              static_cast<double>(banded.bytes), static_cast<double>(wide.bytes));
+  std::printf(
+      "120k x 120k path bytes: full %.3g, crossings %.3g (every %lld rows), d&c %.3g, band 1%% "
+      "%.3g, band 10%% %.3g\n",
+      static_cast<double>(full.bytes), static_cast<double>(cr.bytes),
+      static_cast<long long>(cr.period), static_cast<double>(dc.bytes),
+      static_cast<double>(banded.bytes), static_cast<double>(wide.bytes));
 }
 
 double sigA(Index i) { return std::sin(0.003 * static_cast<double>(i)); }
 double sigB(Index j) { return std::sin(0.0031 * static_cast<double>(j) + 0.1); }
 
-TEST(Dtw, ScaledLongPathWithBandAndDivideAndConquer) {
+TEST(Dtw, ScaledLongPathWithBandUnderSmallBudgets) {
   // A real 20,000 x 20,000 run with a 2 % band, costs computed on the fly.
   const Index n = 20000;
   auto f = [](Index i, Index j) { return std::abs(sigA(i) - sigB(j)); };
@@ -253,15 +263,20 @@ TEST(Dtw, ScaledLongPathWithBandAndDivideAndConquer) {
   EXPECT_TRUE(isValidStepSequence(r.path, o.step));
   EXPECT_NEAR(pathCost(r.path, CostView::cellFunctor(n, n, f), o.step), r.cost, 1e-9 * r.cost);
   EXPECT_DOUBLE_EQ(r.cost, dtwCost(n, n, f, o).cost);
-  // Same band under a 5 MiB budget (direct would need ~7 MB): divide and
-  // conquer, within the budget, same optimum.
-  DtwOptions small = o;
-  small.path_memory_limit = std::size_t{5} << 20;
-  const DtwPathResult h = dtwPath(n, n, f, small);
-  EXPECT_EQ(h.plan.method, PathMethod::DivideAndConquer);
-  EXPECT_LE(h.plan.bytes, small.path_memory_limit);
-  EXPECT_NEAR(h.cost, r.cost, 1e-9 * r.cost);
-  EXPECT_NEAR(pathCost(h.path, CostView::cellFunctor(n, n, f), o.step), r.cost, 1e-9 * r.cost);
+  // Same band under a 5 MiB budget (direct would need ~7 MB): crossings; under
+  // 1 MiB: divide and conquer. Within the budget, the same path.
+  for (auto [limit, method] : {std::pair{std::size_t{5} << 20, PathMethod::Crossings},
+                               std::pair{std::size_t{1} << 20, PathMethod::DivideAndConquer}}) {
+    DtwOptions small = o;
+    small.path_memory_limit = limit;
+    const DtwPathResult h = dtwPath(n, n, f, small);
+    EXPECT_EQ(h.plan.method, method) << toString(method);
+    if (method == PathMethod::Crossings) {
+      EXPECT_LE(h.plan.bytes, small.path_memory_limit);
+    }
+    EXPECT_EQ(h.cost, r.cost) << toString(method);
+    EXPECT_EQ(h.path, r.path) << toString(method);
+  }
 }
 
 // Raises the flag after `after`, returns how long the call took after that.

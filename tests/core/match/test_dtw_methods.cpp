@@ -1,6 +1,7 @@
 // The ways of computing one DTW agree bit for bit: direction matrix against
-// divide and conquer over checkpoints, one worker against several (parallel
-// strips), matrix against row filler; and the brute force on small cases.
+// crossings and divide and conquer over checkpoints, one worker against
+// several (parallel strips), matrix against row filler; and the brute force
+// on small cases.
 #include "BruteForceDtw.h"
 #include "match/Dtw.h"
 
@@ -117,15 +118,97 @@ TEST(DtwMethods, ParallelStripsPassOnErrorsAndCancellation) {
   EXPECT_THROW(dtwPath(cancelling, o), Cancelled);
 }
 
-TEST(DtwMethods, DivideAndConquerStaysWithinItsBudget) {
-  // The plan's bytes bound the method's buffers; a 2 % band over 12,000 rows
-  // needs about 2 MB for its directions, the budget allows 1 MiB.
+// Budgets between nothing and the direction matrix's: every one the plan
+// gives to crossings, with each period it picks.
+std::vector<std::size_t> crossingBudgets(Index n, Index m, const DtwOptions& o) {
+  std::vector<std::size_t> out;
+  DtwOptions t = o;
+  t.path_memory_limit = SIZE_MAX;
+  const std::size_t direct = planPath(n, m, t).bytes;
+  Index last = -1;
+  for (double b = 1024; b < static_cast<double>(direct); b *= 1.15) {
+    t.path_memory_limit = static_cast<std::size_t>(b);
+    const PathPlan p = planPath(n, m, t);
+    if (p.method == PathMethod::Crossings && p.period != last) {
+      out.push_back(t.path_memory_limit);
+      last = p.period;
+    }
+  }
+  return out;
+}
+
+TEST(DtwMethods, CrossingsGiveTheDirectionMatrixPath) {
+  // Integer costs (ties everywhere) and real ones, bands, both symmetric
+  // patterns, shapes taller and wider; several checkpoint periods each.
+  std::mt19937 rng(7);
+  std::uniform_int_distribution<int> size(130, 420);
+  int runs = 0;
+  for (int trial = 0; trial < 24; ++trial) {
+    const Index n = size(rng), m = size(rng);
+    const CostMatrix d = randomCost(rng, n, m, trial % 3 != 0);
+    for (StepPattern p : {StepPattern::Symmetric2, StepPattern::Symmetric1})
+      for (double b : {0.0, 10.0, 30.0}) {
+        DtwOptions o;
+        o.step = p;
+        o.band_percent = b;
+        const DtwPathResult direct = dtwPath(d, o);
+        ASSERT_EQ(direct.plan.method, PathMethod::DirectionMatrix);
+        for (std::size_t limit : crossingBudgets(n, m, o)) {
+          DtwOptions small = o;
+          small.path_memory_limit = limit;
+          const DtwPathResult c = dtwPath(d, small);
+          const std::string what = name(p, n, m, b) + " period " + std::to_string(c.plan.period);
+          ASSERT_EQ(c.plan.method, PathMethod::Crossings) << what;
+          EXPECT_EQ(c.cost, direct.cost) << what;
+          EXPECT_EQ(c.path, direct.path) << what;
+          ++runs;
+        }
+      }
+  }
+  EXPECT_GT(runs, 100);  // the budgets above do reach crossings
+}
+
+TEST(DtwMethods, CrossingsWithParallelStripsGiveTheSameBits) {
+  std::mt19937 rng(11);
+  const std::pair<Index, Index> shapes[] = {{700, 2600}, {2400, 2300}};
+  for (auto [n, m] : shapes) {
+    const CostMatrix d = randomCost(rng, n, m, true);
+    const CostView filler =
+        CostView::rowFiller(n, m, [&d](Index i, Index j0, Index j1, double* out) {
+          for (Index j = j0; j <= j1; ++j) out[j - j0] = d(i, j);
+        });
+    for (double b : {0.0, 40.0}) {
+      DtwOptions one;
+      one.band_percent = b;
+      const DtwPathResult want = dtwPath(d, one);
+      DtwOptions many = one;
+      many.threads = 3;
+      const std::vector<std::size_t> budgets = crossingBudgets(n, m, many);
+      ASSERT_FALSE(budgets.empty()) << name(one.step, n, m, b);
+      for (std::size_t limit : {budgets.front(), budgets.back()}) {
+        many.path_memory_limit = limit;
+        const DtwPathResult c = dtwPath(filler, many);
+        const std::string what =
+            name(one.step, n, m, b) + " period " + std::to_string(c.plan.period);
+        ASSERT_EQ(c.plan.method, PathMethod::Crossings) << what;
+        EXPECT_EQ(c.cost, want.cost) << what;
+        EXPECT_EQ(c.path, want.path) << what;
+      }
+    }
+  }
+}
+
+// The plan's bytes bound the method's buffers; a 2 % band over 12,000 rows
+// needs about 2 MB for its directions, the budget allows 1 MiB: `want`,
+// within the budget, the direction matrix's path.
+void expectWithinBudget(StepPattern step, PathMethod want) {
   const Index n = 12000, m = 10000;
   DtwOptions o;
+  o.step = step;
   o.band_percent = 2;
   o.path_memory_limit = std::size_t{1} << 20;
   const PathPlan plan = planPath(n, m, o);
-  EXPECT_EQ(plan.method, PathMethod::DivideAndConquer);
+  EXPECT_EQ(plan.method, want);
   EXPECT_LE(plan.bytes, o.path_memory_limit);
   auto f = [](Index i, Index j) {
     return std::abs(std::sin(0.001 * static_cast<double>(i)) -
@@ -134,10 +217,19 @@ TEST(DtwMethods, DivideAndConquerStaysWithinItsBudget) {
   const DtwPathResult r = dtwPath(n, m, f, o);
   DtwOptions big = o;
   big.path_memory_limit = std::size_t{1} << 30;
-  const DtwPathResult want = dtwPath(n, m, f, big);
-  EXPECT_EQ(want.plan.method, PathMethod::DirectionMatrix);
-  EXPECT_EQ(r.cost, want.cost);
-  EXPECT_EQ(r.path, want.path);
+  const DtwPathResult direct = dtwPath(n, m, f, big);
+  EXPECT_EQ(direct.plan.method, PathMethod::DirectionMatrix);
+  EXPECT_EQ(r.cost, direct.cost);
+  EXPECT_EQ(r.path, direct.path);
+}
+
+TEST(DtwMethods, CrossingsStayWithinTheirBudget) {
+  expectWithinBudget(StepPattern::Symmetric2, PathMethod::Crossings);
+}
+
+TEST(DtwMethods, DivideAndConquerStaysWithinItsBudget) {
+  // Asymmetric (no horizontal step) has no crossings.
+  expectWithinBudget(StepPattern::Asymmetric, PathMethod::DivideAndConquer);
 }
 
 }  // namespace
