@@ -8,8 +8,11 @@
 // BM_WarmRead:   the file's bytes into memory from the page cache (the floor).
 // BM_Decode:     decodeC3d on bytes already in memory (the reader proper).
 // BM_ReadC3d:    readC3d end to end (load + decode).
-// BM_PeakMemory: one readC3d / decodeC3d with the peak resident set (VmHWM)
-//                reset before it; reports the growth vs the positions' size.
+// BM_Summary:    summarizeC3d end to end (what `motiondiff-cli info` reads:
+//                the frames stream through a small buffer, no position array).
+// BM_PeakMemory: one readC3d / decodeC3d / summarizeC3d with the peak resident
+//                set (VmHWM) reset before it; reports the growth vs the
+//                positions' size.
 #include "BenchSupport.h"
 #include "io/C3dReader.h"
 #include "io/C3dWriter.h"
@@ -133,14 +136,27 @@ void BM_ReadC3d(benchmark::State& state) {
   state.SetBytesProcessed(state.iterations() * size);
 }
 
+void BM_Summary(benchmark::State& state) {
+  fs::path path;
+  if (!pick(state, path)) return;
+  const auto size = static_cast<int64_t>(fs::file_size(path));
+  for (auto _ : state) {
+    md::TakeSummary s = md::io::summarizeC3d(path);
+    benchmark::DoNotOptimize(s.gaps.data());
+  }
+  state.SetBytesProcessed(state.iterations() * size);
+}
+
 using md::bench::resetPeak;
 using md::bench::statusMB;
 
-// range(0): file; range(1): 0 = readC3d (file -> Take), 1 = decodeC3d (bytes -> Take).
+// range(0): file; range(1): 0 = readC3d (file -> Take), 1 = decodeC3d (bytes -> Take),
+// 2 = summarizeC3d (file -> TakeSummary; positions_MB is what readC3d would hold).
 void BM_PeakMemory(benchmark::State& state) {
   fs::path path;
   if (!pick(state, path)) return;
-  const bool decodeOnly = state.range(1) == 1;
+  const int64_t mode = state.range(1);
+  const bool decodeOnly = mode == 1;
   std::vector<uint8_t> bytes;
   if (decodeOnly) bytes = md::io::detail::readFileBytes(path);
   double grown = 0, decoded = 0;
@@ -152,12 +168,22 @@ void BM_PeakMemory(benchmark::State& state) {
       return;
     }
     const double before = statusMB("VmRSS");
-    md::Take t = decodeOnly ? md::io::decodeC3d(bytes, path) : md::io::readC3d(path);
-    grown = statusMB("VmHWM") - before;
-    decoded = static_cast<double>(t.positions.size() * sizeof(double)) / (1024.0 * 1024.0);
-    benchmark::DoNotOptimize(t.positions.data());
+    int64_t values = 0;
+    if (mode == 2) {
+      const md::TakeSummary s = md::io::summarizeC3d(path);
+      grown = statusMB("VmHWM") - before;
+      values = s.frames * 3 * s.markerCount();
+      benchmark::DoNotOptimize(s.gaps.data());
+    } else {
+      md::Take t = decodeOnly ? md::io::decodeC3d(bytes, path) : md::io::readC3d(path);
+      grown = statusMB("VmHWM") - before;
+      values = t.positions.size();
+      benchmark::DoNotOptimize(t.positions.data());
+    }
+    decoded = static_cast<double>(values) * sizeof(double) / (1024.0 * 1024.0);
   }
-  state.SetLabel(path.filename().string() + (decodeOnly ? " decodeC3d" : " readC3d"));
+  const char* what[] = {" readC3d", " decodeC3d", " summarizeC3d"};
+  state.SetLabel(path.filename().string() + what[mode]);
   state.counters["peak_growth_MB"] = grown;
   state.counters["positions_MB"] = decoded;
   state.counters["ratio"] = grown / decoded;
@@ -168,10 +194,13 @@ void BM_PeakMemory(benchmark::State& state) {
 BENCHMARK(BM_WarmRead)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_Decode)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadC3d)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Summary)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_PeakMemory)
     ->Args({0, 0})
     ->Args({0, 1})
     ->Args({1, 0})
     ->Args({1, 1})
+    ->Args({0, 2})
+    ->Args({1, 2})
     ->Iterations(1)
     ->Unit(benchmark::kMillisecond);

@@ -33,7 +33,7 @@ std::string number(double v) {
   return buf;
 }
 
-std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
+std::string json(const md::TakeSummary& t) {
   namespace j = md::json;
   auto strings = [](const std::vector<std::string>& v) {
     j::Array a;
@@ -41,7 +41,7 @@ std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
     return a;
   };
   j::Array gapArray, events;
-  for (int64_t g : gaps) gapArray.push_back(g);
+  for (int64_t g : t.gaps) gapArray.push_back(g);
   for (const auto& e : t.events)
     events.push_back(j::Object{
         {"label", e.label}, {"context", e.context}, {"time_s", e.time_s}, {"frame", e.frame}});
@@ -49,7 +49,7 @@ std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
                          {"format", t.format},
                          {"rate_hz", t.rate_hz},
                          {"first_frame", t.first_frame},
-                         {"frames", t.frameCount()},
+                         {"frames", t.frames},
                          {"duration_s", t.duration_s()},
                          {"marker_count", t.markerCount()},
                          {"markers", strings(t.labels)},
@@ -62,13 +62,13 @@ std::string json(const md::Take& t, const std::vector<int64_t>& gaps) {
   return j::write(v) + "\n";
 }
 
-std::string text(const md::Take& t, const std::vector<int64_t>& gaps) {
+std::string text(const md::TakeSummary& t) {
   std::ostringstream o;
   o << "file         " << t.source.string() << "\n"
     << "format       " << t.format << "\n"
     << "frame rate   " << number(t.rate_hz) << " Hz\n"
     << "first frame  " << t.first_frame << "\n"
-    << "frames       " << t.frameCount() << "\n"
+    << "frames       " << t.frames << "\n"
     << "duration     " << number(t.duration_s()) << " s\n"
     << "markers      " << t.markerCount() << "\n"
     << "unit         " << t.original_unit << " (positions converted to mm)\n"
@@ -82,7 +82,7 @@ std::string text(const md::Take& t, const std::vector<int64_t>& gaps) {
     for (int m = 0; m < t.markerCount(); ++m) {
       char buf[160];
       std::snprintf(buf, sizeof buf, "%3d  %-30s %-22s %lld\n", m + 1, t.labels[m].c_str(),
-                    t.names[m].c_str(), static_cast<long long>(gaps[m]));
+                    t.names[m].c_str(), static_cast<long long>(t.gaps[m]));
       o << buf;
     }
   }
@@ -112,9 +112,10 @@ int run(const std::vector<std::string>& args) {
               << kUsage;
     return md::cli::kBadArguments;
   }
-  md::Take take;
+  md::TakeSummary summary;
   try {
-    take = md::io::readTake(files[0]);
+    // Without the positions: a large C3D costs about a read of the file.
+    summary = md::io::summarizeTake(files[0]);
   } catch (const md::ReadError& e) {
     std::string msg = e.what();
     for (auto& c : msg)
@@ -122,14 +123,7 @@ int run(const std::vector<std::string>& args) {
     std::cerr << "motiondiff-cli info: " << msg << "\n";  // one line: file and problem
     return md::cli::kRefused;
   }
-  // Gap frames per marker in one pass over the frames (validity is frame-major:
-  // a column at a time would stride through it once per marker).
-  std::vector<int64_t> gaps(static_cast<size_t>(take.markerCount()), 0);
-  for (int64_t f = 0; f < take.frameCount() && take.markerCount() > 0; ++f) {
-    const bool* v = take.valid.row(f).data();
-    for (int m = 0; m < take.markerCount(); ++m) gaps[static_cast<size_t>(m)] += !v[m];
-  }
-  std::cout << (asJson ? json(take, gaps) : text(take, gaps));
+  std::cout << (asJson ? json(summary) : text(summary));
   return md::cli::kOk;
 }
 

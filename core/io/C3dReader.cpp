@@ -1,6 +1,7 @@
 #include "io/C3dReader.h"
 
 #include "io/ReadError.h"
+#include "io/TakeSummary.h"
 #include "io/VerticalAxis.h"
 #include "io/detail/C3dBinary.h"
 #include "io/detail/C3dParameters.h"
@@ -13,6 +14,8 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,10 @@ bool looksLikeC3d(std::span<const uint8_t> head) { return head.size() >= 2 && he
 namespace {
 
 constexpr size_t kBlock = 512;
+// The data section is decoded in chunks of whole frames of about this many
+// bytes: the full reader's are read into one reused buffer; the summary's
+// decode into one small enough to stay in the cache.
+constexpr size_t kChunk = size_t{1} << 20, kSummaryChunk = size_t{64} << 10;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string lower(std::string s) {
@@ -94,27 +101,31 @@ double unitFactor(const std::string& raw, std::string& unit, std::vector<std::st
 // Tight decode loop, one instantiation per encoding: no per-sample branching
 // on the format and no allocation. A gap (negative residual word, residual
 // float outside the 16-bit range, a NaN or infinite float coordinate, or the
-// exact triple (0,0,0)) becomes NaN with valid = false.
-template <Processor P, bool Float>
+// exact triple (0,0,0)) becomes NaN with valid = false. Without Positions
+// only the validity is written (what a summary needs: same tests, no stores).
+template <Processor P, bool Float, bool Positions>
 void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameBytes, double factor,
                   double* pos, bool* valid) {
   for (int64_t f = 0; f < frames; ++f) {
     const uint8_t* p = base + static_cast<size_t>(f) * frameBytes;
-    double* out = pos + f * 3 * points;
+    [[maybe_unused]] double* out = Positions ? pos + f * 3 * points : nullptr;
     bool* ok = valid + f * points;
     for (int m = 0; m < points; ++m) {
       float x, y, z;
       bool gap;
+      // Non-short-circuit tests (& and |): one straight line per sample, no
+      // data-dependent branches.
       if constexpr (Float) {
         x = detail::loadFloat(p, P);
         y = detail::loadFloat(p + 4, P);
         z = detail::loadFloat(p + 8, P);
         const float r = detail::loadFloat(p + 12, P);
-        const auto word = detail::residualWordFromFloat(r);
-        // A NaN or infinite coordinate is no measurement: a gap, so that
-        // valid samples are always finite (found by tests/fuzz/fuzz_c3d).
-        gap = !word || *word < 0 || r < 0.0f || !std::isfinite(x) || !std::isfinite(y) ||
-              !std::isfinite(z);
+        // The residual as a word (detail::residualWordFromFloat) is >= 0 with
+        // r >= 0 exactly when 0 <= r <= 32767; NaN fails both. A NaN or
+        // infinite coordinate is no measurement: a gap, so that valid samples
+        // are always finite (found by tests/fuzz/fuzz_c3d).
+        gap = !((r >= 0.0f) & (r <= 32767.0f) & std::isfinite(x) & std::isfinite(y) &
+                std::isfinite(z));
         p += 16;
       } else {
         x = detail::loadI16(p, P);
@@ -123,33 +134,42 @@ void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameB
         gap = detail::loadI16(p + 6, P) < 0;
         p += 8;
       }
-      gap = gap || (x == 0.0f && y == 0.0f && z == 0.0f);
+      gap = gap | ((x == 0.0f) & (y == 0.0f) & (z == 0.0f));
       ok[m] = !gap;
-      out[3 * m] = gap ? kNaN : x * factor;
-      out[3 * m + 1] = gap ? kNaN : y * factor;
-      out[3 * m + 2] = gap ? kNaN : z * factor;
+      if constexpr (Positions) {
+        out[3 * m] = gap ? kNaN : x * factor;
+        out[3 * m + 1] = gap ? kNaN : y * factor;
+        out[3 * m + 2] = gap ? kNaN : z * factor;
+      }
     }
   }
 }
 
+template <Processor P>
+void decodeAs(bool isFloat, const uint8_t* base, int64_t frames, int points, size_t frameBytes,
+              double factor, double* pos, bool* valid) {
+  const auto run = [&](auto decode) {
+    decode(base, frames, points, frameBytes, factor, pos, valid);
+  };
+  if (isFloat)
+    pos ? run(decodeFrames<P, true, true>) : run(decodeFrames<P, true, false>);
+  else
+    pos ? run(decodeFrames<P, false, true>) : run(decodeFrames<P, false, false>);
+}
+
+// `pos` null: validity only.
 void decodeAny(Processor p, bool isFloat, const uint8_t* base, int64_t frames, int points,
                size_t frameBytes, double factor, double* pos, bool* valid) {
   switch (p) {
     case Processor::Intel:
-      return isFloat ? decodeFrames<Processor::Intel, true>(base, frames, points, frameBytes,
-                                                            factor, pos, valid)
-                     : decodeFrames<Processor::Intel, false>(base, frames, points, frameBytes,
-                                                             factor, pos, valid);
+      return decodeAs<Processor::Intel>(isFloat, base, frames, points, frameBytes, factor, pos,
+                                        valid);
     case Processor::Dec:
-      return isFloat ? decodeFrames<Processor::Dec, true>(base, frames, points, frameBytes, factor,
-                                                          pos, valid)
-                     : decodeFrames<Processor::Dec, false>(base, frames, points, frameBytes, factor,
-                                                           pos, valid);
+      return decodeAs<Processor::Dec>(isFloat, base, frames, points, frameBytes, factor, pos,
+                                      valid);
     case Processor::Mips:
-      return isFloat ? decodeFrames<Processor::Mips, true>(base, frames, points, frameBytes, factor,
-                                                           pos, valid)
-                     : decodeFrames<Processor::Mips, false>(base, frames, points, frameBytes,
-                                                            factor, pos, valid);
+      return decodeAs<Processor::Mips>(isFloat, base, frames, points, frameBytes, factor, pos,
+                                       valid);
   }
 }
 
@@ -255,8 +275,36 @@ void readEvents(const C3dParameters& P, const uint8_t* b, Processor proc, Take& 
                    [](const Event& a, const Event& b2) { return a.time_s < b2.time_s; });
 }
 
-Take decode(const ByteSource& file, const std::filesystem::path& path) {
-  Take t;
+// What the decoder learns before the data section: the take's description
+// (everything but positions and validity) and how its frames are stored.
+struct Layout {
+  Take take;  // no positions yet
+  C3dParameters P;
+  Processor proc = Processor::Intel;
+  bool isFloat = false;
+  int points = 0;
+  size_t frameBytes = 0, dataOffset = 0;
+  int64_t frames = 0;
+  double factor = 1.0;
+
+  // n frames from `bytes` into frame-major rows (3 * points doubles, points
+  // flags each); with `pos` null, the flags only.
+  void decode(const uint8_t* bytes, int64_t n, double* pos, bool* valid) const {
+    decodeAny(proc, isFloat, bytes, n, points, frameBytes, factor, pos, valid);
+  }
+  // Marker m alone (the same decoder over one point per frame): n x 3 positions, n flags.
+  void decodeMarker(const uint8_t* bytes, int64_t n, int m, double* pos, bool* valid) const {
+    const size_t pointBytes = isFloat ? 16 : 8;
+    decodeAny(proc, isFloat, bytes + static_cast<size_t>(m) * pointBytes, n, 1, frameBytes, factor,
+              pos, valid);
+  }
+};
+
+// The header and the parameters: every refusal of a bad file is made here,
+// so the full reader and the summary refuse the same files with the same words.
+Layout readLayout(const ByteSource& file, const std::filesystem::path& path) {
+  Layout L;
+  Take& t = L.take;
   t.source = path;
   t.format = "c3d";
   t.name = path.stem().string();
@@ -478,23 +526,6 @@ Take decode(const ByteSource& file, const std::filesystem::path& path) {
   if (frameBytes == 0) frames = std::min<int64_t>(frames, 65535 * 65536LL);
   t.first_frame = first;
 
-  // Every entry is written by the decoder, so skip Take::resize's NaN fill.
-  t.positions.resize(frames, 3 * static_cast<Eigen::Index>(points));
-  t.valid.resize(frames, points);
-  detail::adviseHugePages(t.positions.data(), static_cast<size_t>(t.positions.size()) * 8);
-  detail::adviseHugePages(t.valid.data(), static_cast<size_t>(t.valid.size()));
-  // In chunks of whole frames (about 1 MB), each through file.view().
-  const int64_t chunk = frameBytes > 0 ? std::max<int64_t>(1, (1 << 20) / frameBytes) : frames;
-  for (int64_t f0 = 0; f0 < frames; f0 += chunk) {
-    const int64_t n = std::min(chunk, frames - f0);
-    const uint8_t* bytes = frameBytes > 0
-                               ? file.view(dataOffset + static_cast<size_t>(f0) * frameBytes,
-                                           static_cast<size_t>(n) * frameBytes)
-                               : b;
-    decodeAny(proc, isFloat, bytes, n, points, frameBytes, factor,
-              t.positions.data() + f0 * 3 * points, t.valid.data() + f0 * points);
-  }
-
   // Labels: only the first POINT:USED of POINT:LABELS (+ LABELS2, ...).
   const auto stored = allLabels(P);
   if (!P.empty() && stored.size() < static_cast<size_t>(points))
@@ -514,31 +545,124 @@ Take decode(const ByteSource& file, const std::filesystem::path& path) {
   if (blanks > 0 && !P.empty())
     W.push_back(std::to_string(blanks) + " blank labels; named #N by position");
 
-  readEvents(P, b, proc, t);
+  L.P = std::move(P);
+  L.proc = proc;
+  L.isFloat = isFloat;
+  L.points = points;
+  L.frameBytes = frameBytes;
+  L.dataOffset = dataOffset;
+  L.frames = frames;
+  L.factor = factor;
+  return L;
+}
 
-  // Vertical axis: the file's Y_SCREEN (the lab axis pointing up on screen), else detected.
-  if (auto ys = P.string("POINT", "Y_SCREEN"); ys && parseScreenAxis(*ys)) {
-    t.vertical = *parseScreenAxis(*ys);
+// Calls visit(f0, n, bytes) for frames [f0, f0 + n) of the data section, in
+// order, in chunks of whole frames of about `chunkBytes`, each through file.view().
+template <class Visit>
+void forEachChunk(const ByteSource& file, const Layout& L, size_t chunkBytes, Visit&& visit) {
+  const int64_t chunk = L.frameBytes > 0
+                            ? std::max<int64_t>(1, static_cast<int64_t>(chunkBytes / L.frameBytes))
+                            : L.frames;
+  for (int64_t f0 = 0; f0 < L.frames; f0 += chunk) {
+    const int64_t n = std::min(chunk, L.frames - f0);
+    const uint8_t* bytes = L.frameBytes > 0
+                               ? file.view(L.dataOffset + static_cast<size_t>(f0) * L.frameBytes,
+                                           static_cast<size_t>(n) * L.frameBytes)
+                               : file.head.data();
+    visit(f0, n, bytes);
+  }
+}
+
+std::optional<Axis> statedVertical(const C3dParameters& P) {
+  if (auto ys = P.string("POINT", "Y_SCREEN")) return parseScreenAxis(*ys);
+  return std::nullopt;
+}
+
+// Events and the vertical axis: the file's Y_SCREEN (the lab axis pointing up
+// on screen), else detect(&why) from the frames.
+template <class Detect>
+void finish(Layout& L, const uint8_t* header, Detect&& detect) {
+  Take& t = L.take;
+  readEvents(L.P, header, L.proc, t);
+  if (auto stated = statedVertical(L.P)) {
+    t.vertical = *stated;
   } else {
     std::string why;
-    t.vertical = detectVerticalAxis(t, &why);
-    W.push_back(std::string("no POINT:Y_SCREEN; vertical axis ") + axisName(t.vertical) +
-                " detected (" + why + ")");
+    t.vertical = detect(&why);
+    t.warnings.push_back(std::string("no POINT:Y_SCREEN; vertical axis ") + axisName(t.vertical) +
+                         " detected (" + why + ")");
   }
-  return t;
 }
 
-}  // namespace
+Take decode(const ByteSource& file, const std::filesystem::path& path) {
+  Layout L = readLayout(file, path);
+  Take& t = L.take;
+  const int points = L.points;
+  // Every entry is written by the decoder, so skip Take::resize's NaN fill.
+  t.positions.resize(L.frames, 3 * static_cast<Eigen::Index>(points));
+  t.valid.resize(L.frames, points);
+  detail::adviseHugePages(t.positions.data(), static_cast<size_t>(t.positions.size()) * 8);
+  detail::adviseHugePages(t.valid.data(), static_cast<size_t>(t.valid.size()));
+  forEachChunk(file, L, kChunk, [&](int64_t f0, int64_t n, const uint8_t* bytes) {
+    L.decode(bytes, n, t.positions.data() + f0 * 3 * points, t.valid.data() + f0 * points);
+  });
+  finish(L, file.head.data(), [&](std::string* why) { return detectVerticalAxis(t, why); });
+  return std::move(t);
+}
 
-Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path) {
+// decode()'s frames through a buffer of one small chunk, kept for the gap
+// counts and, when the file does not name its vertical axis, the cues to it:
+// whole rows only for the frames the point-cloud rule samples, else the head
+// and foot markers' columns.
+TakeSummary summarizeData(const ByteSource& file, const std::filesystem::path& path,
+                          size_t chunkBytes = kSummaryChunk) {
+  Layout L = readLayout(file, path);
+  const int points = L.points;
+  std::optional<VerticalAxisCues> cues;
+  if (!statedVertical(L.P)) cues.emplace(L.take, L.frames);
+  std::vector<int64_t> gaps(static_cast<size_t>(points), 0);
+  std::vector<double> pos;  // rows of a chunk, or one marker's column
+  std::unique_ptr<bool[]> valid, column;
+  int64_t capacity = 0;
+  forEachChunk(file, L, chunkBytes, [&](int64_t f0, int64_t n, const uint8_t* bytes) {
+    const auto values = static_cast<size_t>(n) * static_cast<size_t>(points);
+    if (n > capacity) {  // the first chunk is the largest
+      capacity = n;
+      valid = std::make_unique<bool[]>(values);
+      column = std::make_unique<bool[]>(static_cast<size_t>(n));
+    }
+    const bool rows = cues && cues->samples(f0, n);
+    if (rows && pos.size() < 3 * values) pos.resize(3 * values);
+    L.decode(bytes, n, rows ? pos.data() : nullptr, valid.get());
+    addGaps(valid.get(), n, points, gaps);
+    if (rows) {
+      cues->addFrames(f0, n, pos.data(), valid.get());
+    } else if (cues) {
+      if (pos.size() < 3 * static_cast<size_t>(n)) pos.resize(3 * static_cast<size_t>(n));
+      for (int m : cues->traced()) {
+        L.decodeMarker(bytes, n, m, pos.data(), column.get());
+        cues->addMarker(m, n, pos.data(), column.get());
+      }
+    }
+  });
+  finish(L, file.head.data(), [&](std::string* why) { return cues->decide(why); });
+  return describe(L.take, L.frames, std::move(gaps));
+}
+
+// Calls use(ByteSource) over the bytes in memory.
+template <class Use>
+auto fromMemory(std::span<const uint8_t> file, Use&& use) {
   ByteSource src{file, file.size(), [file](size_t offset, size_t) { return file.data() + offset; }};
-  return decode(src, path);
+  return use(src);
 }
 
-Take readC3d(const std::filesystem::path& path) {
+// Calls use(ByteSource) over the file: its head read at once, the rest
+// through one reused buffer.
+template <class Use>
+auto fromFile(const std::filesystem::path& path, Use&& use) {
   detail::FileReader f(path);
-  // The head: the header block and the parameter section as decode() bounds
-  // it (the whole file when the data start does not lie after the parameters).
+  // The head: the header block and the parameter section as readLayout()
+  // bounds it (the whole file when the data start does not lie after the parameters).
   std::vector<uint8_t> head = f.read(0, std::min<size_t>(f.size(), kBlock));
   if (head.size() == kBlock && head[1] == 0x50) {
     const unsigned paramBlock = head[0];
@@ -558,7 +682,35 @@ Take readC3d(const std::filesystem::path& path) {
                    f.readInto(offset, len, buffer);
                    return buffer.data();
                  }};
-  return decode(src, path);
+  return use(src);
 }
+
+}  // namespace
+
+Take decodeC3d(std::span<const uint8_t> file, const std::filesystem::path& path) {
+  return fromMemory(file, [&](const ByteSource& src) { return decode(src, path); });
+}
+
+Take readC3d(const std::filesystem::path& path) {
+  return fromFile(path, [&](const ByteSource& src) { return decode(src, path); });
+}
+
+TakeSummary summarizeC3d(std::span<const uint8_t> file, const std::filesystem::path& path) {
+  return fromMemory(file, [&](const ByteSource& src) { return summarizeData(src, path); });
+}
+
+TakeSummary summarizeC3d(const std::filesystem::path& path) {
+  return fromFile(path, [&](const ByteSource& src) { return summarizeData(src, path); });
+}
+
+namespace detail {
+
+TakeSummary summarizeC3d(std::span<const uint8_t> file, const std::filesystem::path& path,
+                         size_t chunkBytes) {
+  return fromMemory(file,
+                    [&](const ByteSource& src) { return summarizeData(src, path, chunkBytes); });
+}
+
+}  // namespace detail
 
 }  // namespace md::io

@@ -22,13 +22,17 @@ struct Format {
   const char* extensions;                           // space separated, lower case
   bool (*sniff)(std::span<const uint8_t> head);     // recognises the first bytes (may be null)
   Take (*read)(const std::filesystem::path& path);  // the reader proper
+  // The summary without positions; null: summarize(read(path)).
+  TakeSummary (*summary)(const std::filesystem::path& path);
 };
 
 const Format kFormats[] = {
-    {"c3d", ".c3d", &looksLikeC3d, &readC3d},
-    {"trc", ".trc", &looksLikeTrc, &readTrc},
+    {"c3d", ".c3d", &looksLikeC3d, &readC3d,
+     [](const std::filesystem::path& p) { return summarizeC3d(p); }},
+    {"trc", ".trc", &looksLikeTrc, &readTrc, nullptr},
     // BVH with its default options (centimetres).
-    {"bvh", ".bvh", &looksLikeBvh, [](const std::filesystem::path& p) { return readBvh(p); }},
+    {"bvh", ".bvh", &looksLikeBvh, [](const std::filesystem::path& p) { return readBvh(p); },
+     nullptr},
 };
 
 bool hasExtension(const Format& f, const std::string& ext) {
@@ -37,9 +41,8 @@ bool hasExtension(const Format& f, const std::string& ext) {
   return list.find(" " + ext + " ") != std::string::npos;
 }
 
-}  // namespace
-
-Take readTake(const std::filesystem::path& path) {
+// The reader for `path`.
+const Format& formatOf(const std::filesystem::path& path) {
   // Reads at most 4 kB to sniff; the reader then loads the whole file once.
   const std::vector<uint8_t> head = detail::readFileBytes(path, 4096);
   std::string ext = path.extension().string();
@@ -48,12 +51,21 @@ Take readTake(const std::filesystem::path& path) {
   // The extension decides when it names a known format (so a broken .c3d gets
   // the C3D reader's precise message); otherwise the content does.
   for (const auto& f : kFormats)
-    if (hasExtension(f, ext)) return f.read(path);
+    if (hasExtension(f, ext)) return f;
   for (const auto& f : kFormats)
-    if (f.sniff && f.sniff(head)) return f.read(path);
+    if (f.sniff && f.sniff(head)) return f;
   throw ReadError(path, "unsupported format" +
                             (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") +
                             "; MotionDiff reads C3D, TRC and BVH");
+}
+
+}  // namespace
+
+Take readTake(const std::filesystem::path& path) { return formatOf(path).read(path); }
+
+TakeSummary summarizeTake(const std::filesystem::path& path) {
+  const Format& f = formatOf(path);
+  return f.summary ? f.summary(path) : summarize(f.read(path));
 }
 
 }  // namespace md::io

@@ -3,11 +3,16 @@
 #pragma once
 
 #include "io/Take.h"
+#include "io/TakeSummary.h"
 
 #include <filesystem>
 
 namespace md::io {
 
 Take readTake(const std::filesystem::path& path);
+
+// What readTake's Take would say without its positions (io::summarize of it);
+// a C3D streams through a small buffer instead (io::summarizeC3d). Same errors.
+TakeSummary summarizeTake(const std::filesystem::path& path);
 
 }  // namespace md::io

@@ -42,35 +42,85 @@ bool isFoot(const std::string& n) {
   return false;
 }
 
-// Mean position of the valid samples of the given markers; false if none.
-bool meanOf(const Take& t, const std::vector<int>& markers, std::array<double, 3>& out) {
-  std::array<double, 3> s{0, 0, 0};
-  int64_t n = 0;
-  for (int m : markers)
-    for (int64_t f = 0; f < t.frameCount(); ++f)
-      if (t.valid(f, m)) {
-        for (int a = 0; a < 3; ++a) s[a] += t.positions(f, 3 * m + a);
-        ++n;
-      }
-  if (n == 0) return false;
-  for (int a = 0; a < 3; ++a) out[a] = s[a] / static_cast<double>(n);
-  return true;
-}
-
 }  // namespace
 
-Axis detectVerticalAxis(const Take& t, std::string* why) {
+VerticalAxisCues::VerticalAxisCues(const Take& t, int64_t frames)
+    : markers_(t.markerCount()), frames_(frames), step_(std::max<int64_t>(1, frames / 200)) {
+  for (int m = 0; m < markers_; ++m) {
+    const std::string n = upper(m < static_cast<int>(t.names.size()) ? t.names[m] : t.labels[m]);
+    if (isHead(n)) head_.push_back(m);
+    if (isFoot(n)) foot_.push_back(m);
+    if (isHead(n) || isFoot(n)) traced_.push_back(m);
+  }
+  if (head_.empty() || foot_.empty()) traced_.clear();
+  sums_.resize(static_cast<size_t>(markers_));
+}
+
+// The first frame the point-cloud rule samples at or after `f`.
+int64_t VerticalAxisCues::nextSample(int64_t f) const { return (f + step_ - 1) / step_ * step_; }
+
+bool VerticalAxisCues::samples(int64_t first, int64_t count) const {
+  const int64_t f = nextSample(first);
+  return f < first + count && f < frames_;
+}
+
+// Per marker, so that rows and columns give the same sums.
+void VerticalAxisCues::add(int marker, int64_t count, const double* xyz, size_t stride,
+                           const bool* valid, size_t validStride) {
+  Sum& sum = sums_[static_cast<size_t>(marker)];
+  for (int64_t f = 0; f < count; ++f) {
+    const auto i = static_cast<size_t>(f);
+    if (!valid[i * validStride]) continue;
+    for (int a = 0; a < 3; ++a) sum.s[a] += xyz[i * stride + a];
+    ++sum.n;
+  }
+}
+
+void VerticalAxisCues::addMarker(int marker, int64_t count, const double* xyz, const bool* valid) {
+  add(marker, count, xyz, 3, valid, 1);
+}
+
+void VerticalAxisCues::addFrames(int64_t first, int64_t count, const double* positions,
+                                 const bool* valid) {
+  const auto row = static_cast<size_t>(3 * markers_);
+  for (int m : traced_)
+    add(m, count, positions + 3 * m, row, valid + m, static_cast<size_t>(markers_));
+  // Per-frame extent across markers, sampled on at most ~200 frames.
+  for (int64_t fr = nextSample(first); fr < first + count && fr < frames_; fr += step_) {
+    const double* p = positions + static_cast<size_t>(fr - first) * row;
+    const bool* v = valid + static_cast<size_t>(fr - first) * static_cast<size_t>(markers_);
+    std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
+    int n = 0;
+    for (int m = 0; m < markers_; ++m) {
+      if (!v[m]) continue;
+      ++n;
+      for (int a = 0; a < 3; ++a) {
+        lo[a] = std::min(lo[a], p[3 * m + a]);
+        hi[a] = std::max(hi[a], p[3 * m + a]);
+      }
+    }
+    if (n >= 3)
+      for (int a = 0; a < 3; ++a) extents_[a].push_back(hi[a] - lo[a]);
+  }
+}
+
+Axis VerticalAxisCues::decide(std::string* why) {
   auto say = [&](const char* s) {
     if (why) *why = s;
   };
-  std::vector<int> head, foot;
-  for (int m = 0; m < t.markerCount(); ++m) {
-    const std::string n = upper(m < static_cast<int>(t.names.size()) ? t.names[m] : t.labels[m]);
-    if (isHead(n)) head.push_back(m);
-    if (isFoot(n)) foot.push_back(m);
-  }
+  // Mean position of the valid samples of the head and of the foot markers.
+  auto mean = [&](const std::vector<int>& markers, std::array<double, 3>& out) {
+    Sum total;
+    for (int m : markers) {
+      const Sum& s = sums_[static_cast<size_t>(m)];
+      for (int a = 0; a < 3; ++a) total.s[a] += s.s[a];
+      total.n += s.n;
+    }
+    for (int a = 0; a < 3; ++a) out[a] = total.s[a] / static_cast<double>(total.n);
+    return total.n > 0;
+  };
   std::array<double, 3> h{}, f{};
-  if (!head.empty() && !foot.empty() && meanOf(t, head, h) && meanOf(t, foot, f)) {
+  if (!traced_.empty() && mean(head_, h) && mean(foot_, f)) {
     int best = 0;
     for (int a = 1; a < 3; ++a)
       if (std::abs(h[a] - f[a]) > std::abs(h[best] - f[best])) best = a;
@@ -79,29 +129,11 @@ Axis detectVerticalAxis(const Take& t, std::string* why) {
       return static_cast<Axis>(best);
     }
   }
-  // Median per-frame extent across markers, sampled on at most ~200 frames.
-  std::array<std::vector<double>, 3> extents;
-  const int64_t frames = t.frameCount();
-  const int64_t step = std::max<int64_t>(1, frames / 200);
-  for (int64_t fr = 0; fr < frames; fr += step) {
-    std::array<double, 3> lo{INFINITY, INFINITY, INFINITY}, hi{-INFINITY, -INFINITY, -INFINITY};
-    int n = 0;
-    for (int m = 0; m < t.markerCount(); ++m) {
-      if (!t.valid(fr, m)) continue;
-      ++n;
-      for (int a = 0; a < 3; ++a) {
-        lo[a] = std::min(lo[a], t.positions(fr, 3 * m + a));
-        hi[a] = std::max(hi[a], t.positions(fr, 3 * m + a));
-      }
-    }
-    if (n >= 3)
-      for (int a = 0; a < 3; ++a) extents[a].push_back(hi[a] - lo[a]);
-  }
-  if (!extents[0].empty()) {
+  if (!extents_[0].empty()) {
     std::array<double, 3> med{};
     for (int a = 0; a < 3; ++a) {
-      auto& v = extents[a];
-      std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+      auto& v = extents_[a];
+      std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
       med[a] = v[v.size() / 2];
     }
     std::array<int, 3> order{0, 1, 2};
@@ -113,6 +145,13 @@ Axis detectVerticalAxis(const Take& t, std::string* why) {
   }
   say("no clear cue; C3D default +Z");
   return Axis::Z;
+}
+
+Axis detectVerticalAxis(const Take& t, std::string* why) {
+  VerticalAxisCues cues(t, t.frameCount());
+  if (t.frameCount() > 0 && t.markerCount() > 0)
+    cues.addFrames(0, t.frameCount(), t.positions.data(), t.valid.data());
+  return cues.decide(why);
 }
 
 void rotateYUpToZUp(Take& t) {

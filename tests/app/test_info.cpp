@@ -3,6 +3,7 @@
 #include "CliRun.h"
 #include "TestData.h"
 #include "io/Json.h"
+#include "io/ReadTake.h"
 
 #include <gtest/gtest.h>
 
@@ -127,4 +128,43 @@ TEST(cli_Info, SharedFilesGapsAndBlankLabels) {
   v = md::json::parse(r.out);
   ASSERT_FALSE(v.at("events").asArray().empty());
   EXPECT_FALSE(v.at("events").asArray()[0].at("context").asString().empty());
+}
+
+// info reads a C3D without its positions (io::summarizeC3d): what it prints
+// must still be what the full reader's Take says, file by file, including
+// the gap counts (against Take::gapCount) and, for takes without
+// POINT:Y_SCREEN, the detected vertical axis.
+TEST(cli_Info, JsonEqualsTheFullReadersTake) {
+  std::vector<std::filesystem::path> files = {md::test::testData("c3d/pc_real.c3d"),
+                                              md::test::testData("c3d/pc_int.c3d")};
+  if (md::test::haveSharedData()) {
+    files.push_back(md::test::sharedData("choreonet/c3d/15.c3d"));  // no Y_SCREEN, 5,128 frames
+    files.push_back(md::test::sharedData("choreonet/c3d/mm_tg_03_1.c3d"));
+    files.push_back(md::test::sharedData("c3d-org/sample_24/MotionMonitorC3D.c3d"));
+  }
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    const md::Take t = md::io::readTake(file);
+    const CliRun r = runCli({"info", file.string(), "--json"});
+    ASSERT_EQ(r.code, 0) << r.err;
+    const auto v = md::json::parse(r.out);
+    EXPECT_EQ(v.at("frames").asInt(), t.frameCount());
+    EXPECT_EQ(v.at("rate_hz").asNumber(), t.rate_hz);
+    EXPECT_EQ(v.at("first_frame").asInt(), t.first_frame);
+    const auto& markers = v.at("markers").asArray();
+    const auto& names = v.at("names").asArray();
+    const auto& gaps = v.at("gaps").asArray();
+    ASSERT_EQ(markers.size(), t.labels.size());
+    ASSERT_EQ(gaps.size(), t.labels.size());
+    for (int m = 0; m < t.markerCount(); ++m) {
+      EXPECT_EQ(markers[m].asString(), t.labels[m]);
+      EXPECT_EQ(names[m].asString(), t.names[m]);
+      EXPECT_EQ(gaps[m].asInt(), t.gapCount(m)) << t.labels[m];
+    }
+    EXPECT_EQ(v.at("vertical").asString(), std::string(1, md::axisName(t.vertical)));
+    EXPECT_EQ(v.at("events").asArray().size(), t.events.size());
+    const auto& warnings = v.at("warnings").asArray();
+    ASSERT_EQ(warnings.size(), t.warnings.size());
+    for (size_t i = 0; i < warnings.size(); ++i) EXPECT_EQ(warnings[i].asString(), t.warnings[i]);
+  }
 }
