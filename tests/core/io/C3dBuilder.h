@@ -199,4 +199,20 @@ struct C3dBuilder {
   }
 };
 
+// A corrupted copy of `good` for the i-th of a run of mutations: a few random
+// bytes changed, mostly in the header and parameters where the structure
+// lives, and every 7th copy cut short.
+template <class Rng>
+std::vector<uint8_t> mutatedC3d(const std::vector<uint8_t>& good, Rng& rng, int i) {
+  auto bytes = good;
+  const int flips = 1 + int(rng() % 8);
+  for (int k = 0; k < flips; ++k) {
+    const size_t at =
+        (rng() % 4) ? rng() % std::min<size_t>(bytes.size(), 1536) : rng() % bytes.size();
+    bytes[at] = uint8_t(rng());
+  }
+  if (i % 7 == 0) bytes.resize(rng() % bytes.size());
+  return bytes;
+}
+
 }  // namespace md::test

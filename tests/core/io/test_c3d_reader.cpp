@@ -333,15 +333,7 @@ TEST(io_C3dReader, SurvivesCorruptedFiles) {
   const auto good = b.build();
   std::mt19937 rng(1234);
   for (int i = 0; i < 3000; ++i) {
-    auto bytes = good;
-    const int flips = 1 + int(rng() % 8);
-    for (int k = 0; k < flips; ++k) {
-      // Mostly hit the header and parameters, where the structure lives.
-      const size_t at =
-          (rng() % 4) ? rng() % std::min<size_t>(bytes.size(), 1536) : rng() % bytes.size();
-      bytes[at] = uint8_t(rng());
-    }
-    if (i % 7 == 0) bytes.resize(rng() % bytes.size());
+    const auto bytes = md::test::mutatedC3d(good, rng, i);
     try {
       decode(bytes);
     } catch (const ReadError&) {

@@ -3,6 +3,7 @@
 // by field, and refuse exactly the files the full reader refuses, with the
 // same words.
 #include "C3dBuilder.h"
+#include "IoTestUtil.h"
 #include "TestData.h"
 #include "io/C3dReader.h"
 #include "io/ReadError.h"
@@ -59,46 +60,32 @@ void expectMatches(const TakeSummary& s, const Take& t) {
   EXPECT_EQ(s.warnings, t.warnings);
 }
 
-// Each path's result: a summary (the full reader's through io::summarize) or
-// the error text.
-struct Outcome {
-  TakeSummary summary;
-  Take take;
-  std::string error;
-};
-
-template <class F>
-Outcome attempt(F f) {
-  Outcome o;
-  try {
-    f(o);
-  } catch (const md::ReadError& e) {
-    o.error = e.what();
-  }
-  return o;
+// A full read against a summary of the same bytes: the same error text, or
+// matching fields. Returns whether both loaded.
+template <class Full, class Summary>
+bool expectSame(Full full, Summary summary) {
+  Take t;
+  TakeSummary s;
+  const auto a = md::test::catchReadError([&] { t = full(); });
+  const auto b = md::test::catchReadError([&] { s = summary(); });
+  EXPECT_EQ(b.what, a.what);
+  if (a.thrown || b.thrown) return false;
+  expectMatches(s, t);
+  return true;
 }
 
 // The file through readC3d and summarizeC3d(path), and its bytes through
-// decodeC3d and summarizeC3d(bytes): the same outcome all four ways.
+// decodeC3d and summarizeC3d(bytes), also in chunks of a few frames (a long
+// take's mix of chunks that hold a frame the vertical-axis rule samples and
+// chunks that do not).
 void expectSameOutcome(const fs::path& path) {
   SCOPED_TRACE(path.string());
-  const Outcome full = attempt([&](Outcome& o) { o.take = md::io::readC3d(path); });
-  const Outcome summary = attempt([&](Outcome& o) { o.summary = md::io::summarizeC3d(path); });
-  EXPECT_EQ(summary.error, full.error);
-  if (full.error.empty() && summary.error.empty()) expectMatches(summary.summary, full.take);
+  expectSame([&] { return md::io::readC3d(path); }, [&] { return md::io::summarizeC3d(path); });
   if (!fs::is_regular_file(path) || fs::file_size(path) == 0) return;  // no bytes to decode
   const auto bytes = md::io::detail::readFileBytes(path);
-  const Outcome whole = attempt([&](Outcome& o) { o.take = md::io::decodeC3d(bytes, path); });
-  const Outcome fromBytes =
-      attempt([&](Outcome& o) { o.summary = md::io::summarizeC3d(bytes, path); });
-  EXPECT_EQ(fromBytes.error, whole.error);
-  if (whole.error.empty() && fromBytes.error.empty()) expectMatches(fromBytes.summary, whole.take);
-  // In chunks of a few frames: a long take's mix of chunks that hold a frame
-  // the vertical-axis rule samples and chunks that do not.
-  const Outcome small =
-      attempt([&](Outcome& o) { o.summary = md::io::detail::summarizeC3d(bytes, path, 1000); });
-  EXPECT_EQ(small.error, whole.error);
-  if (whole.error.empty() && small.error.empty()) expectMatches(small.summary, whole.take);
+  const auto whole = [&] { return md::io::decodeC3d(bytes, path); };
+  expectSame(whole, [&] { return md::io::summarizeC3d(bytes, path); });
+  expectSame(whole, [&] { return md::io::detail::summarizeC3d(bytes, path, 1000); });
 }
 
 void write(const fs::path& p, const std::vector<uint8_t>& bytes) {
@@ -123,11 +110,10 @@ bool storedGap(const std::array<float, 4>& s, bool isFloat) {
 TEST(io_C3dSummary, EverySharedFileSummarisesAsTheFullReaderReads) {
   MD_REQUIRE_SHARED_DATA();
   int files = 0;
-  for (const auto& e : fs::recursive_directory_iterator(md::test::sharedData())) {
-    std::string ext = e.path().extension().string();
-    for (auto& ch : ext) ch = static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
-    if (ext != ".c3d") continue;
-    expectSameOutcome(e.path());
+  for (const auto& path : md::test::sharedTakes("")) {
+    const std::string ext = path.extension().string();
+    if (ext != ".c3d" && ext != ".C3D") continue;
+    expectSameOutcome(path);
     ++files;
   }
   EXPECT_GT(files, 100);
@@ -268,35 +254,11 @@ TEST(io_C3dSummary, CorruptedFilesAreRefusedWithTheSameWords) {
   std::mt19937 rng(4321);
   int refused = 0, loaded = 0;
   for (int i = 0; i < 1500; ++i) {
-    auto bytes = good;
-    const int flips = 1 + int(rng() % 8);
-    for (int k = 0; k < flips; ++k) {
-      const size_t at =
-          (rng() % 4) ? rng() % std::min<size_t>(bytes.size(), 1536) : rng() % bytes.size();
-      bytes[at] = uint8_t(rng());
-    }
-    if (i % 7 == 0) bytes.resize(rng() % bytes.size());
-    std::string fullError, summaryError;
-    Take t;
-    TakeSummary s;
-    try {
-      t = md::io::decodeC3d(bytes, "mutated.c3d");
-    } catch (const md::ReadError& e) {
-      fullError = e.what();
-    }
-    try {
-      s = md::io::summarizeC3d(bytes, "mutated.c3d");
-    } catch (const md::ReadError& e) {
-      summaryError = e.what();
-    }
-    ASSERT_EQ(summaryError, fullError) << "mutation " << i;
-    if (fullError.empty()) {
-      SCOPED_TRACE("mutation " + std::to_string(i));
-      expectMatches(s, t);
-      ++loaded;
-    } else {
-      ++refused;
-    }
+    const auto bytes = md::test::mutatedC3d(good, rng, i);
+    SCOPED_TRACE("mutation " + std::to_string(i));
+    const bool ok = expectSame([&] { return md::io::decodeC3d(bytes, "mutated.c3d"); },
+                               [&] { return md::io::summarizeC3d(bytes, "mutated.c3d"); });
+    ++(ok ? loaded : refused);
   }
   EXPECT_GT(refused, 50);  // both outcomes are exercised
   EXPECT_GT(loaded, 50);
@@ -315,21 +277,8 @@ TEST(io_TakeSummary, EveryFormatThroughSummarizeTake) {
       const std::string ext = e.path().extension().string();
       if (ext != ".trc" && ext != ".bvh") continue;
       SCOPED_TRACE(e.path().string());
-      std::string readError, summaryError;
-      Take t;
-      TakeSummary s;
-      try {
-        t = md::io::readTake(e.path());
-      } catch (const md::ReadError& x) {
-        readError = x.what();
-      }
-      try {
-        s = md::io::summarizeTake(e.path());
-      } catch (const md::ReadError& x) {
-        summaryError = x.what();
-      }
-      EXPECT_EQ(summaryError, readError);
-      if (readError.empty()) expectMatches(s, t);
+      expectSame([&] { return md::io::readTake(e.path()); },
+                 [&] { return md::io::summarizeTake(e.path()); });
       ++others;
     }
   EXPECT_GT(others, 0);
