@@ -258,7 +258,7 @@ BENCHMARK(BM_SquareRootsOnly)->Unit(benchmark::kMillisecond);
 
 // Workers on one DTW (parallel strips), n = 8, 10 % band on N x N (wall
 // time): range(0) criterion (0 distance, 3 acceleration), range(1) N,
-// range(2) workers; compare 1 with 2. Path: the same with the path (range(3)).
+// range(2) workers (compare 1 with 2), range(3) the path (below).
 void BM_CostInLoopThreads(benchmark::State& st) {
   const int c = static_cast<int>(st.range(0));
   const Index n = st.range(1);
@@ -267,16 +267,21 @@ void BM_CostInLoopThreads(benchmark::State& st) {
   DtwOptions o;
   o.band_percent = 10;
   o.threads = static_cast<unsigned>(st.range(2));
-  const bool path = st.range(3) != 0;
+  // range(3): 0 cost only, 1 path within align()'s 256 MiB, 2 path by the
+  // direction matrix (budget unlimited).
+  const int path = static_cast<int>(st.range(3));
+  o.path_memory_limit = path == 2 ? SIZE_MAX : std::size_t{256} << 20;
   for (auto _ : st)
     benchmark::DoNotOptimize(path ? dtwPath(view(rows), o).cost : dtwCost(view(rows), o).cost);
   setCells(st, Band(n, n, 10).cells());
-  st.SetLabel(criterionLabel(c) + (path ? ", path, " : ", cost, ") + std::to_string(st.range(2)) +
-              " worker(s)");
+  st.SetLabel(criterionLabel(c) +
+              (path ? std::string(", path by ") + md::match::toString(planPath(n, n, o).method)
+                    : std::string(", cost")) +
+              ", " + std::to_string(st.range(2)) + " worker(s)");
 }
 BENCHMARK(BM_CostInLoopThreads)
     ->ArgsProduct({{0, 3}, {20000}, {1, 2}, {0, 1}})
-    ->ArgsProduct({{3}, {60000, 120000}, {1, 2}, {0}})
+    ->ArgsProduct({{3}, {60000, 120000}, {1, 2}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime()
     ->MinTime(1);

@@ -1,6 +1,7 @@
 #include "body/WaistFrame.h"
 
 #include "body/TakeFrame.h"
+#include "io/detail/HugePages.h"
 
 #include <Eigen/Geometry>
 
@@ -119,7 +120,8 @@ WaistCoordinates toWaistFrame(const Take& take, const BodyModel& model, int64_t 
 
   const Eigen::Index n = last - first + 1;
   const int M = take.markerCount();
-  wc.pos.setConstant(n, 3 * M, std::numeric_limits<double>::quiet_NaN());
+  io::detail::resizeForWrite(wc.pos, n, 3 * M);
+  wc.pos.setConstant(std::numeric_limits<double>::quiet_NaN());
   wc.waist_valid.setConstant(n, false);
   for (Eigen::Index k = 0; k < n; ++k) {
     auto pose = waistPose(take, model.waist, first + k);

@@ -1,6 +1,7 @@
 #include "features/SegmentFeatures.h"
 
 #include "body/BodySize.h"
+#include "io/detail/HugePages.h"
 
 #include <Eigen/Geometry>
 
@@ -112,7 +113,7 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
   // waist coordinates of all markers are given up before the derivatives are
   // allocated: a whole 30-minute take's features then peak at about two
   // N x 3M blocks, not three (tests/ui/test_long_take).
-  s.angle.resize(N, s.joints);
+  io::detail::resizeForWrite(s.angle, N, s.joints);
   for (int j = 0; j < s.joints; ++j) {
     const auto& J = model.joints[static_cast<size_t>(j)];
     for (Eigen::Index f = 0; f < N; ++f)
@@ -123,7 +124,7 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
   if (allInOrder) {
     s.pos = std::move(wc.pos);  // the same columns: no copy
   } else {
-    s.pos.resize(N, 3 * M);
+    io::detail::resizeForWrite(s.pos, N, 3 * M);
     for (Eigen::Index k = 0; k < M; ++k)
       s.pos.middleCols<3>(3 * k) = wc.pos.middleCols<3>(3 * model.markers[k]);
   }
@@ -131,8 +132,10 @@ SegmentFeatures computeFeatures(const Take& take, const body::BodyModel& model, 
 
   // Derivatives of the waist-frame positions (method.md baseline).
   const double r = take.rate_hz;
-  s.speed.setZero(N, M);
-  s.accel.setZero(N, M);
+  io::detail::resizeForWrite(s.speed, N, M);
+  io::detail::resizeForWrite(s.accel, N, M);
+  s.speed.setZero();
+  s.accel.setZero();
   for (Eigen::Index k = 0; k < M; ++k) {
     auto p = s.pos.middleCols<3>(3 * k);
     if (N >= 2) {

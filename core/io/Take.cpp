@@ -1,5 +1,7 @@
 #include "io/Take.h"
 
+#include "io/detail/HugePages.h"
+
 #include <limits>
 
 namespace md {
@@ -17,9 +19,10 @@ char axisName(Axis a) {
 }
 
 void Take::resize(int64_t frames, int markers) {
-  positions.setConstant(frames, 3 * static_cast<Eigen::Index>(markers),
-                        std::numeric_limits<double>::quiet_NaN());
-  valid.setConstant(frames, markers, false);
+  io::detail::resizeForWrite(positions, frames, 3 * static_cast<Eigen::Index>(markers));
+  io::detail::resizeForWrite(valid, frames, markers);
+  positions.setConstant(std::numeric_limits<double>::quiet_NaN());
+  valid.setConstant(false);
 }
 
 Trajectory Take::trajectory(int marker) {

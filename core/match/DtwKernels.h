@@ -156,7 +156,7 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
 // Steps of the strip kernel between two tile hooks: the cost rows of a row
 // filler are produced a tile at a time just ahead of the recursion (they stay
 // in the first-level cache), and parallel strips synchronise per tile.
-inline constexpr Index kTile = 256;
+inline constexpr Index kTile = 512;
 
 // Symmetric1/2 forward recursion by skewed strips of K rows: the strip is
 // advanced one anti-diagonal at a time, row r at column t - r. The K cells of
@@ -221,7 +221,13 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
         const double mm = std::min(up, a);
         const Index upO = r == 0 ? prevO[c] : o1[r - 1];
         const Index diagO = r == 0 ? prevO[c - 1] : o2[r - 1];
-        on[r] = v1[r] < mm ? o1[r] : a > up ? upO : diagO;
+        // Branches (GCC's choice here): real captures' costs are smooth, so
+        // neighbouring cells decide alike and these predict well; masks cost
+        // 10 % more there. White-noise costs (nothing alike) mispredict: about
+        // 2.5 times slower, still about the direction matrix's speed
+        // (docs/performance.md).
+        const Index t = a > up ? upO : diagO;
+        on[r] = v1[r] < mm ? o1[r] : t;
         n[r] = d + std::min(mm, v1[r]);
       } else {
         n[r] = d + std::min(std::min(up, a), v1[r]);
@@ -307,7 +313,7 @@ struct StripWork {
 // per tile, so narrow or short problems stay on the calling thread.
 inline int stripThreads(unsigned wanted, Index rows, Index width) {
   unsigned t = wanted == 0 ? std::max(1u, std::thread::hardware_concurrency()) : wanted;
-  if (width < 8 * kTile || rows < 16 * StripWork::KMax) t = 1;
+  if (width < 2048 || rows < 16 * StripWork::KMax) t = 1;
   return static_cast<int>(std::min<unsigned>(t, 64));
 }
 
