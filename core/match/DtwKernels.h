@@ -156,7 +156,7 @@ const double* forwardRows(const Src& src, Index i0, Index i1, const Ranges& rg, 
 // Steps of the strip kernel between two tile hooks: the cost rows of a row
 // filler are produced a tile at a time just ahead of the recursion (they stay
 // in the first-level cache), and parallel strips synchronise per tile.
-inline constexpr Index kTile = 512;
+inline constexpr Index kTile = 256;
 
 // Symmetric1/2 forward recursion by skewed strips of K rows: the strip is
 // advanced one anti-diagonal at a time, row r at column t - r. The K cells of
@@ -313,7 +313,7 @@ struct StripWork {
 // per tile, so narrow or short problems stay on the calling thread.
 inline int stripThreads(unsigned wanted, Index rows, Index width) {
   unsigned t = wanted == 0 ? std::max(1u, std::thread::hardware_concurrency()) : wanted;
-  if (width < 2048 || rows < 16 * StripWork::KMax) t = 1;
+  if (width < 8 * kTile || rows < 16 * StripWork::KMax) t = 1;
   return static_cast<int>(std::min<unsigned>(t, 64));
 }
 
