@@ -70,16 +70,23 @@ void BM_DtwCostBand(benchmark::State& st) {
 }
 BENCHMARK(BM_DtwCostBand)->Arg(2000)->Unit(benchmark::kMicrosecond);
 
+// Path budgets: 0 the default (the direction matrix fits), 1 and 2 smaller
+// ones (2000^2 without a band: crossings under 1 MiB, divide and conquer
+// under 256 KiB; the label names the method the plan chose).
+std::size_t pathBudget(std::int64_t k) {
+  return k == 0 ? DtwOptions{}.path_memory_limit : k == 1 ? std::size_t{1} << 20 : 256u << 10;
+}
+
 void BM_DtwPath(benchmark::State& st) {
   const Index n = st.range(0);
   const CostMatrix d = randomMatrix(n, n, 3);
   DtwOptions o;
-  if (st.range(1)) o.path_memory_limit = 1 << 20;  // forces divide and conquer
+  o.path_memory_limit = pathBudget(st.range(1));
   for (auto _ : st) benchmark::DoNotOptimize(dtwPath(d, o).cost);
   setCells(st, static_cast<double>(n * n));
-  st.SetLabel(st.range(1) ? "divide-and-conquer" : "direction matrix");
+  st.SetLabel(md::match::toString(planPath(n, n, o).method));
 }
-BENCHMARK(BM_DtwPath)->ArgsProduct({{400, 2000}, {0, 1}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_DtwPath)->ArgsProduct({{400, 2000}, {0, 1, 2}})->Unit(benchmark::kMicrosecond);
 
 // ---- Local costs computed in the loop ----
 
@@ -194,19 +201,19 @@ BENCHMARK(BM_CostRows)
     ->ArgsProduct({{0, 1, 2, 3, 4, 5, 6}, {1, 8, 41}})
     ->Unit(benchmark::kMillisecond);
 
-// The path (directions, or divide and conquer under a 1 MiB budget) with the
-// cost in the loop: range(0) criterion as BM_CostInLoop, n = 8.
+// The path with the cost in the loop: range(0) criterion as BM_CostInLoop,
+// n = 8; range(1) the budget as BM_DtwPath.
 void BM_PathInLoop(benchmark::State& st) {
   const int c = static_cast<int>(st.range(0));
   const md::features::LocalCostRows rows(features(0), features(1), termsFor(c, 8));
   DtwOptions o;
-  if (st.range(1)) o.path_memory_limit = 1 << 20;
+  o.path_memory_limit = pathBudget(st.range(1));
   for (auto _ : st) benchmark::DoNotOptimize(dtwPath(view(rows), o).cost);
   setCells(st, static_cast<double>(rows.rows() * rows.cols()));
   st.SetLabel(criterionLabel(c) + " n=8, " +
-              (st.range(1) ? "divide and conquer" : "direction matrix"));
+              md::match::toString(planPath(rows.rows(), rows.cols(), o).method));
 }
-BENCHMARK(BM_PathInLoop)->ArgsProduct({{0, 3}, {0, 1}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PathInLoop)->ArgsProduct({{0, 3}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 // Distance n = 8 in the loop with each instruction set of the row kernel.
 void BM_CostInLoopIsa(benchmark::State& st) {

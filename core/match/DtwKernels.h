@@ -172,7 +172,8 @@ inline constexpr Index kTile = 256;
 // as the direction codes, so ties go the same way): prevO holds the origins
 // of the row above (the column itself when that row is the reference row),
 // outO receives those of the strip's last row.
-template <StepPattern P, int K, bool Dirs, bool Orig, class Tile>
+// Masked (Orig): origins picked by masks instead of branches (below).
+template <StepPattern P, int K, bool Dirs, bool Orig, bool Masked, class Tile>
 void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn,
                const double* prev, double* out, std::uint8_t* const* dirsIn, const Index* prevO,
                Index* outO, Tile& tile) {
@@ -221,13 +222,18 @@ void stripRows(const double* const* rowsIn, const Index* loIn, const Index* hiIn
         const double mm = std::min(up, a);
         const Index upO = r == 0 ? prevO[c] : o1[r - 1];
         const Index diagO = r == 0 ? prevO[c - 1] : o2[r - 1];
-        // Branches (GCC's choice here): real captures' costs are smooth, so
-        // neighbouring cells decide alike and these predict well; masks cost
-        // 10 % more there. White-noise costs (nothing alike) mispredict: about
-        // 2.5 times slower, still about the direction matrix's speed
-        // (docs/performance.md).
-        const Index t = a > up ? upO : diagO;
-        on[r] = v1[r] < mm ? o1[r] : t;
+        // Branches predict well when neighbouring cells decide alike (real
+        // captures: 15-20 % faster than masks); with white-noise costs they
+        // mispredict half the time (2-3 times slower than masks). Both give
+        // the same origins; stripForward times them and keeps the faster.
+        if constexpr (Masked) {
+          const Index vt = -static_cast<Index>(a > up), hz = -static_cast<Index>(v1[r] < mm);
+          const Index t = diagO ^ ((diagO ^ upO) & vt);
+          on[r] = t ^ ((t ^ o1[r]) & hz);
+        } else {
+          const Index t = a > up ? upO : diagO;
+          on[r] = v1[r] < mm ? o1[r] : t;
+        }
         n[r] = d + std::min(mm, v1[r]);
       } else {
         n[r] = d + std::min(std::min(up, a), v1[r]);
@@ -388,6 +394,34 @@ class StripSync {
   std::atomic<bool> stopped_{false};
 };
 
+// Which of two equivalent kernel variants runs a worker's next strip: each is
+// timed per cell (a running mean over its last strips, each strip counted at
+// most twice the mean: a strip that waited or was descheduled must not decide);
+// the faster runs, the other again every 16th strip in case the data changed.
+// A worker's first two strips (fresh buffers) are not counted.
+class VariantClock {
+ public:
+  int pick(std::size_t strip) const {
+    if (seen_[0] == 0) return 0;
+    if (seen_[1] == 0) return 1;
+    const int best = perCell_[1] < perCell_[0] ? 1 : 0;
+    return strip % 16 == 15 ? 1 - best : best;
+  }
+  void record(int v, double seconds, double cells) {
+    if (cells <= 0 || warmup_ > 0) {
+      warmup_ -= warmup_ > 0;
+      return;
+    }
+    const double x = seconds / cells;
+    perCell_[v] = seen_[v]++ == 0 ? x : 0.75 * perCell_[v] + 0.25 * std::min(x, 2 * perCell_[v]);
+  }
+
+ private:
+  double perCell_[2] = {0, 0};
+  int seen_[2] = {0, 0};
+  int warmup_ = 2;
+};
+
 // Forward Symmetric1/2 recursion over rows i0..i1 by strips, on wk.threads
 // workers (strip s on worker s mod threads, each strip one tile behind the
 // one above it: a wavefront). The path starts at (i0, lo(i0)) with
@@ -430,6 +464,7 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
   if (!resume) wk.row(start)[s0 - 1] = 0;
   const bool parallel = wk.threads > 1 && strips.size() > 1;
   StripSync sync(parallel ? strips.size() : 0);
+  std::vector<VariantClock> clocks(Orig ? static_cast<std::size_t>(wk.threads) : 0);
 
   auto slot = [&](std::size_t s) {
     return static_cast<int>((static_cast<std::size_t>(start) + s) % nb);
@@ -507,19 +542,34 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
       }
     } tile{src, parallel ? &sync : nullptr, s, i, K, lo, hi, scratch, {}};
     for (int r = 0; r < K; ++r) tile.filled[r] = lo[r] - 1;
+    const int variant = Orig ? clocks[static_cast<std::size_t>(worker)].pick(s) : 0;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto kernel = [&]<int KK>() {
+      if (variant == 1)
+        stripRows<P, KK, Dirs, Orig, true>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+      else
+        stripRows<P, KK, Dirs, Orig, false>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+    };
     switch (K) {
       case 8:
-        stripRows<P, 8, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+        kernel.template operator()<8>();
         break;
       case 4:
-        stripRows<P, 4, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+        kernel.template operator()<4>();
         break;
       case 2:
-        stripRows<P, 2, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+        kernel.template operator()<2>();
         break;
       default:
-        stripRows<P, 1, Dirs, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+        kernel.template operator()<1>();
         break;
+    }
+    if constexpr (Orig) {
+      double cells = 0;
+      for (int r = 0; r < K; ++r) cells += static_cast<double>(hi[r] - lo[r] + 1);
+      clocks[static_cast<std::size_t>(worker)].record(
+          variant, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(),
+          cells);
     }
     // Guards right of the last row: cells the next strip reads but this one
     // did not write.
