@@ -124,8 +124,11 @@ void decodeFrames(const uint8_t* base, int64_t frames, int points, size_t frameB
         // r >= 0 exactly when 0 <= r <= 32767; NaN fails both. A NaN or
         // infinite coordinate is no measurement: a gap, so that valid samples
         // are always finite (found by tests/fuzz/fuzz_c3d).
-        gap = !((r >= 0.0f) & (r <= 32767.0f) & std::isfinite(x) & std::isfinite(y) &
-                std::isfinite(z));
+        const unsigned ok =
+            static_cast<unsigned>(r >= 0.0f) & static_cast<unsigned>(r <= 32767.0f) &
+            static_cast<unsigned>(std::isfinite(x)) & static_cast<unsigned>(std::isfinite(y)) &
+            static_cast<unsigned>(std::isfinite(z));
+        gap = ok == 0;
         p += 16;
       } else {
         x = detail::loadI16(p, P);

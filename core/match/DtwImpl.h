@@ -184,12 +184,12 @@ inline Split splitRows(Index rows, Index width, double cells, std::size_t leaf,
 }
 
 // Optimal path recovery by directions (2 bits per allowed cell) and, when they
-// do not fit, by divide and conquer over checkpoint rows: a cost-only pass
-// keeps g at the block boundaries; the blocks are then solved last to first,
-// each from its checkpoint with the columns cut at the path's end in the
-// block (recursively when a block's directions still do not fit). Every pass
-// computes each cell exactly as the direction pass does, so both methods give
-// the same path, ties included.
+// do not fit, by crossings (crossings(), below) or divide and conquer over
+// checkpoint rows: a cost-only pass keeps g at the block boundaries; the
+// blocks are then solved last to first, each from its checkpoint with the
+// columns cut at the path's end in the block (recursively when a block's
+// directions still do not fit). Every pass computes each cell exactly as the
+// direction pass does, so all methods give the same path, ties included.
 template <StepPattern P, class Src>
 class PathSolver {
  public:
@@ -257,13 +257,13 @@ class PathSolver {
     }
   }
 
-  // PathMethod::Crossings over the whole n x m problem: false (nothing
-  // appended) when the blocks disagree with the forward pass, which the
-  // argument in planCrossings' comment rules out; divide and conquer then runs.
-  // Within a block's rectangle [x0, x1] (the path's crossings of the
-  // checkpoint rows around it), from the exact g of the crossing cell, every
-  // g is at least the whole problem's and equal on the path, so the
-  // comparisons name the same predecessors, ties included: the same path.
+  // PathMethod::Crossings over the whole n x m problem. Within a block's
+  // rectangle [x0, x1] (the path's crossings of the checkpoint rows around
+  // it), from the exact g of the crossing cell, every g is at least the whole
+  // problem's and equal on the path, so the comparisons name the same
+  // predecessors, ties included: the same path. Returns false (nothing
+  // appended) if a block disagreed with the forward pass, which that argument
+  // rules out; divide and conquer then runs.
   bool crossings(Index n, Index m, Index period, double& cost) {
     if constexpr (P == StepPattern::Asymmetric) {
       return false;

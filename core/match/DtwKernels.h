@@ -545,8 +545,8 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
     const int variant = Orig ? clocks[static_cast<std::size_t>(worker)].pick(s) : 0;
     const auto t0 = std::chrono::steady_clock::now();
     auto kernel = [&]<int KK>() {
-      if (variant == 1)
-        stripRows<P, KK, Dirs, Orig, true>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
+      if (Orig && variant == 1)  // (the masked variant exists for Orig only)
+        stripRows<P, KK, Dirs, Orig, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
       else
         stripRows<P, KK, Dirs, Orig, false>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
     };
