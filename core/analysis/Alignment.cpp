@@ -147,9 +147,6 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
                               ? Criterion::Distance
                               : features::baseQuantity(opts.criterion);
 
-  // The reference's features, then only the markers and joints the costs and
-  // the differences use: a whole take's features are large, and the target's
-  // are computed next.
   // The target's features beside the reference's on a second core when both
   // fit the budget together (else one after the other: long takes).
   auto targetFeatures = [&] {
@@ -162,6 +159,8 @@ Alignment align(const PreparedTake& reference, const Segment& referenceRange,
           kAlignFeatureBudget;
   std::future<features::SegmentFeatures> targetFull;
   if (together) targetFull = std::async(std::launch::async, targetFeatures);
+  // The reference's features, then only the markers and joints the costs and
+  // the differences use: a whole take's features are large.
   std::vector<features::CostTerm> terms;
   std::vector<int> idx;  // the shown markers, indices into R below
   features::SegmentFeatures R;

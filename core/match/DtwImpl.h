@@ -307,29 +307,27 @@ class PathSolver {
         o = c.o[o - c.lo];
       }
       store = std::vector<Cross>();  // freed before the blocks
-      // The blocks first to last, each traced into its own piece.
+      // The blocks first to last (each needs the g its predecessor ends
+      // with); leafPass appends to rev_ (reversed), so each block is traced
+      // into its own piece, and the pieces go into rev_ last block first.
       std::vector<WarpingPath> pieces(cps.size() + 1);
-      WarpingPath& out = rev_;
-      const std::size_t keepSize = out.size();
-      double g = 0;
+      Row start;  // g of the crossing cell above the block
       for (std::size_t q = 0; q <= cps.size(); ++q) {
         const Index a = q == 0 ? 0 : cps[q - 1] + 1, b = q < cps.size() ? cps[q] : n - 1;
         const Index x0 = q == 0 ? 0 : x[q - 1], x1 = q < cps.size() ? x[q] : m - 1;
         if (x1 < x0) return false;
-        Row start;
-        start.lo = start.hi = x0;
-        start.g.assign(1, g);
         Index enter = -1;
         rev_.swap(pieces[q]);
-        g = leafPass(a, b, x1, q == 0 ? nullptr : &start, &enter, q == 0 ? 0 : x0,
-                     stripThreads(threads_, b - a + 1, x1 - x0 + 1));
+        const double g = leafPass(a, b, x1, q == 0 ? nullptr : &start, &enter, x0,
+                                  stripThreads(threads_, b - a + 1, x1 - x0 + 1));
         rev_.swap(pieces[q]);
         if (!(g < kInf) || (q > 0 && enter != x0)) return false;
+        if (q == cps.size() && g != total) return false;
+        start.lo = start.hi = x1;
+        start.g.assign(1, g);
       }
-      if (g != total) return false;
-      out.resize(keepSize);
       for (std::size_t q = pieces.size(); q-- > 0;)
-        out.insert(out.end(), pieces[q].begin(), pieces[q].end());
+        rev_.insert(rev_.end(), pieces[q].begin(), pieces[q].end());
       cost = total;
       return true;
     }

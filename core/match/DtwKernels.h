@@ -542,8 +542,12 @@ const double* stripForward(const Src& src, Index i0, Index i1, const Ranges& rg,
       }
     } tile{src, parallel ? &sync : nullptr, s, i, K, lo, hi, scratch, {}};
     for (int r = 0; r < K; ++r) tile.filled[r] = lo[r] - 1;
-    const int variant = Orig ? clocks[static_cast<std::size_t>(worker)].pick(s) : 0;
-    const auto t0 = std::chrono::steady_clock::now();
+    int variant = 0;
+    std::chrono::steady_clock::time_point t0;
+    if constexpr (Orig) {
+      variant = clocks[static_cast<std::size_t>(worker)].pick(s);
+      t0 = std::chrono::steady_clock::now();
+    }
     auto kernel = [&]<int KK>() {
       if (Orig && variant == 1)  // (the masked variant exists for Orig only)
         stripRows<P, KK, Dirs, Orig, Orig>(rows, lo, hi, prev, out, dirs, prevO, outO, tile);
