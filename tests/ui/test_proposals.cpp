@@ -410,11 +410,12 @@ class TestProposals : public QObject {
   }
 
   void cancelStopsALongLabellingQuickly() {
-    // The target danced ten times over (about 9 minutes at 80 Hz): seconds of work.
+    // The target danced twenty times over (about 18 minutes at 80 Hz): seconds of
+    // work, still running when the progress first moves on a fast machine.
     auto longer = std::make_shared<md::analysis::PreparedTake>(*doc()->prepared(Role::Target));
     const md::Take& t = doc()->prepared(Role::Target)->take;
     const Eigen::Index f = t.frameCount();
-    constexpr int kTimes = 10;
+    constexpr int kTimes = 20;
     longer->take.positions.resize(kTimes * f, t.positions.cols());
     longer->take.valid.resize(kTimes * f, t.valid.cols());
     for (int k = 0; k < kTimes; ++k) {
