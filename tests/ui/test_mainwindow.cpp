@@ -7,6 +7,7 @@
 #include "io/Take.h"
 #include "model/AlignedCursor.h"
 #include "model/TakeDocument.h"
+#include "widgets/ComparePanel.h"
 #include "widgets/TakeLegend.h"
 
 #include <QFile>
@@ -228,6 +229,25 @@ class TestMainWindow : public QObject {
     const QRect view(w_->sceneView()->mapTo(w_.get(), QPoint(0, 0)), w_->sceneView()->size());
     QVERIFY(md::test::countHue(png, md::ui::dancerColor(Role::Reference), view) > 200);
     QVERIFY(md::test::countHue(png, md::ui::dancerColor(Role::Target), view) > 200);
+  }
+
+  void comparisonPanelFitsTheDefaultWindow() {
+    // At the default 1280 x 800 the comparison panel is not cut off: its
+    // scroll area scrolls up and down only, so the dock must be as wide as
+    // the panel's minimum (the Cancel button and the tables' last columns).
+    QCOMPARE(w_->size(), QSize(1280, 800));
+    auto* panel = w_->findChild<md::ui::ComparePanel*>();
+    QVERIFY(panel);
+    // The panel's Cancel button lies inside what its scroll area shows.
+    QWidget* shown = panel->parentWidget();  // the scroll area's viewport
+    auto* cancel = panel->findChild<QWidget*>(QStringLiteral("cancelButton"));
+    QVERIFY(shown && cancel);
+    QVERIFY2(
+        panel->width() <= shown->width(),
+        qPrintable(
+            QStringLiteral("panel %1 px wide, shown %2").arg(panel->width()).arg(shown->width())));
+    QVERIFY(shown->rect().contains(QRect(cancel->mapTo(shown, QPoint(0, 0)), cancel->size())));
+    QVERIFY(w_->sceneView()->width() >= 640);  // the 3D view keeps most of the window
   }
 
   void injectedReaderWithDifferentRates() {

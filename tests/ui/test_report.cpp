@@ -34,6 +34,7 @@
 #include <QListWidget>
 #include <QProcess>
 #include <QProgressDialog>
+#include <QSet>
 #include <QSvgRenderer>
 #include <QTimer>
 #include <QToolTip>
@@ -94,6 +95,10 @@ class TestReport : public QObject {
   std::unique_ptr<MainWindow> w_;
   QStringList reported_;
   QTemporaryDir dir_;
+  // The window grabbed as --screenshot grabs it: at once after the match,
+  // before the event loop has run again.
+  QImage grabAfterMatch_;
+  QRect findingsRect_;  // the findings list's viewport in that grab
   QString guiDir_;
 
   md::report::ReportInput input() const { return md::ui::reportInput(w_->lastMatch()); }
@@ -141,11 +146,29 @@ class TestReport : public QObject {
     QSignalSpy done(w_.get(), &MainWindow::matchDone);
     w_->startMatch();
     QVERIFY(done.wait(180000));
+    grabAfterMatch_ = w_->renderWindow();
+    {
+      QWidget* vp = w_->findingsPanel()->list()->viewport();
+      findingsRect_ = QRect(vp->mapTo(w_.get(), QPoint(0, 0)), vp->size());
+    }
     QVERIFY(done.first().at(0).toBool());
     const auto m = w_->lastMatch();
     QVERIFY(m);
     QVERIFY2(m->findings, m->findings_error.c_str());
     QVERIFY(!m->findings->findings.empty());
+  }
+
+  void screenshotRightAfterTheMatchShowsTheFindings() {
+    // Rows of text: many shades (anti-aliased glyphs); an empty list has its
+    // base colour only.
+    QVERIFY(!grabAfterMatch_.isNull());
+    const qreal dpr = grabAfterMatch_.devicePixelRatio();
+    const QRect r(findingsRect_.topLeft() * dpr, findingsRect_.size() * dpr);
+    QVERIFY2(grabAfterMatch_.rect().contains(r), "the findings list is inside the window");
+    QSet<QRgb> shades;
+    for (int y = r.top(); y < r.top() + std::min(r.height(), 60); ++y)
+      for (int x = r.left(); x < r.right(); ++x) shades.insert(grabAfterMatch_.pixel(x, y));
+    QVERIFY2(shades.size() > 10, qPrintable(QStringLiteral("%1 shades").arg(shades.size())));
   }
 
   void findingsPanelListsTheFindingsRanked() {

@@ -132,6 +132,12 @@ void FindingsPanel::setResult(MatchResultPtr result) {
   list_->addItems(rows);
 }
 
+void FindingsPanel::finishLayout() {
+  list_->setLayoutMode(QListView::SinglePass);
+  list_->doItemsLayout();
+  list_->setLayoutMode(QListView::Batched);
+}
+
 bool FindingsPanel::eventFilter(QObject* watched, QEvent* e) {
   if (watched == list_->viewport() && e->type() == QEvent::ToolTip) {
     const auto* help = static_cast<QHelpEvent*>(e);

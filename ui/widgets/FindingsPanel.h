@@ -26,6 +26,9 @@ class FindingsPanel : public QWidget {
 
   // Lists `result`'s findings (null clears).
   void setResult(MatchResultPtr result);
+  // Lays out every row now (they are otherwise laid out in batches between
+  // events): for a grab of the window right after setResult.
+  void finishLayout();
   MatchResultPtr result() const { return result_; }
   // The finding on `row` of the list (rows follow the ranking); null if none.
   const analysis::Finding* finding(int row) const;

@@ -13,6 +13,7 @@
 #include "widgets/AlignedTimeline.h"
 #include "widgets/ComparePanel.h"
 #include "widgets/DisplayText.h"
+#include "widgets/FindingsPanel.h"
 #include "widgets/MarkerMappingDialog.h"
 #include "widgets/TakeLegend.h"
 #include "widgets/TimelineSlider.h"
@@ -33,6 +34,7 @@
 #include <QPlainTextEdit>
 #include <QProgressBar>
 #include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSlider>
 #include <QStatusBar>
@@ -45,6 +47,7 @@
 #include <QUndoStack>
 #include <QVBoxLayout>
 
+#include <algorithm>
 #include <cmath>
 
 // Resources of a static library must be registered by hand (outside any
@@ -265,7 +268,11 @@ void MainWindow::buildUi() {
   scroll->setFrameShape(QFrame::NoFrame);
   scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
   dock->setWidget(scroll);
-  dock->setMinimumWidth(350);
+  // As wide as the panel needs: with its horizontal scroll bar off, a
+  // narrower dock cut off the Cancel button and the tables' last columns
+  // at the default 1280-pixel window.
+  dock->setMinimumWidth(std::max(
+      350, panel_->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width()));
   addDockWidget(Qt::RightDockWidgetArea, dock);
   // The comparison panel runs the full height; the plots dock below the view
   // only, so together they still fit a 1280 x 800 screen.
@@ -620,6 +627,11 @@ void MainWindow::showDifferencesAtCursor() {
 QImage MainWindow::renderWindow() {
   // Lay out what changed just before (legend text, status) so the grab shows it.
   QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
+  // A match just made: the findings' rows laid out, and drawn, which the list
+  // does only once the event loop has run after they changed (a grab at once
+  // after the match showed an empty list).
+  findings_->finishLayout();
+  QCoreApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
   QPixmap shot = grab();
   // Draw the GL view's own framebuffer over its place in the window grab.
   const QImage gl = view_->grabFramebuffer();
