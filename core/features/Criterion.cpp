@@ -51,4 +51,11 @@ Criterion baseQuantity(Criterion c) {
   }
 }
 
+std::vector<CombinedTerm> defaultCombinedTerms() {
+  return {{Criterion::Distance, 1.0},
+          {Criterion::Velocity, 1.0},
+          {Criterion::Acceleration, 1.0},
+          {Criterion::Angle, 1.0}};
+}
+
 }  // namespace md::features

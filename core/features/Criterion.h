@@ -49,6 +49,11 @@ struct CombinedTerm {
   double weight = 1.0;
 };
 
+// Criterion::Combined's default terms: distance, velocity, acceleration and
+// angle, weight 1 each. Out of line: GCC 12 at -O1 took the inlined copy of
+// an initializer list for a use of an uninitialised value.
+std::vector<CombinedTerm> defaultCombinedTerms();
+
 struct CriterionOptions {
   // Program default: the independent baseline's best on the Cha-cha pool
   // (method.md: acceleration, n = 8). The lead may change it here.
@@ -58,10 +63,7 @@ struct CriterionOptions {
   // angle criteria); empty: the ranking of the reference segment (Attention.h).
   std::vector<std::string> attention;
   // Terms of Criterion::Combined.
-  std::vector<CombinedTerm> combined = {{Criterion::Distance, 1.0},
-                                        {Criterion::Velocity, 1.0},
-                                        {Criterion::Acceleration, 1.0},
-                                        {Criterion::Angle, 1.0}};
+  std::vector<CombinedTerm> combined = defaultCombinedTerms();
 };
 
 }  // namespace md::features

@@ -278,7 +278,7 @@ TEST(io_C3dReader, TruncatedFileIsRefusedWithCounts) {
   C3dBuilder b;
   b.frames = 100;
   auto bytes = b.build();
-  bytes.resize(bytes.size() - 40 * 32);  // drop 40 frames of 2 float points
+  bytes.erase(bytes.end() - 40 * 32, bytes.end());  // drop 40 frames of 2 float points
   const std::string e = refusal(bytes);
   EXPECT_NE(e.find("truncated: header promises 100 frames, file holds 60"), std::string::npos) << e;
   EXPECT_NE(e.find("synthetic.c3d"), std::string::npos);
