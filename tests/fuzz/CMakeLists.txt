@@ -37,9 +37,14 @@ foreach(src IN LISTS _fuzz)
   add_test(NAME ${name}_scratch
            COMMAND ${CMAKE_COMMAND} -DDIR=${_scratch} -P ${CMAKE_CURRENT_BINARY_DIR}/reset-dir.cmake)
   set_tests_properties(${name}_scratch PROPERTIES LABELS fuzz FIXTURES_SETUP ${name}_scratch)
+  # Through RunSmoke.cmake, which repeats why a failed run failed at its end.
+  set(_smoke_args -runs=2000 -seed=1 -max_len=65536 -rss_limit_mb=2048 -timeout=25
+                  -print_final_stats=1 ${_scratch} ${_existing})
+  string(REPLACE ";" "|" _smoke_args "${_smoke_args}")
   add_test(NAME ${name}_smoke
-           COMMAND ${name} -runs=2000 -seed=1 -max_len=65536 -rss_limit_mb=2048 -timeout=25
-                   -print_final_stats=1 ${_scratch} ${_existing})
+           COMMAND ${CMAKE_COMMAND} -DFUZZER=$<TARGET_FILE:${name}> "-DARGS=${_smoke_args}"
+                   -DARTIFACTS=${CMAKE_CURRENT_BINARY_DIR}/artifacts-${fmt}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/RunSmoke.cmake)
   set_tests_properties(${name}_smoke PROPERTIES LABELS fuzz TIMEOUT 300
                        FIXTURES_REQUIRED ${name}_scratch)
 endforeach()
