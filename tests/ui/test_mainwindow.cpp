@@ -13,6 +13,8 @@
 #include <QFile>
 #include <QMenu>
 #include <QMessageBox>
+#include <QScrollArea>
+#include <QScrollBar>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QThread>
@@ -248,6 +250,16 @@ class TestMainWindow : public QObject {
             QStringLiteral("panel %1 px wide, shown %2").arg(panel->width()).arg(shown->width())));
     QVERIFY(shown->rect().contains(QRect(cancel->mapTo(shown, QPoint(0, 0)), cancel->size())));
     QVERIFY(w_->sceneView()->width() >= 640);  // the 3D view keeps most of the window
+    // Fits: no sideways scroll bar. A panel grown wider later (longer labels)
+    // gets one, so none of it is out of reach.
+    auto* area = qobject_cast<QScrollArea*>(shown->parentWidget());
+    QVERIFY(area);
+    QVERIFY(!area->horizontalScrollBar()->isVisible());
+    const int was = panel->minimumWidth();
+    panel->setMinimumWidth(shown->width() + 200);
+    QTRY_VERIFY(area->horizontalScrollBar()->isVisible());
+    panel->setMinimumWidth(was);
+    QTRY_VERIFY(!area->horizontalScrollBar()->isVisible());
   }
 
   void injectedReaderWithDifferentRates() {

@@ -266,11 +266,12 @@ void MainWindow::buildUi() {
   scroll->setWidget(panel_);
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
-  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAlwaysOff);
+  // Sideways too when the panel grows wider than the dock later (longer
+  // motion labels from another lab): nothing is ever cut off unreachably.
+  scroll->setHorizontalScrollBarPolicy(Qt::ScrollBarAsNeeded);
   dock->setWidget(scroll);
-  // As wide as the panel needs: with its horizontal scroll bar off, a
-  // narrower dock cut off the Cancel button and the tables' last columns
-  // at the default 1280-pixel window.
+  // As wide as the panel needs at first: a narrower dock cut off the Cancel
+  // button and the tables' last columns at the default 1280-pixel window.
   dock->setMinimumWidth(std::max(
       350, panel_->minimumSizeHint().width() + scroll->verticalScrollBar()->sizeHint().width()));
   addDockWidget(Qt::RightDockWidgetArea, dock);
