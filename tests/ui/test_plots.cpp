@@ -153,6 +153,48 @@ class TestPlots : public QObject {
     QCOMPARE(plot->shownMarkers(), want);
   }
 
+  void theListIsTheKeyWhenTheLegendWouldBeCut() {
+    auto* dock = w_->findChild<QDockWidget*>(QStringLiteral("differencesDock"));
+    QVERIFY(dock);
+    auto* plot = w_->differencePlot();
+    dock->setFloating(true);
+    // Narrow, as the dock is in a 1280 x 800 window: six names do not fit in
+    // one row, so the chart's legend would shorten them to "ri...".
+    dock->resize(520, 260);
+    QTest::qWait(100);
+    QVERIFY(!plot->legendShown());
+    const auto series = plot->chart()->series();
+    const QList<int> shown = plot->shownMarkers();
+    QCOMPARE(series.size(), shown.size());
+    auto* list = plot->markerList();
+    int coloured = 0;
+    for (int r = 0; r < list->count(); ++r) {
+      QListWidgetItem* it = list->item(r);
+      const auto k = shown.indexOf(it->data(Qt::UserRole).toInt());
+      const QVariant colour = it->data(DifferencePlot::kCurveColourRole);
+      if (k < 0) {
+        QVERIFY(!colour.isValid());
+        QVERIFY(it->icon().isNull());
+        continue;
+      }
+      ++coloured;
+      QCOMPARE(colour.value<QColor>(), qobject_cast<QLineSeries*>(series[k])->pen().color());
+      QVERIFY(!it->icon().isNull());
+    }
+    QCOMPARE(coloured, static_cast<int>(shown.size()));
+    // A ticked entry gets its curve's colour, an unticked one loses it.
+    list->item(1)->setCheckState(Qt::Unchecked);
+    QVERIFY(!list->item(1)->data(DifferencePlot::kCurveColourRole).isValid());
+    list->item(1)->setCheckState(Qt::Checked);
+    QVERIFY(list->item(1)->data(DifferencePlot::kCurveColourRole).isValid());
+    // Wide: the names fit, the legend is back.
+    dock->resize(1800, 300);
+    QTest::qWait(100);
+    QVERIFY(plot->legendShown());
+    dock->setFloating(false);
+    QTest::qWait(50);
+  }
+
   void cursorLineFollowsTheCursorWithoutRebuilding() {
     raise("differencesDock");
     auto* plot = w_->differencePlot();

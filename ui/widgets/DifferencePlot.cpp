@@ -10,15 +10,20 @@
 #include <QChart>
 #include <QChartView>
 #include <QFile>
+#include <QFontMetrics>
 #include <QGraphicsLineItem>
 #include <QGraphicsRectItem>
 #include <QHBoxLayout>
+#include <QHash>
+#include <QIcon>
 #include <QLabel>
 #include <QLegend>
 #include <QLineSeries>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPainter>
+#include <QPixmap>
+#include <QScrollBar>
 #include <QSignalBlocker>
 #include <QSplitter>
 #include <QValueAxis>
@@ -67,6 +72,20 @@ double markerMean(const analysis::Differences& d, int m) {
   return n ? s / static_cast<double>(n) : std::nan("");
 }
 
+// A short stroke of the curve's pen, for the marker list.
+QIcon swatch(const QPen& pen, int height) {
+  const int w = height * 3 / 2;
+  QPixmap pm(w, height);
+  pm.fill(Qt::transparent);
+  QPainter p(&pm);
+  p.setRenderHint(QPainter::Antialiasing);
+  QPen thick = pen;
+  thick.setWidthF(std::max(2.5, pen.widthF()));
+  p.setPen(thick);
+  p.drawLine(QPointF(1, height / 2.0), QPointF(w - 1, height / 2.0));
+  return QIcon(pm);
+}
+
 }  // namespace
 
 DifferencePlot::DifferencePlot(AlignedCursor* cursor, QWidget* parent)
@@ -97,7 +116,7 @@ DifferencePlot::DifferencePlot(AlignedCursor* cursor, QWidget* parent)
 
   view_ = new QChartView(chart_);
   view_->setRenderHint(QPainter::Antialiasing);
-  view_->setMinimumSize(320, 120);
+  view_->setMinimumSize(260, 120);
   view_->viewport()->installEventFilter(this);
   view_->viewport()->setCursor(Qt::CrossCursor);
 
@@ -257,9 +276,45 @@ void DifferencePlot::rebuildSeries() {
     s->attachAxis(axisY_);
     s->replace(c.points);
   }
+  updateKey();
   emit shownMarkersChanged();
   updateCursorLine();
   updateHighlight();
+}
+
+bool DifferencePlot::legendShown() const { return chart_->legend()->isVisible(); }
+
+// Swatches on the plotted list entries; the chart's legend only when all its
+// names fit in one row unshortened (Qt elides them to "ri..." otherwise, which
+// tells a coach nothing).
+void DifferencePlot::updateKey() {
+  QHash<int, QPen> pens;
+  const auto series = chart_->series();
+  const QList<int> shown = shownMarkers();
+  for (qsizetype k = 0; k < series.size() && k < shown.size(); ++k)
+    if (auto* s = qobject_cast<QLineSeries*>(series[k])) pens.insert(shown[k], s->pen());
+  {
+    const QSignalBlocker block(list_);  // data changes would emit itemChanged
+    const int h = list_->fontMetrics().height();
+    for (int r = 0; r < list_->count(); ++r) {
+      QListWidgetItem* it = list_->item(r);
+      const auto pen = pens.find(it->data(Qt::UserRole).toInt());
+      it->setData(Qt::DecorationRole, pen == pens.end() ? QVariant() : QVariant(swatch(*pen, h)));
+      it->setData(kCurveColourRole, pen == pens.end() ? QVariant() : QVariant(pen->color()));
+    }
+  }
+  // Wide enough for the entries (tick, swatch, name, mean) up to a bound, so
+  // the key does not lose the names it is there for.
+  int widest = 0;
+  for (int r = 0; r < list_->count(); ++r)
+    widest = std::max(widest, list_->fontMetrics().horizontalAdvance(list_->item(r)->text()));
+  const int h = list_->fontMetrics().height();
+  list_->setMinimumWidth(
+      std::clamp(widest + 4 * h + list_->verticalScrollBar()->sizeHint().width(), 150, 230));
+  const QFontMetrics fm(chart_->legend()->font());
+  int need = 2 * fm.height();  // the legend's margins
+  for (auto* s : series) need += fm.horizontalAdvance(s->name()) + 3 * fm.height();
+  chart_->legend()->setVisible(!series.isEmpty() && need <= view_->viewport()->width());
 }
 
 void DifferencePlot::setHighlight(std::optional<std::pair<double, double>> span) {
@@ -339,6 +394,7 @@ void DifferencePlot::seekTo(const QPoint& pos) {
 
 bool DifferencePlot::eventFilter(QObject* watched, QEvent* event) {
   if (watched == view_->viewport()) {
+    if (event->type() == QEvent::Resize) updateKey();
     if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseMove) {
       auto* me = static_cast<QMouseEvent*>(event);
       if (me->buttons() & Qt::LeftButton) {

@@ -63,6 +63,11 @@ class DifferencePlot : public QWidget {
   QChart* chart() const { return chart_; }
   QChartView* chartView() const { return view_; }
   QListWidget* markerList() const { return list_; }
+  // The list is the plot's key: each plotted entry carries its curve's pen
+  // (a swatch, and the colour under kCurveColourRole), since the chart's own
+  // legend is hidden whenever its names would not fit unshortened.
+  static constexpr int kCurveColourRole = Qt::UserRole + 1;
+  bool legendShown() const;
   // A span (seconds of the expert's clock) shaded over the plot: the finding
   // picked in the Findings panel; nullopt clears.
   void setHighlight(std::optional<std::pair<double, double>> span);
@@ -89,6 +94,7 @@ class DifferencePlot : public QWidget {
 
  private:
   void rebuildSeries();
+  void updateKey();
   void updateCursorLine();
   void updateHighlight();
   bool cursorOnOurPath() const;
