@@ -73,7 +73,8 @@ analysis::Comparison runCompare(const analysis::ComparisonRequest& request) {
   try {
     return analysis::compare(request);
   } catch (const std::invalid_argument& e) {
-    throw ArgError(e.what());
+    // The engine's refusal names the setting and what to do: no usage dump.
+    throw ValueError(e.what());
   }
 }
 

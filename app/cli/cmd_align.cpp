@@ -69,7 +69,7 @@ int run(const std::vector<std::string>& argv) {
   try {
     c = analysis::compare(rq);
   } catch (const std::invalid_argument& e) {
-    throw ArgError(e.what());
+    throw ValueError(e.what());  // names the setting and what to do: no usage dump
   }
   reportLeftOut(c);
   const analysis::Alignment& al = c.alignment;

@@ -125,6 +125,23 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
     out.choice = choice.reason;
   }
   out.criterion = settings.criterion;
+  // An angle criterion with no joint both takes define alike would compare
+  // nothing (every cost 0): refused here with the joints' reasons, which the
+  // caller would otherwise only see after a result.
+  if (features::usesJoints(settings.criterion.criterion) &&
+      (ref.model.joints.empty() || tgt.model.joints.empty())) {
+    std::string why;
+    for (const auto& l : out.left_out)
+      if (l.find(" joint left out") != std::string::npos ||
+          l.find(" joints left out") != std::string::npos)
+        why += "\n  " + l;
+    throw std::invalid_argument(
+        "criterion " + std::string(features::criterionName(settings.criterion.criterion)) +
+        ": the takes have no joint angle in common (a joint is compared only when both takes "
+        "define it from the same landmarks); choose a marker criterion such as distance or "
+        "acceleration" +
+        why);
+  }
   out.mode = whole                        ? ComparisonMode::WholeTakes
              : rq.target_motion           ? ComparisonMode::Picked
              : rq.target_segments.empty() ? ComparisonMode::Searched

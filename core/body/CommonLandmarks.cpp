@@ -55,29 +55,38 @@ std::vector<LeftOut> keepCommonLandmarks(const std::vector<BodyModel*>& models,
         display.push_back(m.display[k]);
         landmarks.push_back(m.landmarks[k]);
       } else {
-        out.push_back({i, m.landmarks[k], false, "not in " + join(lacking)});
+        const std::string why = "not in " + join(lacking);
+        out.push_back({i, m.landmarks[k], false, why, why, {}});
       }
     }
     std::vector<Joint> joints;
     for (const auto& j : m.joints) {
-      std::vector<std::string> lacking, differing;
+      std::vector<std::string> lacking, differing, differingTakes, theirs;
       for (size_t o = 0; o < T; ++o) {
         if (o == i) continue;
         const Joint* other = jointNamed(jointsOf[o], j.name);
-        if (!other)
+        if (!other) {
           lacking.push_back(label(o));
-        else if (other->definition != j.definition)
+        } else if (other->definition != j.definition) {
           differing.push_back(label(o) + " (" + other->definition + ")");
+          differingTakes.push_back(label(o));
+          theirs.push_back(other->definition + " in " + label(o));
+        }
       }
       if (lacking.empty() && differing.empty()) {
         joints.push_back(j);
         continue;
       }
       std::string why = lacking.empty() ? std::string() : "not in " + join(lacking);
-      if (!differing.empty())
-        why += (why.empty() ? "" : "; ") + std::string("defined from other landmarks in ") +
-               join(differing) + " than here (" + j.definition + ")";
-      out.push_back({i, j.name, true, why});
+      std::string reason = why, example;
+      if (!differing.empty()) {
+        const std::string sep = why.empty() ? "" : "; ";
+        why += sep + "defined from other landmarks in " + join(differing) + " than here (" +
+               j.definition + ")";
+        reason += sep + "defined from other landmarks in " + join(differingTakes);
+        example = "the " + j.name + " is " + join(theirs) + " and " + j.definition + " here";
+      }
+      out.push_back({i, j.name, true, why, reason, example});
     }
     m.markers = std::move(markers);
     m.display = std::move(display);
@@ -92,9 +101,14 @@ std::vector<std::string> describeLeftOut(const std::vector<LeftOut>& left_out,
   // Grouped by take, kind and reason, in order of first appearance.
   std::vector<std::tuple<size_t, bool, std::string>> keys;
   std::map<std::tuple<size_t, bool, std::string>, std::vector<std::string>> groups;
+  std::map<std::tuple<size_t, bool, std::string>, std::string> example;
   for (const auto& l : left_out) {
-    auto k = std::make_tuple(l.take, l.joint, l.why);
-    if (!groups.count(k)) keys.push_back(k);
+    const std::string& reason = l.reason.empty() ? l.why : l.reason;
+    auto k = std::make_tuple(l.take, l.joint, reason);
+    if (!groups.count(k)) {
+      keys.push_back(k);
+      example[k] = l.example;
+    }
     groups[k].push_back(l.name);
   }
   std::vector<std::string> lines;
@@ -103,7 +117,10 @@ std::vector<std::string> describeLeftOut(const std::vector<LeftOut>& left_out,
     const auto& v = groups[k];
     const std::string who = take < names.size() ? names[take] : numbered(take);
     lines.push_back(who + ": " + std::to_string(v.size()) + (joint ? " joint" : " marker") +
-                    (v.size() == 1 ? "" : "s") + " left out (" + why + "): " + join(v));
+                    (v.size() == 1 ? "" : "s") + " left out (" + why + "): " + join(v) +
+                    (example[k].empty()
+                         ? ""
+                         : " (" + std::string(v.size() > 1 ? "e.g. " : "") + example[k] + ")"));
   }
   return lines;
 }

@@ -53,10 +53,35 @@ std::vector<LocalCostRows::Resolved> resolve(const SegmentFeatures& R, const Seg
 
 }  // namespace
 
+namespace {
+
+// An empty attention list would make every cell cost 0: a "perfect" match
+// that compares nothing. Said instead, with what to do.
+void requireSomethingToCompare(const std::vector<CostTerm>& terms, const CriterionOptions& o) {
+  for (const auto& t : terms)
+    if (!t.attention.empty()) return;
+  const std::string name(criterionName(o.criterion));
+  if (o.criterion != Criterion::Combined && usesJoints(o.criterion))
+    throw std::invalid_argument(
+        "criterion " + name +
+        ": the takes have no joint angle in common (a joint is compared only when both takes "
+        "define it from the same landmarks); choose a marker criterion such as distance or "
+        "acceleration");
+  throw std::invalid_argument("criterion " + name + ": the takes have no " +
+                              (o.criterion == Criterion::Combined ? "marker or joint" : "marker") +
+                              " in common to compare");
+}
+
+}  // namespace
+
 std::vector<CostTerm> criterionTerms(const SegmentFeatures& R, const CriterionOptions& options,
                                      const CriterionScales* scales) {
-  if (options.criterion != Criterion::Combined)
-    return {{options.criterion, selectAttention(R, options.criterion, options), 1.0}};
+  if (options.criterion != Criterion::Combined) {
+    std::vector<CostTerm> one = {
+        {options.criterion, selectAttention(R, options.criterion, options), 1.0}};
+    requireSomethingToCompare(one, options);
+    return one;
+  }
   if (!scales) throw std::invalid_argument("the combined criterion needs CriterionScales");
   if (options.attention.empty() && scales->markers != options.markers)
     throw std::invalid_argument(
@@ -71,6 +96,7 @@ std::vector<CostTerm> criterionTerms(const SegmentFeatures& R, const CriterionOp
     terms.push_back({term.criterion, selectAttention(R, term.criterion, options, true),
                      term.weight / scales->of(term.criterion)});
   }
+  requireSomethingToCompare(terms, options);
   return terms;
 }
 

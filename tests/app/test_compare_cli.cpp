@@ -153,3 +153,31 @@ TEST(cli_Compare, AutoNamesTheCriterionItUsed) {
   EXPECT_EQ(first, "criterion " + v.at("criterion").asString() + ", " +
                        std::to_string(v.at("markers").asInt()) + " attention markers");
 }
+
+TEST(cli_Compare, AnAngleCriterionWithoutCommonJointsIsRefusedBriefly) {
+  // Two OpenSim gait takes of different marker sets (a PSIS pelvis against a
+  // sacrum): every joint is defined from other landmarks, so none is kept. An
+  // angle match would cost 0 ("identical"); it is refused, in one short line
+  // per reason, and the marker criteria still work.
+  MD_REQUIRE_SHARED_DATA();
+  const std::string a =
+      md::test::sharedData("trc/Pipelines/Rajagopal/ExpData/motion_capture_walk.trc").string();
+  const std::string b =
+      md::test::sharedData("trc/Pipelines/Gait2354_Simbody/subject01_walk1.trc").string();
+  auto r = runCli({"compare", a, b, "--whole", "--criterion", "angle"});
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.err.find("criterion angle: the takes have no joint angle in common"),
+            std::string::npos)
+      << r.err;
+  EXPECT_EQ(r.err.find("usage:"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("motion_capture_walk.trc: 10 joints left out (defined from other "
+                       "landmarks in subject01_walk1.trc): "),
+            std::string::npos)
+      << r.err;
+  r = runCli({"align", a, b, "--criterion", "angle-variance"});
+  EXPECT_EQ(r.code, 1) << r.out;
+  EXPECT_NE(r.err.find("no joint angle in common"), std::string::npos) << r.err;
+  r = runCli({"compare", a, b, "--whole", "--criterion", "distance"});
+  EXPECT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("matched the whole takes"), std::string::npos) << r.out;
+}

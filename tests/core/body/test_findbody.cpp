@@ -266,6 +266,27 @@ TEST(BodyCommonLandmarks, AJointDefinedFromOtherLandmarksIsNotPaired) {
   // The ankles (knee, ankle, toe) are not defined in either; the markers the
   // two share all stay.
   EXPECT_EQ(a.landmarks.size(), 6u);
+  // Said once per take, not once per joint: one line naming every joint left
+  // out for that reason, with one joint's two definitions as the example.
+  size_t differing = 0;
+  for (const auto& l : left)
+    if (l.joint && l.take == 0 && l.why.find("defined from other") != std::string::npos)
+      ++differing;
+  ASSERT_GE(differing, 2u);
+  const auto lines = describeLeftOut(left, {"four", "sacral"});
+  std::vector<std::string> about;
+  for (const auto& l : lines)
+    if (l.rfind("four: ", 0) == 0 && l.find("joint") != std::string::npos) about.push_back(l);
+  ASSERT_EQ(about.size(), 1u) << (lines.empty() ? "" : lines[0]);
+  EXPECT_EQ(about[0].rfind("four: " + std::to_string(differing) +
+                               " joints left out (defined from other landmarks in sacral): ",
+                           0),
+            0u)
+      << about[0];
+  EXPECT_NE(about[0].find("left knee"), std::string::npos) << about[0];
+  EXPECT_NE(about[0].find("(e.g. the "), std::string::npos) << about[0];
+  EXPECT_NE(about[0].find(" in sacral and "), std::string::npos) << about[0];
+  EXPECT_NE(about[0].find("SACR"), std::string::npos) << about[0];
 }
 
 TEST(BodyCommonLandmarks, TakesWithTheSameMarkersAreLeftAlone) {

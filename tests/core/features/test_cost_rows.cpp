@@ -213,3 +213,36 @@ TEST(CostRows, RealDanceSegmentsEqualThePerCellDefinition) {
   const CriterionScales s = estimateScales(std::vector<SegmentFeatures>{R, T}, o);
   EXPECT_LE(worstRelative(R, T, criterionTerms(R, o, &s), "combined"), 1e-12);
 }
+
+TEST(CostRows, NothingInCommonToCompareIsRefusedNotAZeroCost) {
+  // Two takes whose joints are all defined differently keep no joint
+  // (body/CommonLandmarks.h): an angle criterion would compare nothing and
+  // call every pair a perfect match.
+  const SegmentFeatures R = md::features::test::randomFeatures(20, 4, 0, 1);
+  CriterionOptions o;
+  o.criterion = Criterion::Angle;
+  try {
+    criterionTerms(R, o, nullptr);
+    ADD_FAILURE() << "no error";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(
+        std::string(e.what()).find("criterion angle: the takes have no joint angle in common"),
+        std::string::npos)
+        << e.what();
+  }
+  o.criterion = Criterion::AngleVariance;
+  EXPECT_THROW(criterionTerms(R, o, nullptr), std::invalid_argument);
+  // The marker criteria still have their markers.
+  o.criterion = Criterion::Distance;
+  EXPECT_EQ(criterionTerms(R, o, nullptr).front().attention.size(), 4u);
+  // Combined: its angle term is empty but the others compare markers.
+  o.criterion = Criterion::Combined;
+  o.markers = 4;
+  const SegmentFeatures T = md::features::test::randomFeatures(20, 4, 0, 2);
+  const CriterionScales s = estimateScales(std::vector<SegmentFeatures>{R, T}, o);
+  EXPECT_FALSE(criterionTerms(R, o, &s).empty());
+  // No marker and no joint: refused too.
+  const SegmentFeatures none = md::features::test::randomFeatures(20, 0, 0, 3);
+  o.criterion = Criterion::Velocity;
+  EXPECT_THROW(criterionTerms(none, o, nullptr), std::invalid_argument);
+}
