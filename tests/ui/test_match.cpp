@@ -14,6 +14,7 @@
 
 #include <QComboBox>
 #include <QElapsedTimer>
+#include <QLabel>
 #include <QPushButton>
 #include <QSignalSpy>
 #include <QSlider>
@@ -350,6 +351,8 @@ class TestMatch : public QObject {
     QCOMPARE(done.first().at(0).toBool(), false);
     QVERIFY(!w.matcher()->isRunning());
     QVERIFY(w.matchAction()->isEnabled());
+    QCOMPARE(w.comparePanel()->findChild<QLabel*>(QStringLiteral("matchStatus"))->text(),
+             QStringLiteral("Match cancelled."));
   }
 
   void noMarkerSetStillOpensInAFrameMadeFromTheTake() {
@@ -378,6 +381,22 @@ class TestMatch : public QObject {
     // With the same cloud as the target, Match compares the two.
     w.openTake(Role::Target, "/x/synthetic2");
     QVERIFY(idle.wait(60000));
+    QVERIFY(w.matchAction()->isEnabled());
+    // Such a body has no joints: an angle match is refused, and the panel
+    // keeps saying why (not the "choose the motion, then Match" hint).
+    auto* combo = w.comparePanel()->findChild<QComboBox*>(QStringLiteral("criterionCombo"));
+    combo->setCurrentIndex(combo->findText(QStringLiteral("angle")));
+    QCOMPARE(w.session()->settings().criterion.criterion, md::features::Criterion::Angle);
+    QSignalSpy done(&w, &MainWindow::matchDone);
+    w.startMatch();
+    QVERIFY(done.count() == 1 || done.wait(60000));
+    QCOMPARE(done.first().at(0).toBool(), false);
+    QVERIFY(!w.lastMatch());
+    const QString said =
+        w.comparePanel()->findChild<QLabel*>(QStringLiteral("matchStatus"))->text();
+    QVERIFY2(said.startsWith(QStringLiteral("Could not match: criterion angle: the takes have no "
+                                            "joint angle in common")),
+             qPrintable(said));
     QVERIFY(w.matchAction()->isEnabled());
   }
 

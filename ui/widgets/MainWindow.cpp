@@ -154,15 +154,17 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   });
   connect(session_, &Session::matchProgress, panel_, &ComparePanel::setProgress);
   connect(session_, &Session::resultChanged, this, &MainWindow::onResultChanged);
+  // updateActions() first: without a result it sets the panel's "choose the
+  // motion, then Match" hint, which would hide why the match ended.
   connect(session_, &Session::matchCancelled, this, [this] {
     panel_->setRunning(false);
-    panel_->setStatus(tr("Match cancelled."));
     updateActions();
+    panel_->setStatus(tr("Match cancelled."));
   });
   connect(session_, &Session::matchFailed, this, [this](const QString& reason) {
     panel_->setRunning(false);
-    panel_->setStatus(tr("Could not match: %1").arg(reason));
     updateActions();
+    panel_->setStatus(tr("Could not match: %1").arg(reason));
   });
   connect(session_, &Session::matchDone, this, &MainWindow::matchDone);
   connect(session_, &Session::message, this,
