@@ -217,7 +217,9 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
       RankedCandidate row{cand, std::numeric_limits<double>::infinity(), false};
       for (const Version& v : versions) {
         poll();
-        AlignControl ac{control.cancel, false,
+        // Whole takes: one candidate, so its per-marker quantities come with
+        // it (along the path only, O(path x markers)) rather than a second DTW.
+        AlignControl ac{control.cancel, whole,
                         whole ? std::function<void()>(tick) : std::function<void()>()};
         Alignment a = align(ref, refSeg, *v.take, cand, settings, ac);
         if (a.normalized < row.cost) {
@@ -240,8 +242,8 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
                                range(refSeg));
     if (versions.size() == 2) out.mirror.reflected = out.mirrored;
     out.cost = best;
-    // The winner again with its per-marker quantities (whole takes: skipped,
-    // one N x M matrix per marker); the same DTW, so the same path and cost.
+    // The winner again with its per-marker quantities (whole takes have them
+    // already); the same DTW, so the same path and cost.
     if (!whole)
       out.alignment =
           align(ref, refSeg, *winnerTake, *bestSeg, settings, {control.cancel, true, {}});

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace md::analysis {
@@ -117,11 +118,24 @@ Differences computeDifferences(const PreparedTake& reference, const PreparedTake
   struct Pair {
     int ref, cmp, shown;
   };
+  // Paired by landmark, as the criteria pair them (BodyModel::landmarks): the
+  // two takes may spell one marker differently (another lab's set, a BVH
+  // skeleton's bone names); by label only where a model has no landmarks.
+  auto landmarkOf = [](const body::BodyModel& m, const Take& t, size_t k) {
+    return k < m.landmarks.size() && !m.landmarks[k].empty()
+               ? m.landmarks[k]
+               : t.names[static_cast<size_t>(m.markers[k])];
+  };
+  std::map<std::string, int> comparedColumn;
+  for (size_t k = 0; k < compared.model.markers.size(); ++k)
+    comparedColumn.emplace(landmarkOf(compared.model, compared.take, k), compared.model.markers[k]);
   std::vector<Pair> pairs;
-  for (int mr : reference.model.markers) {
+  for (size_t k = 0; k < reference.model.markers.size(); ++k) {
+    const int mr = reference.model.markers[k];
     const std::string& name = reference.take.names[static_cast<size_t>(mr)];
-    const int mc = compared.take.find(name);
-    if (mc < 0) continue;
+    const auto found = comparedColumn.find(landmarkOf(reference.model, reference.take, k));
+    if (found == comparedColumn.end()) continue;
+    const int mc = found->second;
     const int shown =
         mirrored && mc < static_cast<int>(perm.size()) ? perm[static_cast<size_t>(mc)] : mc;
     if (shown >= d.markers) continue;

@@ -112,6 +112,18 @@ TEST(cli_Align, JsonHasPathAndPerMarkerDifferences) {
     EXPECT_EQ(v.at("per_marker").at(m.asString()).asArray().size(), path.size());
   EXPECT_NEAR(v.at("normalized_cost").asNumber(),
               v.at("cost").asNumber() / ((3178 - 3032 + 1) + (2520 - 2364 + 1)), 1e-6);
+  // Whole takes too (the per-marker quantities come with the one alignment).
+  r = runCli({"align", demo("15.c3d"), demo("ll_qq_02_2.c3d"), "--markers", "2", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  v = json::parse(r.out);
+  const size_t wholePath = v.at("path").asArray().size();
+  EXPECT_GT(wholePath, 5128u);
+  ASSERT_EQ(v.at("markers").asArray().size(), 2u);
+  for (const auto& m : v.at("markers").asArray()) {
+    const auto& along = v.at("per_marker").at(m.asString()).asArray();
+    ASSERT_EQ(along.size(), wholePath) << m.asString();
+    EXPECT_TRUE(along[wholePath / 2].isNumber());
+  }
   EXPECT_EQ(runCli({"align", demo("15.c3d"), "--segment", "10..5", demo("15.c3d")}).code, 1);
   EXPECT_EQ(runCli({"align", demo("15.c3d")}).code, 1);
 }

@@ -2,10 +2,12 @@
 // the mirroring rule (the same decision identify() takes for the pair), the
 // whole-take band, and the differences' naming in mirrored pairs.
 #include "analysis/Comparison.h"
+#include "analysis/Differences.h"
 #include "analysis/Identification.h"
 #include "analysis/PreparedTake.h"
 #include "body/Mirror.h"
 #include "body/WaistFrame.h"
+#include "io/ReadTake.h"
 #include "match/Band.h"
 #include "match/Cancelled.h"
 
@@ -14,7 +16,9 @@
 #include "AnalysisTestUtil.h"
 #include "TestData.h"
 
+#include <algorithm>
 #include <atomic>
+#include <cctype>
 #include <cmath>
 #include <map>
 
@@ -239,4 +243,61 @@ TEST(Similarity, IsCalibratedOnTheExpertsOwnTake) {
   EXPECT_FALSE(compare(whole).similarity);
   // A take with one figure only has nothing to calibrate against.
   EXPECT_FALSE(similarityScale(expert(), c10, {c10}, s));
+}
+
+TEST(Comparison, DifferencesPairLandmarksNotSpellings) {
+  // The novice's take with every label spelt in lower case ("lelb" for
+  // "LELB"): the same markers, found by the same set, so the differences the
+  // coach sees must be those of the take as spelt by the expert's lab.
+  const auto raw = test::sourceDir() / "resources/demo/ll_qq_02_2.c3d";
+  const MatchSettings s;
+  PreparedTake plain = prepareTake(io::readTake(raw), s);
+  Take lower = io::readTake(raw);
+  for (auto* v : {&lower.names, &lower.labels})
+    for (auto& n : *v)
+      std::transform(n.begin(), n.end(), n.begin(),
+                     [](unsigned char ch) { return std::tolower(ch); });
+  PreparedTake renamed = prepareTake(lower, s);
+  plain.segments = renamed.segments = novice().segments;
+  ASSERT_EQ(renamed.model.landmarks, plain.model.landmarks);
+  const Segment c10 = firstLabelled(expert(), "C-10");
+  const Comparison a = compare(requestFor(expert(), plain, s, c10));
+  const Comparison b = compare(requestFor(expert(), renamed, s, c10));
+  ASSERT_EQ(a.alignment.path, b.alignment.path);
+  ASSERT_EQ(a.differences.mm.size(), b.differences.mm.size());
+  size_t finite = 0;
+  for (size_t i = 0; i < a.differences.mm.size(); ++i) {
+    const float x = a.differences.mm[i], y = b.differences.mm[i];
+    ASSERT_EQ(std::isfinite(x), std::isfinite(y)) << i;
+    if (!std::isfinite(x)) continue;
+    ++finite;
+    EXPECT_EQ(x, y) << i;
+  }
+  EXPECT_GT(finite, a.differences.mm.size() / 2);
+  EXPECT_EQ(b.differences.labels.front(), lower.names.front());
+}
+
+TEST(Comparison, DifferencesOfTwoSkeletonsNamedTheirOwnWay) {
+  // Real BVH: a "LeftShoulder / LeftElbow / LeftWrist" skeleton against a
+  // game rig's "UpperArm_L / LowerArm_L / Hand_L". The criteria pair their
+  // landmarks; the differences must too (they once paired only the three
+  // labels both files spell alike: Hips, Neck, Head).
+  MD_REQUIRE_SHARED_DATA();
+  const MatchSettings s;
+  const PreparedTake walk =
+      loadPreparedTake(test::sharedData("bvh/data/walk-cycle.bvh"), std::nullopt, s);
+  const PreparedTake turn = loadPreparedTake(
+      test::sharedData("bandai/bvh/dataset-2_walk-turn-left_masculine_001.bvh"), std::nullopt, s);
+  const Comparison c = compare(requestFor(walk, turn, s));
+  const auto ranked = rankMarkers(c.differences);
+  EXPECT_GE(ranked.size(), 15u);
+  bool elbow = false;
+  for (const auto& m : ranked)
+    if (c.differences.labels[static_cast<size_t>(m.marker)] == "LowerArm_L") {
+      elbow = true;
+      EXPECT_EQ(c.differences.compared_with[static_cast<size_t>(m.marker)],
+                c.mirrored ? "RightElbow" : "LeftElbow");
+      EXPECT_GT(m.compared, c.alignment.path.size() / 2);
+    }
+  EXPECT_TRUE(elbow);
 }
