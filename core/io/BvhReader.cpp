@@ -412,14 +412,21 @@ Take parseBvh(std::string_view text, const std::filesystem::path& source, const 
                             std::to_string(found));
 
     if (f == 0 && options.joint_translation == BvhOptions::JointTranslation::Auto) {
-      // Channels that repeat every OFFSET are the full local translation.
+      // Channels that repeat every OFFSET are the full local translation. A
+      // root's child that does not repeat its OFFSET is not held against
+      // that: under a still root (a game rig's "joint_Root") the first joint
+      // carries the body's travel in its channels.
       bool any = false, all = true;
       for (const auto& j : joints) {
         if (j.parent < 0 || (j.pos_col[0] < 0 && j.pos_col[1] < 0 && j.pos_col[2] < 0)) continue;
+        bool repeats = true;
         for (int a = 0; a < 3; ++a) {
           const double t = j.pos_col[a] >= 0 ? values[j.pos_col[a]] : j.offset[a];
-          all = all && std::abs(t - j.offset[a]) <= 1e-3 * std::max(1.0, j.offset.norm());
+          repeats = repeats && std::abs(t - j.offset[a]) <= 1e-3 * std::max(1.0, j.offset.norm());
         }
+        const bool carrier = joints[static_cast<size_t>(j.parent)].parent < 0;
+        if (carrier && !repeats) continue;
+        all = all && repeats;
         any = any || j.offset.norm() > 1e-9;
       }
       replace = any && all;

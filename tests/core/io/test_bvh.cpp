@@ -254,6 +254,36 @@ Frame Time: 0.1
   const Take m = parseBvh(moved, "t.bvh", millimetres(), &sk);
   EXPECT_FALSE(sk.translation_replaces_offset);
   expectNear(fileFrame(m, 0, 1), {0, 11, 0}, "auto: added");
+  // A game rig (the shared Bandai set): a still root, the hips carrying the
+  // body's travel in their channels, every joint below repeating its OFFSET.
+  // The hips' channels are their translation too; adding the OFFSETs would
+  // double every bone and lift the hips by their OFFSET.
+  const std::string rig = R"(HIERARCHY
+ROOT R
+{
+  OFFSET 0 0 0
+  CHANNELS 3 Xposition Yposition Zposition
+  JOINT H
+  {
+    OFFSET 0 93 0
+    CHANNELS 3 Xposition Yposition Zposition
+    JOINT S
+    {
+      OFFSET 0 15 0
+      CHANNELS 3 Xposition Yposition Zposition
+      End Site { OFFSET 0 5 0 }
+    }
+  }
+}
+MOTION
+Frames: 1
+Frame Time: 0.1
+0 0 0 -200 89 190 0 15 0
+)";
+  const Take g = parseBvh(rig, "rig.bvh", millimetres(), &sk);
+  EXPECT_TRUE(sk.translation_replaces_offset);
+  expectNear(fileFrame(g, 0, 1), {-200, 89, 190}, "rig: the hips where their channels say");
+  expectNear(fileFrame(g, 0, 2), {-200, 104, 190}, "rig: the spine one OFFSET above");
 }
 
 TEST(BvhReader, MalformedFilesThrowReadErrorsNamingFileAndLine) {
