@@ -10,6 +10,7 @@
 #include <Eigen/LU>
 #include <QtTest>
 
+#include <cmath>
 #include <limits>
 #include <random>
 
@@ -42,6 +43,39 @@ class TestScenePlacement : public QObject {
     // Overlapping, but by less than half of the smaller floor.
     QVERIFY(!shareFloor(box(0, 0, 2000, 2000), box(1500, 0, 3500, 2000)));
     QVERIFY(!shareFloor(Bounds{}, box(0, 0, 1, 1)));
+  }
+
+  void sideBySideStepsAsideBringsBesideOrLeavesAsDanced() {
+    const Vec3 right(1, 0, 0);
+    // One lab's floor: the target steps 1.5 m aside.
+    auto p = sideBySide(box(0, 0, 4000, 3000), box(500, 200, 4200, 3100), right, 1500);
+    QCOMPARE(p.how, SideBySide::SteppedAside);
+    QVERIFY((p.offset - Vec3(-1500, 0, 0)).norm() < 1e-9);
+    // Partners 1 m apart: where they danced.
+    p = sideBySide(box(0, 0, 1000, 1000), box(2000, 0, 3000, 1000), right, 1500);
+    QCOMPARE(p.how, SideBySide::AsRecorded);
+    QVERIFY(p.offset.norm() == 0.0);
+    // Another lab's origin, 6.4 m between the floors: its floor's centre is brought to the
+    // reference's, then 1.5 m aside.
+    const Bounds ref = box(0, 0, 1000, 1000), far = box(-6000, -5000, -5000, -4000);
+    p = sideBySide(ref, far, right, 1500);
+    QCOMPARE(p.how, SideBySide::BroughtBeside);
+    QVERIFY(std::abs(p.apart_mm - std::hypot(6000.0, 5000.0)) < 1e-9);
+    const Bounds moved = transformed(far, Placement{Mat3::Identity(), p.offset});
+    QVERIFY(std::abs((moved.lo[0] + moved.hi[0]) / 2 - (500 - 1500)) < 1e-9);
+    QVERIFY(std::abs((moved.lo[1] + moved.hi[1]) / 2 - 500) < 1e-9);
+    // A take whose floor is 0.75 m up (a BVH root above the ground) stands on
+    // the reference's floor.
+    Bounds high;
+    high.addPoint({2000, 0, 750});
+    high.addPoint({3000, 1000, 2500});
+    p = sideBySide(ref, high, right, 1500);
+    QCOMPARE(p.how, SideBySide::BroughtBeside);
+    QVERIFY(std::abs(transformed(high, Placement{Mat3::Identity(), p.offset}).lo[2]) < 1e-9);
+    QCOMPARE(sideBySide(Bounds{}, ref, right, 1500).how, SideBySide::AsRecorded);
+    // With where each starts: the target's start lands 1.5 m beside the reference's.
+    p = sideBySide(ref, far, right, 1500, Vec3(100, 200, 0), Vec3(-5900, -4900, 0));
+    QVERIFY((Vec3(-5900, -4900, 0) + p.offset - Vec3(100 - 1500, 200, 0)).norm() < 1e-9);
   }
 
   void yUpTakesStandUpRightHanded() {

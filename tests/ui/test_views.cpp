@@ -205,6 +205,13 @@ class TestViews : public QObject {
     v.showFrames(10, 10);
     QVERIFY(v.note().isEmpty());
     QCOMPARE(*v.displayedMarker(Role::Target, kHead), raw(*far, 10, kHead));
+    // Another lab's origin (30 m off): brought beside the reference, and said.
+    load(v, Role::Target, dancer("novice", 30000, 0, 90));
+    v.showFrames(10, 10);
+    QVERIFY2(v.note().contains(QStringLiteral("moved beside the expert")), qPrintable(v.note()));
+    const Point c = *v.displayedPelvis(Role::Target);
+    QVERIFY2(std::abs(c[0] - a[0]) < 3000 && std::abs(c[1] - a[1]) < 3000,
+             qPrintable(QStringLiteral("target pelvis at %1 %2").arg(c[0]).arg(c[1])));
   }
 
   void ghostDrawsTheReferenceSeeThrough() {

@@ -109,6 +109,49 @@ bool shareFloor(const Bounds& a, const Bounds& b) {
   return ox > 0 && oy > 0 && ox * oy > 0.5 * small;
 }
 
+std::optional<Vec3> startPoint(const Take& take) {
+  const int markers = markersIn(take);
+  for (Eigen::Index f = 0; f < take.positions.rows(); ++f) {
+    Vec3 sum = Vec3::Zero();
+    int n = 0;
+    for (int m = 0; m < markers; ++m)
+      if (shown(take, f, m)) {
+        sum += toZUp(take, f, m);
+        ++n;
+      }
+    if (n > 0) return Vec3(sum.x() / n, sum.y() / n, 0.0);
+  }
+  return std::nullopt;
+}
+
+SideBySidePlacement sideBySide(const Bounds& a, const Bounds& b, const Vec3& right, double gap_mm,
+                               const std::optional<Vec3>& a_start,
+                               const std::optional<Vec3>& b_start) {
+  SideBySidePlacement out;
+  if (a.empty() || b.empty()) return out;
+  if (shareFloor(a, b)) {
+    out.how = SideBySide::SteppedAside;
+    out.offset = -gap_mm * right;
+    return out;
+  }
+  // The horizontal gap between the two floor rectangles (0 where they overlap).
+  const double gx = std::max({0.0, a.lo[0] - b.hi[0], b.lo[0] - a.hi[0]});
+  const double gy = std::max({0.0, a.lo[1] - b.hi[1], b.lo[1] - a.hi[1]});
+  const double dz = a.lo[2] - b.lo[2];
+  constexpr double kFarApart_mm = 5000.0, kOtherFloor_mm = 300.0;
+  if (std::hypot(gx, gy) <= kFarApart_mm && std::abs(dz) <= kOtherFloor_mm) return out;
+  const Vec3 ca((a.lo[0] + a.hi[0]) / 2, (a.lo[1] + a.hi[1]) / 2, 0.0);
+  const Vec3 cb((b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, 0.0);
+  out.how = SideBySide::BroughtBeside;
+  out.apart_mm = (ca - cb).norm();
+  out.floor_mm = dz;
+  // Where each starts, so a walk and a turn begin side by side.
+  const Vec3 sa = a_start ? Vec3(a_start->x(), a_start->y(), 0.0) : ca;
+  const Vec3 sb = b_start ? Vec3(b_start->x(), b_start->y(), 0.0) : cb;
+  out.offset = sa - sb - gap_mm * right + Vec3(0, 0, dz);
+  return out;
+}
+
 DancerGeometry dancerGeometry(const Take& take, const body::WaistPoints& waist, const Bounds& b) {
   DancerGeometry d;
   d.centre = b.empty() ? Vec3::Zero() : Vec3((b.lo[0] + b.hi[0]) / 2, (b.lo[1] + b.hi[1]) / 2, 0.0);

@@ -54,6 +54,27 @@ Bounds transformed(const Bounds& b, const Placement& pl);
 // smaller one (two takes of one lab, not partners a metre apart).
 bool shareFloor(const Bounds& a, const Bounds& b);
 
+// Where side by side puts the target, from the two takes' lab bounds:
+//  - SteppedAside: they share a floor (one lab): `gap` to the side;
+//  - BroughtBeside: recorded far apart (their floors more than 5 m apart or
+//    their lowest points more than 0.3 m apart in height: other labs, other
+//    origins): moved next to the reference, `gap` to the side, on its floor;
+//  - AsRecorded: partners a metre or two apart stay where they danced.
+enum class SideBySide { AsRecorded, SteppedAside, BroughtBeside };
+struct SideBySidePlacement {
+  SideBySide how = SideBySide::AsRecorded;
+  Vec3 offset = Vec3::Zero();  // added to the target's scene points
+  double apart_mm = 0.0;       // BroughtBeside: the floors' centres were this far apart
+  double floor_mm = 0.0;       // and the reference's lowest point this much above the target's
+};
+// BroughtBeside puts the target's `target_start` (where it stands first, on the
+// floor) `gap` beside `reference_start`; without them, the floors' centres.
+SideBySidePlacement sideBySide(const Bounds& reference, const Bounds& target, const Vec3& right,
+                               double gap_mm, const std::optional<Vec3>& reference_start = {},
+                               const std::optional<Vec3>& target_start = {});
+// The centroid of the first frame with a marker shown, on the floor (z = 0).
+std::optional<Vec3> startPoint(const Take& take);
+
 // Whole-take facts of a dancer with a waist: core's levelling T0 at the first
 // valid waist frame (as body::toWaistFrame), the mean pelvis, the mean heading.
 struct DancerGeometry {

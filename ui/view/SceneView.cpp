@@ -151,9 +151,9 @@ struct SceneView::Impl {
 
   Layout layout = Layout::SideBySide;
   CameraPreset preset = CameraPreset::Front;
-  double overlayHeight = 1000.0;  // where both pelvises stand in Overlay
-  bool sideShifted = false;
-  std::optional<Vec3> followAnchor;  // pelvis midpoint the camera offset refers to
+  double overlayHeight = 1000.0;        // where both pelvises stand in Overlay
+  placement::SideBySidePlacement side;  // where side by side put the target
+  std::optional<Vec3> followAnchor;     // pelvis midpoint the camera offset refers to
 
   QMetaObject::Connection contextGone;
   bool cameraPending = true;
@@ -340,12 +340,14 @@ struct SceneView::Impl {
     Dancer& tgt = dancer(Role::Target);
     ref.offset.setZero();
     tgt.offset.setZero();
-    sideShifted = false;
-    if (ref.take && tgt.take && shareFloor(ref.labBounds, tgt.labBounds)) {
-      sideShifted = true;
-      // To the reference's left: seen from the front, the target stands
-      // on the screen's right.
-      tgt.offset = -kSideOffset_mm * right();
+    side = {};
+    if (ref.take && tgt.take) {
+      // To the reference's left: seen from the front, the target stands on
+      // the screen's right.
+      side =
+          placement::sideBySide(ref.labBounds, tgt.labBounds, right(), kSideOffset_mm,
+                                placement::startPoint(*ref.take), placement::startPoint(*tgt.take));
+      tgt.offset = side.offset;
     }
     double h = 0.0;
     int n = 0;
@@ -531,9 +533,18 @@ struct SceneView::Impl {
 
   void refreshNote() {
     QStringList lines;
-    if (layout == Layout::SideBySide && sideShifted)
+    if (layout == Layout::SideBySide && side.how == placement::SideBySide::SteppedAside)
       lines << QStringLiteral("Target shifted %1 m sideways: both takes used the same floor space")
                    .arg(kSideOffset_mm / 1000.0, 0, 'f', 1);
+    if (layout == Layout::SideBySide && side.how == placement::SideBySide::BroughtBeside)
+      lines << (std::abs(side.floor_mm) > 300.0
+                    ? QStringLiteral("Target moved beside the expert: the takes' floors were "
+                                     "%1 m apart, %2 m in height")
+                          .arg(side.apart_mm / 1000.0, 0, 'f', 1)
+                          .arg(std::abs(side.floor_mm) / 1000.0, 0, 'f', 1)
+                    : QStringLiteral("Target moved beside the expert: the takes were recorded "
+                                     "%1 m apart")
+                          .arg(side.apart_mm / 1000.0, 0, 'f', 1));
     for (Role r : kRoles) {
       const Dancer& d = dancers[index(r)];
       if (!d.take) continue;
