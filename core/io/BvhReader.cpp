@@ -3,8 +3,11 @@
 #include "io/ReadError.h"
 #include "io/detail/TextParse.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -474,6 +477,29 @@ Take parseBvh(std::string_view text, const std::filesystem::path& source, const 
     o = Eigen::Vector3d(o.x(), -o.z(), o.y());
     take.joint_rest.push_back(j.parent < 0 ? o
                                            : take.joint_rest[static_cast<size_t>(j.parent)] + o);
+  }
+
+  // BVH stores no unit. A person's skeleton spans 0.5 m (crouching) to 3 m
+  // at its tallest frame; outside that, the assumed unit is probably not the
+  // file's, and distances to another take would be off by that factor.
+  double tallest = 0.0;
+  for (Eigen::Index f = 0; f < take.positions.rows(); ++f) {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for (int i = 0; i < m; ++i) {
+      lo = std::min(lo, take.positions(f, 3 * i + 2));
+      hi = std::max(hi, take.positions(f, 3 * i + 2));
+    }
+    if (hi > lo) tallest = std::max(tallest, hi - lo);
+  }
+  if (m >= 10 && take.positions.rows() > 0 && (tallest < 500.0 || tallest > 3000.0)) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, "%.2f m", tallest / 1000.0);
+    take.warnings.push_back(std::string("the skeleton is at most ") + buf +
+                            " tall with its unit "
+                            "taken as " +
+                            take.original_unit +
+                            ": if it is a person's, the file uses another unit and distances "
+                            "to other takes will be off by that factor");
   }
 
   if (skeleton) {

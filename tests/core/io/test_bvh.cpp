@@ -446,3 +446,25 @@ TEST(BvhReader, TheTakeCarriesTheHierarchyAndTheRestPose) {
                   .joint_rest[3]
                   .isApprox(Eigen::Vector3d(50, 0, 120)));
 }
+
+TEST(BvhReader, ASkeletonOfNoPersonsSizeIsSaidToHaveAnotherUnit) {
+  // Ten joints one unit apart, up: 10 cm tall if the unit is cm.
+  std::string text = "HIERARCHY\nROOT J0\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition "
+                     "Zposition\n";
+  for (int k = 1; k < 10; ++k) text += "JOINT J" + std::to_string(k) + "\n{\n  OFFSET 0 1 0\n";
+  text += "End Site { OFFSET 0 1 0 }\n";
+  for (int k = 1; k < 10; ++k) text += "}\n";
+  text += "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n";
+  const Take small = parseBvh(text, "small.bvh", BvhOptions{});
+  EXPECT_TRUE(anyWarningHas(small, "the skeleton is at most 0.10 m tall with its unit taken as cm"))
+      << (small.warnings.empty() ? "" : small.warnings.front());
+  // The same in millimetres per unit x 100 (1 m per unit): 10 m tall, said too.
+  BvhOptions metres;
+  metres.unit_mm = 1000;
+  EXPECT_TRUE(anyWarningHas(parseBvh(text, "big.bvh", metres), "at most 10.00 m tall"));
+  // A person's size: nothing said.
+  BvhOptions person;
+  person.unit_mm = 170;  // 1.7 m
+  for (const auto& w : parseBvh(text, "person.bvh", person).warnings)
+    EXPECT_EQ(w.find("tall with its unit"), std::string::npos) << w;
+}
