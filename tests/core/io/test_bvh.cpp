@@ -449,8 +449,9 @@ TEST(BvhReader, TheTakeCarriesTheHierarchyAndTheRestPose) {
 
 TEST(BvhReader, ASkeletonOfNoPersonsSizeIsSaidToHaveAnotherUnit) {
   // Ten joints one unit apart, up: 10 cm tall if the unit is cm.
-  std::string text = "HIERARCHY\nROOT J0\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition "
-                     "Zposition\n";
+  std::string text =
+      "HIERARCHY\nROOT J0\n{\n  OFFSET 0 0 0\n  CHANNELS 3 Xposition Yposition "
+      "Zposition\n";
   for (int k = 1; k < 10; ++k) text += "JOINT J" + std::to_string(k) + "\n{\n  OFFSET 0 1 0\n";
   text += "End Site { OFFSET 0 1 0 }\n";
   for (int k = 1; k < 10; ++k) text += "}\n";
