@@ -4,11 +4,14 @@
 #include "analysis/MirrorDecision.h"
 #include "analysis/MotionSearch.h"
 #include "body/CommonLandmarks.h"
+#include "features/LocalCost.h"
 #include "match/Cancelled.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -82,7 +85,7 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
   // Different marker sets: both compared on the landmarks both have, in
   // copies (the caller's takes stay as they are; GUI and CLI alike).
   std::optional<PreparedTake> refCommon, tgtCommon;
-  std::vector<std::string> leftOut;
+  std::vector<std::string> leftOut, jointsLeftOut;
   if (rq.reference != rq.target) {
     body::BodyModel mr = rq.reference->model, mt = rq.target->model;
     auto nameOf = [](const PreparedTake& t) {
@@ -92,6 +95,10 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
     const auto left = body::keepCommonLandmarks({&mr, &mt}, names);
     if (!left.empty()) {
       leftOut = body::describeLeftOut(left, names);
+      std::vector<body::LeftOut> joints;
+      std::copy_if(left.begin(), left.end(), std::back_inserter(joints),
+                   [](const body::LeftOut& l) { return l.joint; });
+      jointsLeftOut = body::describeLeftOut(joints, names);
       refCommon = *rq.reference;
       refCommon->model = std::move(mr);
       tgtCommon = *rq.target;
@@ -130,17 +137,9 @@ Comparison compare(const ComparisonRequest& rq, const CompareControl& control) {
   // caller would otherwise only see after a result.
   if (features::usesJoints(settings.criterion.criterion) &&
       (ref.model.joints.empty() || tgt.model.joints.empty())) {
-    std::string why;
-    for (const auto& l : out.left_out)
-      if (l.find(" joint left out") != std::string::npos ||
-          l.find(" joints left out") != std::string::npos)
-        why += "\n  " + l;
-    throw std::invalid_argument(
-        "criterion " + std::string(features::criterionName(settings.criterion.criterion)) +
-        ": the takes have no joint angle in common (a joint is compared only when both takes "
-        "define it from the same landmarks); choose a marker criterion such as distance or "
-        "acceleration" +
-        why);
+    std::string why = features::noCommonJointMessage(settings.criterion.criterion);
+    for (const auto& l : jointsLeftOut) why += "\n  " + l;
+    throw std::invalid_argument(why);
   }
   out.mode = whole                        ? ComparisonMode::WholeTakes
              : rq.target_motion           ? ComparisonMode::Picked

@@ -51,10 +51,6 @@ std::vector<LocalCostRows::Resolved> resolve(const SegmentFeatures& R, const Seg
   return out;
 }
 
-}  // namespace
-
-namespace {
-
 // An empty attention list would make every cell cost 0: a "perfect" match
 // that compares nothing. Said instead, with what to do.
 void requireSomethingToCompare(const std::vector<CostTerm>& terms, const CriterionOptions& o) {
@@ -62,17 +58,20 @@ void requireSomethingToCompare(const std::vector<CostTerm>& terms, const Criteri
     if (!t.attention.empty()) return;
   const std::string name(criterionName(o.criterion));
   if (o.criterion != Criterion::Combined && usesJoints(o.criterion))
-    throw std::invalid_argument(
-        "criterion " + name +
-        ": the takes have no joint angle in common (a joint is compared only when both takes "
-        "define it from the same landmarks); choose a marker criterion such as distance or "
-        "acceleration");
+    throw std::invalid_argument(noCommonJointMessage(o.criterion));
   throw std::invalid_argument("criterion " + name + ": the takes have no " +
                               (o.criterion == Criterion::Combined ? "marker or joint" : "marker") +
                               " in common to compare");
 }
 
 }  // namespace
+
+std::string noCommonJointMessage(Criterion c) {
+  return "criterion " + std::string(criterionName(c)) +
+         ": the takes have no joint angle in common (a joint is compared only when both takes "
+         "define it from the same landmarks); choose a marker criterion such as distance or "
+         "acceleration";
+}
 
 std::vector<CostTerm> criterionTerms(const SegmentFeatures& R, const CriterionOptions& options,
                                      const CriterionScales* scales) {

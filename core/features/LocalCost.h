@@ -46,6 +46,10 @@ struct CostTerm {
 // of weight 0 left out). Combined needs `scales` (std::invalid_argument
 // otherwise, or when they were estimated for another n while the attention
 // comes from the ranking, or for no terms or a term that is Combined).
+// Why a joint criterion cannot run: the takes keep no joint in common. One
+// wording for every caller (criterionTerms, analysis::compare).
+std::string noCommonJointMessage(Criterion c);
+
 std::vector<CostTerm> criterionTerms(const SegmentFeatures& R, const CriterionOptions& options,
                                      const CriterionScales* scales = nullptr);
 

@@ -145,6 +145,7 @@ SideBySidePlacement sideBySide(const Bounds& a, const Bounds& b, const Vec3& rig
   out.how = SideBySide::BroughtBeside;
   out.apart_mm = (ca - cb).norm();
   out.floor_mm = dz;
+  out.other_floor = std::abs(dz) > kOtherFloor_mm;
   // Where each starts, so a walk and a turn begin side by side.
   const Vec3 sa = a_start ? Vec3(a_start->x(), a_start->y(), 0.0) : ca;
   const Vec3 sb = b_start ? Vec3(b_start->x(), b_start->y(), 0.0) : cb;

@@ -66,6 +66,7 @@ struct SideBySidePlacement {
   Vec3 offset = Vec3::Zero();  // added to the target's scene points
   double apart_mm = 0.0;       // BroughtBeside: the floors' centres were this far apart
   double floor_mm = 0.0;       // and the reference's lowest point this much above the target's
+  bool other_floor = false;    // |floor_mm| beyond what one floor explains
 };
 // BroughtBeside puts the target's `target_start` (where it stands first, on the
 // floor) `gap` beside `reference_start`; without them, the floors' centres.

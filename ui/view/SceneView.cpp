@@ -537,7 +537,7 @@ struct SceneView::Impl {
       lines << QStringLiteral("Target shifted %1 m sideways: both takes used the same floor space")
                    .arg(kSideOffset_mm / 1000.0, 0, 'f', 1);
     if (layout == Layout::SideBySide && side.how == placement::SideBySide::BroughtBeside)
-      lines << (std::abs(side.floor_mm) > 300.0
+      lines << (side.other_floor
                     ? QStringLiteral("Target moved beside the expert: the takes' floors were "
                                      "%1 m apart, %2 m in height")
                           .arg(side.apart_mm / 1000.0, 0, 'f', 1)

@@ -261,6 +261,7 @@ void DifferencePlot::rebuildSeries() {
   axisY_->applyNiceNumbers();
 
   int colour = 0;
+  QHash<int, QPen> pens;  // marker -> its curve's pen, for the list's swatches
   for (auto& c : curves) {
     auto* s = new QLineSeries;
     if (c.marker == kMean) {
@@ -271,12 +272,13 @@ void DifferencePlot::rebuildSeries() {
       // The colours of the exported plot, in the same order.
       s->setPen(QPen(report::curveColor(colour++), 1.6));
     }
+    pens.insert(c.marker, s->pen());
     chart_->addSeries(s);
     s->attachAxis(axisX_);
     s->attachAxis(axisY_);
     s->replace(c.points);
   }
-  updateKey();
+  updateKey(pens);
   emit shownMarkersChanged();
   updateCursorLine();
   updateHighlight();
@@ -284,33 +286,31 @@ void DifferencePlot::rebuildSeries() {
 
 bool DifferencePlot::legendShown() const { return chart_->legend()->isVisible(); }
 
-// Swatches on the plotted list entries; the chart's legend only when all its
-// names fit in one row unshortened (Qt elides them to "ri..." otherwise, which
-// tells a coach nothing).
-void DifferencePlot::updateKey() {
-  QHash<int, QPen> pens;
-  const auto series = chart_->series();
-  const QList<int> shown = shownMarkers();
-  for (qsizetype k = 0; k < series.size() && k < shown.size(); ++k)
-    if (auto* s = qobject_cast<QLineSeries*>(series[k])) pens.insert(shown[k], s->pen());
+// Swatches on the plotted list entries (the list is the plot's key).
+void DifferencePlot::updateKey(const QHash<int, QPen>& pens) {
+  const int h = list_->fontMetrics().height();
+  int widest = 0;
   {
     const QSignalBlocker block(list_);  // data changes would emit itemChanged
-    const int h = list_->fontMetrics().height();
     for (int r = 0; r < list_->count(); ++r) {
       QListWidgetItem* it = list_->item(r);
       const auto pen = pens.find(it->data(Qt::UserRole).toInt());
       it->setData(Qt::DecorationRole, pen == pens.end() ? QVariant() : QVariant(swatch(*pen, h)));
       it->setData(kCurveColourRole, pen == pens.end() ? QVariant() : QVariant(pen->color()));
+      widest = std::max(widest, list_->fontMetrics().horizontalAdvance(it->text()));
     }
   }
   // Wide enough for the entries (tick, swatch, name, mean) up to a bound, so
   // the key does not lose the names it is there for.
-  int widest = 0;
-  for (int r = 0; r < list_->count(); ++r)
-    widest = std::max(widest, list_->fontMetrics().horizontalAdvance(list_->item(r)->text()));
-  const int h = list_->fontMetrics().height();
   list_->setMinimumWidth(
       std::clamp(widest + 4 * h + list_->verticalScrollBar()->sizeHint().width(), 150, 230));
+  updateLegend();
+}
+
+// The chart's legend only when all its names fit in one row unshortened (Qt
+// elides them to "ri..." otherwise, which tells a coach nothing).
+void DifferencePlot::updateLegend() {
+  const auto series = chart_->series();
   const QFontMetrics fm(chart_->legend()->font());
   int need = 2 * fm.height();  // the legend's margins
   for (auto* s : series) need += fm.horizontalAdvance(s->name()) + 3 * fm.height();
@@ -394,7 +394,7 @@ void DifferencePlot::seekTo(const QPoint& pos) {
 
 bool DifferencePlot::eventFilter(QObject* watched, QEvent* event) {
   if (watched == view_->viewport()) {
-    if (event->type() == QEvent::Resize) updateKey();
+    if (event->type() == QEvent::Resize) updateLegend();
     if (event->type() == QEvent::MouseButtonPress || event->type() == QEvent::MouseMove) {
       auto* me = static_cast<QMouseEvent*>(event);
       if (me->buttons() & Qt::LeftButton) {

@@ -11,7 +11,9 @@
 
 #include "work/MatchRunner.h"
 
+#include <QHash>
 #include <QList>
+#include <QPen>
 #include <QString>
 #include <QWidget>
 
@@ -94,7 +96,8 @@ class DifferencePlot : public QWidget {
 
  private:
   void rebuildSeries();
-  void updateKey();
+  void updateKey(const QHash<int, QPen>& pens);
+  void updateLegend();
   void updateCursorLine();
   void updateHighlight();
   bool cursorOnOurPath() const;
