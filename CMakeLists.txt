@@ -24,6 +24,12 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 if(MOTIONDIFF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
+  # GCC 12 with ASan at -O1 warns "may be used uninitialized" inside libstdc++'s
+  # std::regex (a known false positive of the sanitizer's instrumentation); the
+  # release build keeps the warning.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    add_compile_options(-Wno-maybe-uninitialized)
+  endif()
 endif()
 
 # Where the shared real-data suite lives (beside the checkout); tests skip clearly when absent.

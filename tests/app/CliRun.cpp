@@ -4,10 +4,12 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace md::test {
 
@@ -54,6 +56,19 @@ ScratchDir::ScratchDir(const std::string& tag) : path(tempDir(tag)) {}
 ScratchDir::~ScratchDir() {
   std::error_code ec;
   std::filesystem::remove_all(path, ec);
+}
+
+void keepSegments(const std::filesystem::path& from, const std::filesystem::path& to,
+                  const std::vector<std::string>& labels) {
+  std::ifstream in(from);
+  std::ofstream out(to);
+  std::string line;
+  for (bool header = true; std::getline(in, line); header = false) {
+    const std::string label = line.substr(0, line.find(','));
+    if (header || std::find(labels.begin(), labels.end(), label) != labels.end())
+      out << line << '\n';
+  }
+  if (!in.eof() || !out) throw std::runtime_error("keepSegments: cannot copy " + from.string());
 }
 
 int lineCount(const std::string& s) {

@@ -28,4 +28,10 @@ struct ScratchDir {
   std::filesystem::path path;
 };
 
+// Writes `to`: the segment file `from` with only the rows labelled one of
+// `labels` (and its header). A smaller expert keeps --criterion auto's
+// leave-one-out calibration quick where a test needs only its wording.
+void keepSegments(const std::filesystem::path& from, const std::filesystem::path& to,
+                  const std::vector<std::string>& labels);
+
 }  // namespace md::test

@@ -56,10 +56,20 @@ TEST(cli_Identify, BadArgumentsExitOneAndRefusedFilesExitTwo) {
 }
 
 TEST(cli_Identify, AutoSaysWhatItChoseAndWhy) {
-  const std::vector<std::string> args = {
-      "identify",     "--reference", demo("15.c3d"),         "--reference-segments",
-      demo("15.csv"), "--target",    demo("ll_qq_02_2.c3d"), "--criterion",
-      "auto"};
+  // The expert's repeated figures only: the calibration's work, not its wording, grows with the
+  // rest.
+  const md::test::ScratchDir dir("auto-says");
+  const auto repeats = dir.path / "15-repeats.csv";
+  md::test::keepSegments(demo("15.csv"), repeats, {"C-1", "C-2", "C-10", "C-11"});
+  const std::vector<std::string> args = {"identify",
+                                         "--reference",
+                                         demo("15.c3d"),
+                                         "--reference-segments",
+                                         repeats.string(),
+                                         "--target",
+                                         demo("ll_qq_02_2.c3d"),
+                                         "--criterion",
+                                         "auto"};
   const auto text = runCli(args);
   ASSERT_EQ(text.code, 0) << text.err;
   // Learnt from performer B's own repeats: C-1, C-2, C-10 and C-11, twice each.

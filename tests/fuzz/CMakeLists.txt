@@ -5,12 +5,15 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   return()
 endif()
 file(GLOB _fuzz CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
+# The readers are the io stage: link its chain, not the whole core, so the CI's
+# fuzz build compiles 18 files under clang's sanitizers instead of 90.
+get_property(_io_chain GLOBAL PROPERTY MD_CHAIN_io)
 foreach(src IN LISTS _fuzz)
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer,address,undefined)
-  target_link_libraries(${name} PRIVATE motiondiff_core)
+  target_link_libraries(${name} PRIVATE ${_io_chain})
 
   # Smoke test: a fixed, seeded number of runs over the seed corpus (the
   # repository's samples and fuzz regressions of the format, and the shared

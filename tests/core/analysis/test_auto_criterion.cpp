@@ -36,6 +36,18 @@ PreparedTake expertTake() {
   return t;
 }
 
+// Two repeated figures (C-1, C-10) and one single (C-3): the least that
+// calibrates, for the tests that only compare auto with the fixed run of its
+// choice (a fifth of expertTake's leave-one-out work; ASan runs them too).
+PreparedTake twoFigureTake() {
+  PreparedTake t = test::demoTake("15");
+  std::vector<Segment> keep;
+  for (const auto& s : t.segments)
+    if (s.label == "C-1" || s.label == "C-10" || s.label == "C-3") keep.push_back(s);
+  t.segments = keep;
+  return t;
+}
+
 MatchSettings autoSettings() {
   MatchSettings s;
   s.criterion.criterion = Criterion::Auto;
@@ -84,7 +96,7 @@ TEST(AutoCriterion, ChoosesTheSettingThatFindsTheExpertsOwnRepeatsBest) {
 }
 
 TEST(AutoCriterion, NeverReadsTheTargetsLabels) {
-  const std::vector<PreparedTake> refs = {expertTake()};
+  const std::vector<PreparedTake> refs = {twoFigureTake()};
   PreparedTake target = test::demoTake("ll_qq_02_2");
   const IdentifyResult before = identify(refs, {target}, autoSettings());
   ASSERT_FALSE(before.choice.empty());
@@ -124,7 +136,7 @@ TEST(AutoCriterion, WithoutRepeatsTheFixedDefaultAndTheReasonSaysSo) {
 }
 
 TEST(AutoCriterion, CompareUsesTheChoiceIdentifyMakes) {
-  const PreparedTake expert = expertTake();
+  const PreparedTake expert = twoFigureTake();
   const PreparedTake& novice = test::demoTake("ll_qq_02_2");
   ComparisonRequest rq = requestFor(expert, novice, autoSettings(), expert.segments[0]);
   rq.cost_matrix_side = 0;
@@ -142,7 +154,7 @@ TEST(AutoCriterion, CompareUsesTheChoiceIdentifyMakes) {
 TEST(AutoCriterion, FindingsAlignTheExpertsRepeatsWithTheChosenCriterion) {
   // The corridor's repeats are aligned as the pair was: with auto, the findings
   // equal those of a fixed run with the chosen setting.
-  const PreparedTake expert = expertTake();
+  const PreparedTake expert = twoFigureTake();
   const PreparedTake& novice = test::demoTake("ll_qq_02_2");
   ComparisonRequest rq = requestFor(expert, novice, autoSettings(), expert.segments[0]);
   rq.cost_matrix_side = 0;
@@ -169,7 +181,7 @@ TEST(AutoCriterion, FindingsAlignTheExpertsRepeatsWithTheChosenCriterion) {
 }
 
 TEST(AutoCriterion, SearchingAMotionLearnsFromTheReferenceTakeAsCompareDoes) {
-  const PreparedTake expert = expertTake();
+  const PreparedTake expert = twoFigureTake();
   const PreparedTake& novice = test::demoTake("ll_qq_02_2");
   SearchOptions o;
   o.k = 1;
