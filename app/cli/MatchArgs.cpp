@@ -3,6 +3,7 @@
 #include "analysis/SettingNames.h"
 #include "analysis/ValidateSettings.h"
 #include "features/Criterion.h"
+#include "io/LengthUnit.h"
 #include "match/StepPattern.h"
 #include "segment/SegmentFile.h"
 
@@ -12,6 +13,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
+#include <stdexcept>
 
 namespace md::cli {
 
@@ -27,9 +29,9 @@ std::string weightsText(const std::vector<features::CombinedTerm>& terms) {
 }
 
 std::vector<std::string> matchValuedOptions() {
-  return {"criterion",     "markers",    "marker-list", "cutoff",    "filter-order", "band",
-          "step",          "skip-label", "spike-speed", "max-gap",   "waist-frame",  "mirror",
-          "mirror-choice", "weights",    "whole-band",  "marker-set"};
+  return {"criterion",     "markers",    "marker-list", "cutoff",     "filter-order", "band",
+          "step",          "skip-label", "spike-speed", "max-gap",    "waist-frame",  "mirror",
+          "mirror-choice", "weights",    "whole-band",  "marker-set", "bvh-unit"};
 }
 
 std::vector<std::string> matchFlagOptions() {
@@ -73,8 +75,27 @@ std::string matchOptionsUsage() {
     << "  --no-level           skip the waist frame's tilt correction\n"
     << "  --waist-frame F      levelling posture frame (default: first valid of each segment)\n"
     << "  --skip-label L       leave segments labelled L out (repeatable)\n"
-    << "  --marker-set FILE    a marker-set file tried before the built-in sets\n";
+    << "  --marker-set FILE    a marker-set file tried before the built-in sets\n"
+    << bvhUnitUsage();
   return o.str();
+}
+
+std::string bvhUnitUsage() {
+  return "  --bvh-unit U         the unit of BVH files, which do not store it: mm, cm, m,\n"
+         "                       in, ft or millimetres per unit (e.g. 56.44) [" +
+         io::lengthUnitName(io::ReadOptions{}.bvh_unit_mm) + "]\n";
+}
+
+io::ReadOptions readOptions(const Args& a) {
+  io::ReadOptions o;
+  if (auto u = a.value("bvh-unit")) {
+    try {
+      o.bvh_unit_mm = io::parseLengthUnit(*u);
+    } catch (const std::invalid_argument& e) {
+      throw ValueError(std::string("--bvh-unit: ") + e.what());
+    }
+  }
+  return o;
 }
 
 namespace {
@@ -158,6 +179,7 @@ analysis::MatchSettings matchSettings(const Args& a) {
   if (a.flag("no-level")) s.features.waist.level = false;
   if (a.value("waist-frame")) s.features.waist.reference_frame = a.integer("waist-frame", -1);
   if (auto f = a.value("marker-set")) s.marker_set_file = *f;
+  s.read = readOptions(a);
   try {
     analysis::validate(s);
   } catch (const analysis::SettingError& e) {

@@ -27,6 +27,11 @@ std::vector<std::string> matchFlagOptions();
 // Usage lines for the shared options.
 std::string matchOptionsUsage();
 
+// --bvh-unit, which every command that reads takes accepts: its usage lines
+// and the read options it gives (ValueError for a unit that is none).
+std::string bvhUnitUsage();
+io::ReadOptions readOptions(const Args& args);
+
 // The options on top of MatchSettings{}, checked by analysis::validate (its
 // message names the setting; a bad value is a ValueError listing valid ones).
 analysis::MatchSettings matchSettings(const Args& args);

@@ -2,6 +2,7 @@
 // JSON object, without analysing it. Exit 0, 2 for a refused file, 1 for bad
 // arguments.
 #include "Command.h"
+#include "MatchArgs.h"
 
 #include "io/Json.h"
 #include "io/ReadError.h"
@@ -15,15 +16,17 @@
 
 namespace {
 
-const char* kUsage =
-    "usage: motiondiff-cli info FILE [--json]\n"
+const std::string kUsage =
+    "usage: motiondiff-cli info FILE [--bvh-unit U] [--json]\n"
     "\n"
     "Shows a take's format, frame rate, first frame, frame count, duration,\n"
     "markers (labels as stored, clean names, gap frames per marker), original\n"
     "unit, vertical axis, events and reader warnings.\n"
     "\n"
-    "  --json   one JSON object: format, rate_hz, first_frame, frames, duration_s,\n"
-    "           markers, names, gaps, units, vertical, events, warnings\n"
+    "  --json               one JSON object: format, rate_hz, first_frame, frames,\n"
+    "                       duration_s, markers, names, gaps, units, vertical, events,\n"
+    "                       warnings\n" +
+    md::cli::bvhUnitUsage() +
     "\n"
     "exit status: 0 ok, 1 bad arguments, 2 the file was refused\n";
 
@@ -94,28 +97,15 @@ std::string text(const md::TakeSummary& t) {
 }
 
 int run(const std::vector<std::string>& args) {
-  bool asJson = false;
-  std::vector<std::string> files;
-  for (const auto& a : args) {
-    if (a == "--json") {
-      asJson = true;
-    } else if (a.size() > 1 && a[0] == '-') {
-      std::cerr << "motiondiff-cli info: unknown option '" << a << "'\n\n" << kUsage;
-      return md::cli::kBadArguments;
-    } else {
-      files.push_back(a);
-    }
-  }
-  if (files.size() != 1) {
-    std::cerr << "motiondiff-cli info: " << (files.empty() ? "no FILE given" : "one FILE only")
-              << "\n\n"
-              << kUsage;
-    return md::cli::kBadArguments;
-  }
+  const md::cli::Args a(args, {"bvh-unit"}, {"json"});
+  const bool asJson = a.flag("json");
+  const std::vector<std::string>& files = a.positional();
+  if (files.size() != 1) throw md::cli::ArgError(files.empty() ? "no FILE given" : "one FILE only");
+  const md::io::ReadOptions read = md::cli::readOptions(a);
   md::TakeSummary summary;
   try {
     // Without the positions: a large C3D costs about a read of the file.
-    summary = md::io::summarizeTake(files[0]);
+    summary = md::io::summarizeTake(files[0], read);
   } catch (const md::ReadError& e) {
     std::string msg = e.what();
     for (auto& c : msg)

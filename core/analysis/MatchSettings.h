@@ -6,6 +6,7 @@
 
 #include "features/Criterion.h"
 #include "features/SegmentFeatures.h"
+#include "io/ReadTake.h"
 #include "match/DtwOptions.h"
 #include "signal/Options.h"
 
@@ -14,6 +15,7 @@
 namespace md::analysis {
 
 struct MatchSettings {
+  io::ReadOptions read;                  // what the files do not say: the BVH unit (io/ReadTake.h)
   signal::CleanOptions clean;            // spikes -> gaps -> low-pass (signal/Options.h)
   features::FeatureOptions features;     // waist levelling, bridging, size normalisation
   features::CriterionOptions criterion;  // criterion, n, attention list (features/Criterion.h)

@@ -5,6 +5,7 @@
 #include "body/Mirror.h"
 #include "body/SkeletonModel.h"
 #include "body/TakeFrame.h"
+#include "io/PlausibleSize.h"
 #include "io/ReadTake.h"
 #include "io/VerticalAxis.h"
 #include "segment/SegmentFile.h"
@@ -88,6 +89,9 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
     p.notes.push_back(who + ": " + p.body_frame +
                       "; joint angles do not depend on it, distances, speeds and accelerations "
                       "are measured in it");
+  // A unit the file did not state (BVH) or stated wrongly: every distance is
+  // off by its factor, so the user is told, as `info` tells.
+  if (auto w = io::implausibleSizeWarning(take)) p.notes.push_back(who + ": " + *w);
   if (settings.common_rate_hz > 0 && std::abs(take.rate_hz - settings.common_rate_hz) > 1e-9)
     take = signal::resample(take, settings.common_rate_hz);
   // Velocity and acceleration of the whole take are not kept: every criterion
@@ -130,7 +134,7 @@ PreparedTake loadPreparedTake(const std::filesystem::path& file,
                               const std::optional<std::filesystem::path>& segments,
                               const MatchSettings& settings,
                               const std::vector<body::MarkerSet>& sets) {
-  Take take = io::readTake(file);
+  Take take = io::readTake(file, settings.read);
   // Segment frames index stored frames; resampling would move them.
   if (segments && settings.common_rate_hz > 0 &&
       std::abs(take.rate_hz - settings.common_rate_hz) > 1e-9)

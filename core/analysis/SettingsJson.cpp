@@ -130,7 +130,8 @@ json::Value settingsToJson(const MatchSettings& s) {
   Object dtw{{"step", std::string(nameOf(s.dtw.step))},
              {"band_percent", s.dtw.band_percent},
              {"path_memory_limit", static_cast<int64_t>(s.dtw.path_memory_limit)}};
-  return Object{{"clean", std::move(clean)},
+  return Object{{"read", Object{{"bvh_unit_mm", s.read.bvh_unit_mm}}},
+                {"clean", std::move(clean)},
                 {"features", std::move(features)},
                 {"criterion", std::move(criterion)},
                 {"dtw", std::move(dtw)},
@@ -144,6 +145,7 @@ MatchSettings settingsFromJson(const json::Value& value) {
   MatchSettings s;
   const ObjectReader root(value, "settings");
 
+  if (auto read = root.object("read")) read->get("bvh_unit_mm", s.read.bvh_unit_mm);
   if (auto clean = root.object("clean")) {
     auto& c = s.clean;
     if (auto o = clean->object("spikes")) {

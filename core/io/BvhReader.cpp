@@ -1,13 +1,13 @@
 #include "io/BvhReader.h"
 
+#include "io/LengthUnit.h"
+#include "io/PlausibleSize.h"
 #include "io/ReadError.h"
 #include "io/detail/TextParse.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
-#include <limits>
 #include <map>
 #include <numbers>
 #include <set>
@@ -132,16 +132,6 @@ double rateFromFrameTime(double frame_time) {
   const double rate = 1.0 / frame_time;
   const double whole = std::round(rate);
   return (whole >= 1 && std::abs(rate - whole) <= 1e-4 * rate) ? whole : rate;
-}
-
-std::string unitName(double unit_mm) {
-  if (unit_mm == 1.0) return "mm";
-  if (unit_mm == 10.0) return "cm";
-  if (unit_mm == 1000.0) return "m";
-  if (unit_mm == 25.4) return "in";
-  std::string s;
-  detail::appendShortest(s, unit_mm);
-  return s + " mm";
 }
 
 class HierarchyParser {
@@ -326,7 +316,7 @@ Take parseBvh(std::string_view text, const std::filesystem::path& source, const 
   take.format = "bvh";
   take.name = source.stem().string();
   take.warnings = std::move(h.warnings);
-  take.original_unit = unitName(options.unit_mm);
+  take.original_unit = lengthUnitName(options.unit_mm);
   take.vertical = Axis::Z;  // rotated from the file's y-up below
 
   // MOTION, "Frames: N", "Frame Time: t", then one line of values per frame.
@@ -479,28 +469,9 @@ Take parseBvh(std::string_view text, const std::filesystem::path& source, const 
                                            : take.joint_rest[static_cast<size_t>(j.parent)] + o);
   }
 
-  // BVH stores no unit. A person's skeleton spans 0.5 m (crouching) to 3 m
-  // at its tallest frame; outside that, the assumed unit is probably not the
-  // file's, and distances to another take would be off by that factor.
-  double tallest = 0.0;
-  for (Eigen::Index f = 0; f < take.positions.rows(); ++f) {
-    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-    for (int i = 0; i < m; ++i) {
-      lo = std::min(lo, take.positions(f, 3 * i + 2));
-      hi = std::max(hi, take.positions(f, 3 * i + 2));
-    }
-    if (hi > lo) tallest = std::max(tallest, hi - lo);
-  }
-  if (m >= 10 && take.positions.rows() > 0 && (tallest < 500.0 || tallest > 3000.0)) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, "%.2f m", tallest / 1000.0);
-    take.warnings.push_back(std::string("the skeleton is at most ") + buf +
-                            " tall with its unit "
-                            "taken as " +
-                            take.original_unit +
-                            ": if it is a person's, the file uses another unit and distances "
-                            "to other takes will be off by that factor");
-  }
+  // BVH stores no unit: a skeleton of no person's size was likely read in
+  // the wrong one.
+  if (auto w = implausibleSizeWarning(take)) take.warnings.push_back(std::move(*w));
 
   if (skeleton) {
     skeleton->parent.clear();

@@ -19,19 +19,26 @@ namespace {
 
 struct Format {
   const char* name;
-  const char* extensions;                           // space separated, lower case
-  bool (*sniff)(std::span<const uint8_t> head);     // recognises the first bytes (may be null)
-  Take (*read)(const std::filesystem::path& path);  // the reader proper
+  const char* extensions;                        // space separated, lower case
+  bool (*sniff)(std::span<const uint8_t> head);  // recognises the first bytes (may be null)
+  // The reader proper.
+  Take (*read)(const std::filesystem::path& path, const ReadOptions& options);
   // The summary without positions; null: summarize(read(path)).
   TakeSummary (*summary)(const std::filesystem::path& path);
 };
 
 const Format kFormats[] = {
-    {"c3d", ".c3d", &looksLikeC3d, &readC3d,
+    {"c3d", ".c3d", &looksLikeC3d,
+     [](const std::filesystem::path& p, const ReadOptions&) { return readC3d(p); },
      [](const std::filesystem::path& p) { return summarizeC3d(p); }},
-    {"trc", ".trc", &looksLikeTrc, &readTrc, nullptr},
-    // BVH with its default options (centimetres).
-    {"bvh", ".bvh", &looksLikeBvh, [](const std::filesystem::path& p) { return readBvh(p); },
+    {"trc", ".trc", &looksLikeTrc,
+     [](const std::filesystem::path& p, const ReadOptions&) { return readTrc(p); }, nullptr},
+    {"bvh", ".bvh", &looksLikeBvh,
+     [](const std::filesystem::path& p, const ReadOptions& o) {
+       BvhOptions b;
+       b.unit_mm = o.bvh_unit_mm;
+       return readBvh(p, b);
+     },
      nullptr},
 };
 
@@ -61,11 +68,13 @@ const Format& formatOf(const std::filesystem::path& path) {
 
 }  // namespace
 
-Take readTake(const std::filesystem::path& path) { return formatOf(path).read(path); }
+Take readTake(const std::filesystem::path& path, const ReadOptions& options) {
+  return formatOf(path).read(path, options);
+}
 
-TakeSummary summarizeTake(const std::filesystem::path& path) {
+TakeSummary summarizeTake(const std::filesystem::path& path, const ReadOptions& options) {
   const Format& f = formatOf(path);
-  return f.summary ? f.summary(path) : summarize(f.read(path));
+  return f.summary ? f.summary(path) : summarize(f.read(path, options));
 }
 
 }  // namespace md::io

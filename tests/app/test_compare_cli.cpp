@@ -137,8 +137,18 @@ TEST(cli_Compare, ALabelWithAnIndexPicksThatRepeat) {
 TEST(cli_Compare, AutoNamesTheCriterionItUsed) {
   // Text and JSON give the criterion and n the alignment used, as identify
   // does; the "auto:" line says why.
-  const std::vector<std::string> args = {
-      "compare", demo("15.c3d"), demo("ll_qq_02_2.c3d"), "--segment", "C-1", "--criterion", "auto"};
+  const md::test::ScratchDir dir("auto-names");
+  const auto repeats = dir.path / "15-repeats.csv";
+  md::test::keepSegments(demo("15.csv"), repeats, {"C-1", "C-10"});  // the least that calibrates
+  const std::vector<std::string> args = {"compare",
+                                         demo("15.c3d"),
+                                         demo("ll_qq_02_2.c3d"),
+                                         "--reference-segments",
+                                         repeats.string(),
+                                         "--segment",
+                                         "C-1",
+                                         "--criterion",
+                                         "auto"};
   const auto text = runCli(args);
   ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_EQ(text.out.find("criterion auto"), std::string::npos) << text.out;
@@ -152,6 +162,35 @@ TEST(cli_Compare, AutoNamesTheCriterionItUsed) {
   const std::string first = text.out.substr(0, text.out.find('\n'));
   EXPECT_EQ(first, "criterion " + v.at("criterion").asString() + ", " +
                        std::to_string(v.at("markers").asInt()) + " attention markers");
+}
+
+TEST(cli_Compare, TheBvhUnitScalesEveryDistanceAndOnlyThat) {
+  // Two game-rig BVH takes read in inches instead of centimetres: the same
+  // path, every distance and the distance cost 2.54 times larger.
+  MD_REQUIRE_SHARED_DATA();
+  const std::string a =
+      md::test::sharedData("bandai/bvh/dataset-2_raise-up-both-hands_masculine_001.bvh").string();
+  const std::string b =
+      md::test::sharedData("bandai/bvh/dataset-2_raise-up-both-hands_masculine_002.bvh").string();
+  const std::vector<std::string> args = {"compare",     a,          b,       "--whole",
+                                         "--criterion", "distance", "--json"};
+  auto inches = args;
+  inches.insert(inches.end(), {"--bvh-unit", "in"});
+  const auto rc = runCli(args), ri = runCli(inches);
+  ASSERT_EQ(rc.code, 0) << rc.err;
+  ASSERT_EQ(ri.code, 0) << ri.err;
+  const auto c = md::json::parse(rc.out), i = md::json::parse(ri.out);
+  EXPECT_EQ(i.at("path_length").asInt(), c.at("path_length").asInt());
+  EXPECT_NEAR(i.at("cost").asNumber(), 2.54 * c.at("cost").asNumber(),
+              1e-9 * i.at("cost").asNumber());
+  const auto& dc = c.at("top_differences").asArray();
+  const auto& di = i.at("top_differences").asArray();
+  ASSERT_EQ(dc.size(), di.size());
+  ASSERT_FALSE(dc.empty());
+  for (size_t k = 0; k < dc.size(); ++k) {
+    EXPECT_EQ(di[k].at("label").asString(), dc[k].at("label").asString());
+    EXPECT_NEAR(di[k].at("mean_mm").asNumber(), 2.54 * dc[k].at("mean_mm").asNumber(), 1e-6);
+  }
 }
 
 TEST(cli_Compare, AnAngleCriterionWithoutCommonJointsIsRefusedBriefly) {

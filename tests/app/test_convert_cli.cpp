@@ -57,3 +57,19 @@ TEST(cli_Convert, RefusesUnknownFormatsAndBadInput) {
   EXPECT_FALSE(std::filesystem::exists(dir / "o.csv"));
   std::filesystem::remove_all(dir);
 }
+
+TEST(cli_Convert, ABvhIsWrittenInMillimetresOfTheUnitGiven) {
+  // BVH stores no unit: the same file given in metres is 100 times its
+  // centimetre reading once written out in millimetres.
+  const auto in = md::test::testData("bvh/three_joints.bvh");
+  const md::test::ScratchDir dir("convert-bvh-unit");
+  const auto cm = dir.path / "cm.trc", m = dir.path / "m.trc";
+  ASSERT_EQ(runCli({"convert", in.string(), cm.string()}).code, 0);
+  const auto r = runCli({"convert", in.string(), m.string(), "--bvh-unit", "m"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const md::Take a = md::io::readTake(cm), b = md::io::readTake(m);
+  ASSERT_EQ(a.positions.rows(), b.positions.rows());
+  ASSERT_GT(a.positions.cwiseAbs().maxCoeff(), 1.0);
+  EXPECT_TRUE(b.positions.isApprox(a.positions * 100, 1e-6));
+  EXPECT_EQ(runCli({"convert", in.string(), m.string(), "--bvh-unit", "0"}).code, 1);
+}

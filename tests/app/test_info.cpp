@@ -168,3 +168,20 @@ TEST(cli_Info, JsonEqualsTheFullReadersTake) {
     for (size_t i = 0; i < warnings.size(); ++i) EXPECT_EQ(warnings[i].asString(), t.warnings[i]);
   }
 }
+
+TEST(cli_Info, TheBvhUnitGivenIsTheOneReadAndANonUnitIsRefusedBriefly) {
+  const auto bvh = md::test::testData("bvh/three_joints.bvh").string();
+  CliRun r = runCli({"info", bvh, "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(md::json::parse(r.out).at("units").asString(), "cm");
+  r = runCli({"info", bvh, "--bvh-unit", "in", "--json"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_EQ(md::json::parse(r.out).at("units").asString(), "in");
+  r = runCli({"info", bvh, "--bvh-unit=56.44"});
+  ASSERT_EQ(r.code, 0) << r.err;
+  EXPECT_NE(r.out.find("56.44 mm"), std::string::npos) << r.out;
+  r = runCli({"info", bvh, "--bvh-unit", "yards"});
+  EXPECT_EQ(r.code, 1);
+  EXPECT_NE(r.err.find("--bvh-unit: unknown length unit 'yards'"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("usage:"), std::string::npos) << r.err;
+}

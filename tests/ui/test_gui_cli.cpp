@@ -79,6 +79,14 @@ class TestGuiCli : public QObject {
       QCOMPARE(r.action, ParsedCommandLine::Action::Error);
       QVERIFY2(r.message.startsWith(text), qPrintable(r.message.left(80)));
     }
+    // --bvh-unit: a unit or millimetres per unit; 0 (not given) keeps the engine's.
+    QCOMPARE(parseCommandLine({"motiondiff", "--bvh-unit", "in"}).options.bvhUnitMm, 25.4);
+    QCOMPARE(parseCommandLine({"motiondiff", "--bvh-unit", "56.44"}).options.bvhUnitMm, 56.44);
+    QCOMPARE(parseCommandLine({"motiondiff"}).options.bvhUnitMm, 0.0);
+    const auto unit = parseCommandLine({"motiondiff", "--bvh-unit", "yards"});
+    QCOMPARE(unit.action, ParsedCommandLine::Action::Error);
+    QVERIFY2(unit.message.startsWith("--bvh-unit: unknown length unit 'yards'"),
+             qPrintable(unit.message.left(80)));
     const auto ok = parseCommandLine({"motiondiff", "--layout", "Ghost", "--camera", "TOP"});
     QCOMPARE(ok.action, ParsedCommandLine::Action::Run);
     QCOMPARE(ok.options.layout, QString("ghost"));

@@ -11,6 +11,7 @@
 #include "analysis/Project.h"
 #include "io/ProjectIO.h"
 #include "model/AlignedCursor.h"
+#include "model/Session.h"
 #include "model/TakeDocument.h"
 #include "segment/SegmentFile.h"
 #include "startup/CommandLine.h"
@@ -469,6 +470,59 @@ class TestProject : public QObject {
     // Segment files need a take in their role.
     QVERIFY(!action("loadTargetSegmentsAction")->isEnabled());
     QVERIFY(w->acceptDrops());
+  }
+
+  void theBvhUnitReadsOpenTakesAgainAndTravelsWithTheProject() {
+    // BVH stores no unit: File > BVH unit reads an open BVH take again in the
+    // unit chosen, keeping the coach's segments and notes; a project keeps it.
+    auto w = window();
+    auto* doc = w->document();
+    const QString bvh = QStringLiteral(MD_TEST_DATA "/bvh/three_joints.bvh");
+    {
+      QSignalSpy idle(w->loader(), &TakeLoader::idle);
+      w->openTake(Role::Reference, bvh);
+      QVERIFY(w->loader()->pending() == 0 || idle.wait(60000));
+    }
+    QVERIFY(doc->has(Role::Reference));
+    const Eigen::MatrixXd cm = doc->take(Role::Reference)->positions;
+    QVERIFY(cm.cwiseAbs().maxCoeff() > 1.0);
+    QVERIFY(doc->addSegment(Role::Reference, {"mine", 0, 1, {}}) >= 0);
+    QVERIFY(doc->addNote(Role::Reference, 1, "arms") >= 0);
+    auto* cmAction = w->findChild<QAction*>(QStringLiteral("bvhUnit_cm"));
+    auto* inAction = w->findChild<QAction*>(QStringLiteral("bvhUnit_in"));
+    QVERIFY(cmAction && inAction);
+    QVERIFY(cmAction->isChecked());
+    {
+      QSignalSpy opened(w.get(), &MainWindow::projectOpened);
+      inAction->trigger();
+      QVERIFY(opened.wait(60000));
+    }
+    QCOMPARE(w->session()->settings().read.bvh_unit_mm, 25.4);
+    QVERIFY(inAction->isChecked());
+    QVERIFY(doc->take(Role::Reference)->positions.isApprox(cm * 2.54, 1e-12));
+    QCOMPARE(doc->segments(Role::Reference).size(), size_t{1});
+    QCOMPARE(doc->segments(Role::Reference)[0].label, std::string("mine"));
+    QCOMPARE(doc->notes(Role::Reference).size(), size_t{1});
+    QVERIFY(doc->isModified());  // the edits are still unsaved
+    // A unit no entry names shows as its own checked entry.
+    {
+      QSignalSpy opened(w.get(), &MainWindow::projectOpened);
+      w->session()->setBvhUnit(12.7);
+      QVERIFY(opened.wait(60000));
+    }
+    auto* other = w->findChild<QAction*>(QStringLiteral("bvhUnit_other"));
+    QVERIFY(other && other->isVisible() && other->isChecked());
+    QVERIFY2(other->text().contains("12.7 mm"), qPrintable(other->text()));
+    const QString file = path("bvh-unit.motiondiff");
+    QVERIFY(w->saveProject(file));
+    auto v = window();
+    QVERIFY(open(*v, file));
+    QCOMPARE(v->session()->settings().read.bvh_unit_mm, 12.7);
+    // (A small factor: cleaning's spike speed is in mm/s, so a large one
+    // would turn this take's fast frames into gaps.)
+    QVERIFY(v->document()->take(Role::Reference)->positions.isApprox(cm * 1.27, 1e-12));
+    QCOMPARE(v->document()->segments(Role::Reference).size(), size_t{1});
+    QVERIFY(v->findChild<QAction*>(QStringLiteral("bvhUnit_other"))->isChecked());
   }
 
   void commandLineTakesAProject() {

@@ -68,7 +68,7 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path, const
     analysis::PreparedTake p;
     if (!read) {
       try {
-        Take take = md::io::readTake(file);
+        Take take = md::io::readTake(file, settings.read);
         p = analysis::prepareTake(take, settings, setsFor(take, userFolder, notes));
         p.file = file;
       } catch (const md::ReadError&) {
@@ -76,7 +76,7 @@ LoadResult work(const TakeLoader::ReadFunction& read, const QString& path, const
       } catch (const std::runtime_error& e) {
         // The file reads but no marker set fits (or it cannot be z-up): show
         // the markers without bones, and say why.
-        p = unprepared(md::io::readTake(file), file);
+        p = unprepared(md::io::readTake(file, settings.read), file);
         r.note =
             QStringLiteral("no marker set fits, so no bones and no matching (%1)").arg(text(e));
       }

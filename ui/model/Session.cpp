@@ -250,7 +250,7 @@ void Session::onTakeChanged(Role role) {
 
 bool Session::isModified() const { return document_->isModified(); }
 
-bool Session::saveProject(const QString& path, QString* error) {
+ProjectState Session::currentState() const {
   ProjectState st;
   st.settings = settings_;
   st.pair.reference = referenceMotion_;
@@ -258,6 +258,26 @@ bool Session::saveProject(const QString& path, QString* error) {
   if (result_ && st.pair.reference && result_->alignment.reference == *st.pair.reference)
     st.pair.target = pickedTarget();
   st.view = analysis::ProjectView{cursor_->step(), playback_->speed()};
+  return st;
+}
+
+void Session::setBvhUnit(double unit_mm) {
+  if (!(unit_mm > 0) || settings_.read.bvh_unit_mm == unit_mm) return;
+  settings_.read.bvh_unit_mm = unit_mm;
+  loader_->setSettings(settings_);
+  emit settingsChanged();
+  // A BVH take already open is read again in the new unit, as its project
+  // would open: the coach's segments, notes and pair stay (undo starts afresh).
+  bool bvh = false;
+  for (Role r : kRoles)
+    if (const TakePtr t = document_->take(r)) bvh = bvh || t->format == "bvh";
+  if (!bvh || opening_) return;
+  const bool modified = document_->isModified();
+  openProjectAs(projectFromDocument(*document_, currentState()), projectPath_, modified);
+}
+
+bool Session::saveProject(const QString& path, QString* error) {
+  const ProjectState st = currentState();
   try {
     analysis::writeProject(toPath(path), projectFromDocument(*document_, st));
   } catch (const std::exception& e) {

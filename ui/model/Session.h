@@ -25,6 +25,7 @@ namespace md::ui {
 
 class AlignedCursor;
 class Playback;
+struct ProjectState;
 class ProposalSet;
 class TakeDocument;
 
@@ -58,6 +59,9 @@ class Session : public QObject {
   void setMarkers(int markers);
   void setMirror(analysis::MatchSettings::Mirror mirror);
   void setWholeTakeBand(double percent);
+  // Millimetres per unit of BVH files (which do not store it); BVH takes
+  // already open are read again in it, keeping their segments and notes.
+  void setBvhUnit(double unit_mm);
 
   // The expert's motion to match; nullopt: the whole takes.
   const std::optional<Segment>& referenceMotion() const { return referenceMotion_; }
@@ -128,6 +132,8 @@ class Session : public QObject {
   void onTakeChanged(Role role);
   void onMatchFinished(const MatchResultPtr& result);
   void openProjectAs(const analysis::Project& project, const QString& path, bool restoring);
+  // What saving would write besides the document: settings, pair, view.
+  ProjectState currentState() const;
   void onProjectTakesIdle();
   void onProjectMatchDone(bool ok);
   MatchRequest request() const;

@@ -2,10 +2,13 @@
 
 #include "analysis/SettingNames.h"
 #include "features/Criterion.h"
+#include "io/LengthUnit.h"
 
 #include <QCommandLineParser>
 #include <QDir>
 #include <QRegularExpression>
+
+#include <stdexcept>
 
 namespace md::ui {
 
@@ -48,6 +51,11 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
   const QCommandLineOption markers(QStringLiteral("markers"),
                                    QStringLiteral("Attention markers (joints for angles)."),
                                    QStringLiteral("N"));
+  const QCommandLineOption bvhUnit(
+      QStringLiteral("bvh-unit"),
+      QStringLiteral("The unit of BVH files, which do not store it: mm, cm (default), m, in, ft "
+                     "or millimetres per unit."),
+      QStringLiteral("U"));
   const QCommandLineOption noMatch(QStringLiteral("no-match"),
                                    QStringLiteral("Do not match automatically after loading."));
   const QCommandLineOption shot(
@@ -81,8 +89,8 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
       QStringLiteral("camera"),
       QStringLiteral("Camera preset: front (default), side, top or follow."),
       QStringLiteral("NAME"));
-  p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, criterion, markers, noMatch,
-                shot, video, videoSpeed, quit, frame, size, layout, camera});
+  p.addOptions({help, version, demo, refSeg, tgtSeg, segment, mirror, criterion, markers, bvhUnit,
+                noMatch, shot, video, videoSpeed, quit, frame, size, layout, camera});
   p.addPositionalArgument(QStringLiteral("REFERENCE"),
                           QStringLiteral("The expert's take, or a .motiondiff project alone."),
                           QStringLiteral("[REFERENCE"));
@@ -152,6 +160,13 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
     o.markers = p.value(markers).toInt(&ok);
     if (!ok || o.markers < 1 || o.markers > 64)
       return fail(QStringLiteral("--markers wants a whole number from 1 to 64"));
+  }
+  if (p.isSet(bvhUnit)) {
+    try {
+      o.bvhUnitMm = io::parseLengthUnit(p.value(bvhUnit).toStdString());
+    } catch (const std::invalid_argument& e) {
+      return fail(QStringLiteral("--bvh-unit: %1").arg(QString::fromStdString(e.what())));
+    }
   }
   o.match = !p.isSet(noMatch);
   o.screenshot = p.value(shot);

@@ -1,6 +1,6 @@
 // The GUI's command line, parsed apart from running it so it can be tested:
 //   motiondiff [REFERENCE [TARGET] | PROJECT.motiondiff] [--demo] [--reference-segments CSV]
-//              [--target-segments CSV] [--segment LABEL] [--mirror MODE]
+//              [--target-segments CSV] [--segment LABEL] [--mirror MODE] [--bvh-unit U]
 //              [--no-match] [--frame N] [--size WxH] [--screenshot PATH]
 //              [--layout side|overlay|ghost] [--camera front|side|top|follow]
 //              [--export-video PATH] [--quit]
@@ -23,6 +23,7 @@ struct GuiOptions {
   QString mirror = QStringLiteral("either");  // off, on, either
   QString criterion;                          // empty: the engine's default (MatchSettings{})
   int markers = 0;                            // 0: the engine's default
+  double bvhUnitMm = 0;                       // millimetres per BVH unit; 0: the engine's default
   bool match = true;                          // match once both takes are loaded
   QString screenshot;       // PNG of the whole window, written once loading and matching are done
   QString exportVideo;      // AVI of the 3D view (aligned part), written after the screenshot

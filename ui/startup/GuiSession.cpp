@@ -48,6 +48,7 @@ int runGui(const GuiOptions& o) {
   if (const auto c = analysis::tryParseWord<features::Criterion>(o.criterion.toStdString()))
     session->setCriterion(*c);
   if (o.markers > 0) session->setMarkers(o.markers);
+  if (o.bvhUnitMm > 0) session->setBvhUnit(o.bvhUnitMm);
   // Through the View menu's actions, so the menu shows what the view does.
   const QString layoutAction = o.layout == "overlay" ? QStringLiteral("layoutOverlay")
                                : o.layout == "ghost" ? QStringLiteral("layoutGhost")

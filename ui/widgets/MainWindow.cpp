@@ -83,6 +83,7 @@ MainWindow::MainWindow(TakeLoader::ReadFunction read, QWidget* parent) : QMainWi
   autosave_ = new Autosave(session_, QString(), 0, this);  // off until enableAutosave()
   buildUi();
   buildMenus();
+  buildBvhUnitMenu();
   buildProjectActions();
   buildViews();
   buildTimeline();

@@ -192,7 +192,8 @@ class MainWindow : public QMainWindow {
  private:
   void buildUi();
   void buildMenus();
-  void buildPlots();  // MainWindowPlots.cpp: the plot docks and their exports
+  void buildPlots();        // MainWindowPlots.cpp: the plot docks and their exports
+  void buildBvhUnitMenu();  // MainWindowBvhUnit.cpp: File > BVH unit
   void chooseAndOpen(Role role);
   void onTakeChanged(Role role);
   void onFramesChanged(qint64 reference, qint64 target);

@@ -289,8 +289,10 @@ TEST(SettingsJson, EveryPlainSettingRoundTrips) {
   s.dtw.path_memory_limit = 1 << 20;
   s.mirror = md::analysis::MatchSettings::Mirror::On;
   s.mirror_choice = md::analysis::MatchSettings::MirrorChoice::PerSegment;
+  s.read.bvh_unit_mm = 25.4;
   const auto t = md::analysis::settingsFromJson(
       md::json::parse(md::json::write(md::analysis::settingsToJson(s))));
+  EXPECT_DOUBLE_EQ(t.read.bvh_unit_mm, 25.4);
   EXPECT_FALSE(t.clean.spikes.enabled);
   EXPECT_DOUBLE_EQ(t.clean.spikes.max_speed_mm_s, 12345);
   EXPECT_DOUBLE_EQ(t.clean.gaps.max_gap_s, 0.3);

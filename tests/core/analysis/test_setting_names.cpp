@@ -78,6 +78,7 @@ TEST(ValidateSettings, TheDefaultsPassAndEachOutOfRangeSettingIsNamed) {
       {[](MatchSettings& s) { s.dtw.band_percent = 101; }, "dtw.band_percent"},
       {[](MatchSettings& s) { s.whole_take_band_percent = -5; }, "whole_take_band_percent"},
       {[](MatchSettings& s) { s.common_rate_hz = -1; }, "common_rate_hz"},
+      {[](MatchSettings& s) { s.read.bvh_unit_mm = 0; }, "read.bvh_unit_mm"},
       {[](MatchSettings& s) { s.features.waist.up.setZero(); }, "features.waist.up"},
       {[](MatchSettings& s) {
          s.criterion.criterion = features::Criterion::Combined;

@@ -457,15 +457,16 @@ TEST(BvhReader, ASkeletonOfNoPersonsSizeIsSaidToHaveAnotherUnit) {
   for (int k = 1; k < 10; ++k) text += "}\n";
   text += "}\nMOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0\n";
   const Take small = parseBvh(text, "small.bvh", BvhOptions{});
-  EXPECT_TRUE(anyWarningHas(small, "the skeleton is at most 0.10 m tall with its unit taken as cm"))
+  EXPECT_TRUE(anyWarningHas(
+      small, "the skeleton spans only 0.10 m (median frame) with its unit taken as cm"))
       << (small.warnings.empty() ? "" : small.warnings.front());
   // The same in millimetres per unit x 100 (1 m per unit): 10 m tall, said too.
   BvhOptions metres;
   metres.unit_mm = 1000;
-  EXPECT_TRUE(anyWarningHas(parseBvh(text, "big.bvh", metres), "at most 10.00 m tall"));
+  EXPECT_TRUE(anyWarningHas(parseBvh(text, "big.bvh", metres), "is 10.00 m tall"));
   // A person's size: nothing said.
   BvhOptions person;
   person.unit_mm = 170;  // 1.7 m
   for (const auto& w : parseBvh(text, "person.bvh", person).warnings)
-    EXPECT_EQ(w.find("tall with its unit"), std::string::npos) << w;
+    EXPECT_EQ(w.find("with its unit taken as"), std::string::npos) << w;
 }
