@@ -10,36 +10,9 @@
 #
 #   bench/eval/auto_criterion.sh [path/to/motiondiff-cli] [path/to/shared/data] [families, e.g. "1 3"]
 set -eu
-CLI=${1:-build/release/app/motiondiff-cli}
-DATA=${2:-../shared/data}
 FAMILIES=${3:-1 2 3}
-D=$DATA/choreonet
-B=$DATA/bandai
-TMP=$(mktemp -d)
-trap 'rm -rf "$TMP"' EXIT
-grep -E '^(label|C-0),' "$D/segments/ll_qq_02_2.csv" >"$TMP/ll_qq_02_2_C0.csv"
-
-# side reference|target NAME...: a Cha-cha/Tango/Waltz take by stem, ll_qq_02_2C0
-# for that take's intro clip only, bandai:STEM for a Bandai take.
-side() {
-  s=$1
-  shift
-  for f in "$@"; do
-    case $f in
-    ll_qq_02_2C0) printf ' --%s %s --%s-segments %s' "$s" "$D/c3d/ll_qq_02_2.c3d" "$s" "$TMP/ll_qq_02_2_C0.csv" ;;
-    bandai:*) n=${f#bandai:}; printf ' --%s %s --%s-segments %s' "$s" "$B/bvh/$n.bvh" "$s" "$B/segments/$n.csv" ;;
-    *) printf ' --%s %s --%s-segments %s' "$s" "$D/c3d/$f.c3d" "$s" "$D/segments/$f.csv" ;;
-    esac
-  done
-}
-bandai() { for p in "$B"/bvh/*_00$1.bvh "$B"/bvh/*_00$2.bvh; do printf ' bandai:%s' "$(basename "$p" .bvh)"; done; }
-
-F1A="15 ll_qq_03_1 ll_qq_03_3 ll_qq_04_2"
-F1B="ll_qq_02_2 ll_qq_03_2 ll_qq_03_4 ll_qq_4_1"
-F2A="mm_tg_02_1 mm_hez_02_1 ll_qq_03_1 ll_qq_03_3 ll_qq_04_2 ll_qq_02_2C0"
-F2B="mm_tg_03_1 mm_hez_03_1 ll_qq_03_2 ll_qq_03_4 ll_qq_4_1"
-F3A=$(bandai 1 2)
-F3B=$(bandai 3 4)
+# shellcheck source=bench/eval/families.sh
+. "$(dirname "$0")/families.sh"
 
 rate() { sed -n 's/^identification rate *\([0-9.]*\) %.*/\1/p'; }
 best() { sed -n 's/^best: \(.*\): rate *\([0-9.]*\) %.*/\1 \2/p'; }

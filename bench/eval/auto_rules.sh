@@ -10,26 +10,15 @@
 #
 #   bench/eval/auto_rules.sh [path/to/motiondiff-cli] [path/to/shared/data]
 set -eu
-CLI=${1:-build/release/app/motiondiff-cli}
-DATA=${2:-../shared/data}
-HERE=$(dirname "$0")
-OUT=$(mktemp -d)
-trap 'rm -rf "$OUT"' EXIT
-# side(), F1A..F3B: the takes and halves of auto_criterion.sh.
-eval "$(sed -n '/^D=/,/^F3B=/p' "$HERE/auto_criterion.sh" | sed '/^trap/d;s/^TMP=.*/TMP=$OUT/')"
-for fam in 1 2 3; do
-  eval "A=\$F${fam}A; Bh=\$F${fam}B"
-  for exp in AB BA; do
-    if [ $exp = AB ]; then R=$A; T=$Bh; else R=$Bh; T=$A; fi
-    for m in off take; do
-      if [ $m = off ]; then mm="--mirror off"; else mm="--mirror either --mirror-choice take"; fi
-      # shellcheck disable=SC2086
-      $CLI sweep $(side reference $R) $(side target $R) --criteria distance,velocity,acceleration,angle \
-        --max-markers 24 $mm --json 2>/dev/null >"$OUT/f${fam}_${exp}_calib_$m.json"
-      # shellcheck disable=SC2086
-      $CLI sweep $(side reference $R) $(side target $T) --criteria distance,velocity,acceleration,angle \
-        --max-markers 24 $mm --json 2>/dev/null >"$OUT/f${fam}_${exp}_target_$m.json"
-    done
-  done
-done
+# shellcheck source=bench/eval/families.sh
+. "$(dirname "$0")/families.sh"
+OUT=$TMP
+# shellcheck disable=SC2086
+tables() { # family split mirror references targets mirror-args
+  $CLI sweep $(side reference $4) $(side target $4) --criteria distance,velocity,acceleration,angle \
+    --max-markers 24 $6 --json 2>/dev/null >"$OUT/f$1_$2_calib_$3.json"
+  $CLI sweep $(side reference $4) $(side target $5) --criteria distance,velocity,acceleration,angle \
+    --max-markers 24 $6 --json 2>/dev/null >"$OUT/f$1_$2_target_$3.json"
+}
+each_split tables
 python3 "$HERE/auto_rules.py" "$OUT"
