@@ -6,7 +6,7 @@
 
 #include "features/Criterion.h"
 #include "features/SegmentFeatures.h"
-#include "io/ReadTake.h"
+#include "io/ReadOptions.h"
 #include "match/DtwOptions.h"
 #include "signal/Options.h"
 
@@ -15,9 +15,9 @@
 namespace md::analysis {
 
 struct MatchSettings {
-  io::ReadOptions read;                  // what the files do not say: the BVH unit (io/ReadTake.h)
-  signal::CleanOptions clean;            // spikes -> gaps -> low-pass (signal/Options.h)
-  features::FeatureOptions features;     // waist levelling, bridging, size normalisation
+  io::ReadOptions read;               // what the files do not say: the BVH unit (io/ReadOptions.h)
+  signal::CleanOptions clean;         // spikes -> gaps -> low-pass (signal/Options.h)
+  features::FeatureOptions features;  // waist levelling, bridging, size normalisation
   features::CriterionOptions criterion;  // criterion, n, attention list (features/Criterion.h)
   match::DtwOptions dtw;                 // step pattern, band (match/DtwOptions.h)
   // Partner dances: leader and follower dance mirror images of one figure.

@@ -90,7 +90,7 @@ PreparedTake prepareTake(Take take, const MatchSettings& settings,
                       "; joint angles do not depend on it, distances, speeds and accelerations "
                       "are measured in it");
   // A unit the file did not state (BVH) or stated wrongly: every distance is
-  // off by its factor, so the user is told, as `info` tells.
+  // off by its factor, so the user is told (for BVH, `info` tells it too).
   if (auto w = io::implausibleSizeWarning(take)) p.notes.push_back(who + ": " + *w);
   if (settings.common_rate_hz > 0 && std::abs(take.rate_hz - settings.common_rate_hz) > 1e-9)
     take = signal::resample(take, settings.common_rate_hz);

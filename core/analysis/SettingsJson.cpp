@@ -130,15 +130,19 @@ json::Value settingsToJson(const MatchSettings& s) {
   Object dtw{{"step", std::string(nameOf(s.dtw.step))},
              {"band_percent", s.dtw.band_percent},
              {"path_memory_limit", static_cast<int64_t>(s.dtw.path_memory_limit)}};
-  return Object{{"read", Object{{"bvh_unit_mm", s.read.bvh_unit_mm}}},
-                {"clean", std::move(clean)},
-                {"features", std::move(features)},
-                {"criterion", std::move(criterion)},
-                {"dtw", std::move(dtw)},
-                {"mirror", std::string(nameOf(s.mirror))},
-                {"mirror_choice", std::string(nameOf(s.mirror_choice))},
-                {"common_rate_hz", s.common_rate_hz},
-                {"whole_take_band_percent", s.whole_take_band_percent}};
+  Object out{{"clean", std::move(clean)},
+             {"features", std::move(features)},
+             {"criterion", std::move(criterion)},
+             {"dtw", std::move(dtw)},
+             {"mirror", std::string(nameOf(s.mirror))},
+             {"mirror_choice", std::string(nameOf(s.mirror_choice))},
+             {"common_rate_hz", s.common_rate_hz},
+             {"whole_take_band_percent", s.whole_take_band_percent}};
+  // Only when it is not the default: the outputs of runs made before the BVH
+  // unit existed still merge with today's (merge compares this text).
+  if (s.read.bvh_unit_mm != io::ReadOptions{}.bvh_unit_mm)
+    out.emplace(out.begin(), "read", Object{{"bvh_unit_mm", s.read.bvh_unit_mm}});
+  return out;
 }
 
 MatchSettings settingsFromJson(const json::Value& value) {

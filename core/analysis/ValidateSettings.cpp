@@ -1,6 +1,7 @@
 #include "analysis/ValidateSettings.h"
 
 #include "analysis/SettingNames.h"
+#include "io/LengthUnit.h"
 
 #include <cmath>
 #include <sstream>
@@ -83,8 +84,11 @@ void validate(const MatchSettings& s) {
           "the whole-take band must be between 0 and 100 %, not " + num(s.whole_take_band_percent));
   require(finite(s.common_rate_hz) && s.common_rate_hz >= 0, "common_rate_hz",
           "the common frame rate must not be negative, not " + num(s.common_rate_hz));
-  require(finite(s.read.bvh_unit_mm) && s.read.bvh_unit_mm > 0, "read.bvh_unit_mm",
-          "the BVH unit must be a positive number of millimetres, not " + num(s.read.bvh_unit_mm));
+  require(finite(s.read.bvh_unit_mm) && s.read.bvh_unit_mm > 0 &&
+              s.read.bvh_unit_mm <= io::kMaxLengthUnitMm,
+          "read.bvh_unit_mm",
+          "the BVH unit must be a positive number of millimetres up to " +
+              num(io::kMaxLengthUnitMm) + ", not " + num(s.read.bvh_unit_mm));
 }
 
 }  // namespace md::analysis

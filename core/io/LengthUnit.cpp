@@ -3,7 +3,6 @@
 #include "io/detail/TextParse.h"
 
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <stdexcept>
 
@@ -21,18 +20,18 @@ constexpr Named kUnits[] = {{"mm", 1.0}, {"cm", 10.0}, {"m", 1000.0}, {"in", 25.
 }  // namespace
 
 double parseLengthUnit(std::string_view text) {
-  std::string t;
-  for (char c : text)
-    if (!std::isspace(static_cast<unsigned char>(c)))
-      t += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  std::string t(detail::trim(text));
+  for (char& c : t) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   for (const Named& u : kUnits)
     if (t == u.name) return u.mm;
   // A number of millimetres, with or without its "mm".
   std::string_view number = t;
-  if (number.size() > 2 && number.substr(number.size() - 2) == "mm") number.remove_suffix(2);
+  if (number.size() > 2 && number.substr(number.size() - 2) == "mm") {
+    number.remove_suffix(2);
+    number = detail::trim(number);
+  }
   double mm = 0;
-  const auto [end, ec] = std::from_chars(number.data(), number.data() + number.size(), mm);
-  if (ec == std::errc() && end == number.data() + number.size() && std::isfinite(mm) && mm > 0)
+  if (detail::parseDouble(number, mm) && std::isfinite(mm) && mm > 0 && mm <= kMaxLengthUnitMm)
     return mm;
   throw std::invalid_argument("unknown length unit '" + std::string(text) +
                               "': give mm, cm, m, in, ft or the millimetres per unit (e.g. 56.44)");

@@ -43,10 +43,11 @@ std::optional<std::string> implausibleSizeWarning(const Take& take) {
   if (take.markerCount() < 10) return std::nullopt;
   const TakeSize s = medianFrameSize(take);
   if (s.largest_side_mm == 0) return std::nullopt;
-  const bool small = s.largest_side_mm<500.0, tall = s.height_mm> 3000.0;
-  if (!small && !tall) return std::nullopt;
+  const bool tooSmall = s.largest_side_mm < 500.0;
+  const bool tooTall = s.height_mm > 3000.0;
+  if (!tooSmall && !tooTall) return std::nullopt;
   char size[96];
-  if (small)
+  if (tooSmall)
     std::snprintf(size, sizeof size, " spans only %.2f m", s.largest_side_mm / 1000.0);
   else
     std::snprintf(size, sizeof size, " is %.2f m tall", s.height_mm / 1000.0);

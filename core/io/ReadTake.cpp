@@ -17,6 +17,9 @@ namespace md::io {
 
 namespace {
 
+static_assert(ReadOptions{}.bvh_unit_mm == BvhOptions{}.unit_mm,
+              "readTake's BVH unit is the reader's default");
+
 struct Format {
   const char* name;
   const char* extensions;                        // space separated, lower case

@@ -2,19 +2,13 @@
 // extension and returns a Take in millimetres, or throws md::ReadError.
 #pragma once
 
-#include "io/BvhReader.h"
+#include "io/ReadOptions.h"
 #include "io/Take.h"
 #include "io/TakeSummary.h"
 
 #include <filesystem>
 
 namespace md::io {
-
-// What a file does not say for itself. C3D and TRC state their units; BVH
-// does not, so the user may give it (io/LengthUnit.h names the units).
-struct ReadOptions {
-  double bvh_unit_mm = BvhOptions{}.unit_mm;  // millimetres per BVH unit [cm]
-};
 
 Take readTake(const std::filesystem::path& path, const ReadOptions& options = {});
 

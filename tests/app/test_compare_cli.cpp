@@ -153,6 +153,9 @@ TEST(cli_Compare, AutoNamesTheCriterionItUsed) {
   ASSERT_EQ(text.code, 0) << text.err;
   EXPECT_EQ(text.out.find("criterion auto"), std::string::npos) << text.out;
   EXPECT_NE(text.out.find("\nauto: "), std::string::npos) << text.out;
+  EXPECT_NE(text.out.find("chosen from 4 repeated reference motions of 2 figures"),
+            std::string::npos)
+      << text.out;
   auto withJson = args;
   withJson.push_back("--json");
   const auto j = runCli(withJson);

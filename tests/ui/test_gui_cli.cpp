@@ -83,6 +83,8 @@ class TestGuiCli : public QObject {
     QCOMPARE(parseCommandLine({"motiondiff", "--bvh-unit", "in"}).options.bvhUnitMm, 25.4);
     QCOMPARE(parseCommandLine({"motiondiff", "--bvh-unit", "56.44"}).options.bvhUnitMm, 56.44);
     QCOMPARE(parseCommandLine({"motiondiff"}).options.bvhUnitMm, 0.0);
+    QCOMPARE(parseCommandLine({"motiondiff", "s.motiondiff", "--bvh-unit", "in"}).action,
+             ParsedCommandLine::Action::Error);  // a project keeps its own unit
     const auto unit = parseCommandLine({"motiondiff", "--bvh-unit", "yards"});
     QCOMPARE(unit.action, ParsedCommandLine::Action::Error);
     QVERIFY2(unit.message.startsWith("--bvh-unit: unknown length unit 'yards'"),

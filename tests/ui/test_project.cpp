@@ -523,6 +523,19 @@ class TestProject : public QObject {
     QVERIFY(v->document()->take(Role::Reference)->positions.isApprox(cm * 1.27, 1e-12));
     QCOMPARE(v->document()->segments(Role::Reference).size(), size_t{1});
     QVERIFY(v->findChild<QAction*>(QStringLiteral("bvhUnit_other"))->isChecked());
+
+    // Changed while the take is still loading, with nothing edited: the take
+    // is read again once it is in, and the session is unsaved.
+    auto u = window();
+    {
+      QSignalSpy opened(u.get(), &MainWindow::projectOpened);
+      u->openTake(Role::Reference, bvh);
+      QVERIFY(u->loader()->pending() > 0);
+      u->session()->setBvhUnit(25.4);
+      QVERIFY(opened.wait(60000));
+    }
+    QVERIFY(u->document()->take(Role::Reference)->positions.isApprox(cm * 2.54, 1e-12));
+    QVERIFY(u->document()->isModified());
   }
 
   void commandLineTakesAProject() {

@@ -2,6 +2,7 @@
 
 #include "analysis/PreparedTake.h"
 #include "analysis/ValidateSettings.h"
+#include "io/LengthUnit.h"
 #include "io/ProjectIO.h"
 #include "model/AlignedCursor.h"
 #include "model/Playback.h"
@@ -38,7 +39,10 @@ Session::Session(TakeLoader::ReadFunction read, QObject* parent) : QObject(paren
   connect(loader_, &TakeLoader::failed, this, [this] {
     if (opening_) openingFailed_ = true;
   });
-  connect(loader_, &TakeLoader::idle, this, &Session::onProjectTakesIdle);
+  connect(loader_, &TakeLoader::idle, this, [this] {
+    onProjectTakesIdle();
+    if (!opening_) readBvhAgainIfStale();
+  });
   connect(document_, &TakeDocument::takeChanged, this, &Session::onTakeChanged);
   connect(document_, &TakeDocument::segmentsChanged, this, [this](Role role) {
     if (role != Role::Reference) return;
@@ -265,15 +269,32 @@ void Session::setBvhUnit(double unit_mm) {
   if (!(unit_mm > 0) || settings_.read.bvh_unit_mm == unit_mm) return;
   settings_.read.bvh_unit_mm = unit_mm;
   loader_->setSettings(settings_);
+  // A project being opened keeps the unit once its takes are in.
+  if (opening_) opening_->settings.read = settings_.read;
   emit settingsChanged();
-  // A BVH take already open is read again in the new unit, as its project
-  // would open: the coach's segments, notes and pair stay (undo starts afresh).
-  bool bvh = false;
+  // Takes still loading were started in the old unit: they are read again
+  // when they are in (the loader's idle).
+  if (!opening_ && loader_->pending() == 0) readBvhAgainIfStale();
+}
+
+void Session::readBvhAgainIfStale() {
+  const std::string unit = io::lengthUnitName(settings_.read.bvh_unit_mm);
+  QStringList stale;
   for (Role r : kRoles)
-    if (const TakePtr t = document_->take(r)) bvh = bvh || t->format == "bvh";
-  if (!bvh || opening_) return;
-  const bool modified = document_->isModified();
-  openProjectAs(projectFromDocument(*document_, currentState()), projectPath_, modified);
+    if (const TakePtr t = document_->take(r); t && t->format == "bvh" && t->original_unit != unit)
+      stale << document_->path(r);
+  if (stale.isEmpty()) return;
+  for (const QString& f : stale)
+    if (!QFileInfo::exists(f)) {
+      emit message(tr("%1 is gone, so it stays in its old unit; the BVH unit applies to takes "
+                      "opened from now on")
+                       .arg(QFileInfo(f).fileName()),
+                   8000);
+      return;
+    }
+  // As its project would open: the coach's segments, notes and pair stay
+  // (undo starts afresh); unsaved, since the unit read differs from any file's.
+  openProjectAs(projectFromDocument(*document_, currentState()), projectPath_, true);
 }
 
 bool Session::saveProject(const QString& path, QString* error) {

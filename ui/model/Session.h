@@ -60,7 +60,8 @@ class Session : public QObject {
   void setMirror(analysis::MatchSettings::Mirror mirror);
   void setWholeTakeBand(double percent);
   // Millimetres per unit of BVH files (which do not store it); BVH takes
-  // already open are read again in it, keeping their segments and notes.
+  // already open, or still loading, are read again in it, keeping their
+  // segments and notes (the session is then unsaved).
   void setBvhUnit(double unit_mm);
 
   // The expert's motion to match; nullopt: the whole takes.
@@ -134,6 +135,8 @@ class Session : public QObject {
   void openProjectAs(const analysis::Project& project, const QString& path, bool restoring);
   // What saving would write besides the document: settings, pair, view.
   ProjectState currentState() const;
+  // BVH takes read in another unit than the settings' are read again.
+  void readBvhAgainIfStale();
   void onProjectTakesIdle();
   void onProjectMatchDone(bool ok);
   MatchRequest request() const;

@@ -162,6 +162,10 @@ ParsedCommandLine parseCommandLine(const QStringList& arguments) {
       return fail(QStringLiteral("--markers wants a whole number from 1 to 64"));
   }
   if (p.isSet(bvhUnit)) {
+    if (!o.project.isEmpty())
+      return fail(QStringLiteral(
+          "--bvh-unit does not apply to a project: its unit is saved in it (File > BVH unit "
+          "changes it)"));
     try {
       o.bvhUnitMm = io::parseLengthUnit(p.value(bvhUnit).toStdString());
     } catch (const std::invalid_argument& e) {

@@ -99,7 +99,10 @@ TEST(AutoCriterion, NeverReadsTheTargetsLabels) {
   const std::vector<PreparedTake> refs = {twoFigureTake()};
   PreparedTake target = test::demoTake("ll_qq_02_2");
   const IdentifyResult before = identify(refs, {target}, autoSettings());
-  ASSERT_FALSE(before.choice.empty());
+  // Calibrated (not the fixed default's fallback), as the tests below on this take rely on.
+  ASSERT_NE(before.choice.find("chosen from 4 repeated reference motions of 2 figures"),
+            std::string::npos)
+      << before.choice;
   // Shuffled target labels (and labels no reference has): the same choice and
   // the same costs; only the score may change.
   std::mt19937 rng(7);

@@ -293,6 +293,8 @@ TEST(SettingsJson, EveryPlainSettingRoundTrips) {
   const auto t = md::analysis::settingsFromJson(
       md::json::parse(md::json::write(md::analysis::settingsToJson(s))));
   EXPECT_DOUBLE_EQ(t.read.bvh_unit_mm, 25.4);
+  // The default unit is not written, so older runs' settings text is today's.
+  EXPECT_EQ(md::analysis::settingsToJson(md::analysis::MatchSettings{}).find("read"), nullptr);
   EXPECT_FALSE(t.clean.spikes.enabled);
   EXPECT_DOUBLE_EQ(t.clean.spikes.max_speed_mm_s, 12345);
   EXPECT_DOUBLE_EQ(t.clean.gaps.max_gap_s, 0.3);

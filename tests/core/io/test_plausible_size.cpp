@@ -10,8 +10,7 @@
 
 namespace {
 
-// `markers` markers in a line from the origin to `extent` (mm), two frames;
-// the last marker is a gap in frame 1 (the median frame ignores it).
+// `markers` markers in a line from the origin to `extent` (mm), three frames.
 md::Take line(int markers, const Eigen::Vector3d& extent, const std::string& format = "c3d",
               md::Axis vertical = md::Axis::Z) {
   md::Take t;
@@ -69,6 +68,14 @@ TEST(PlausibleSize, AGhostMarkerInAFewFramesAndSmallSetsChangeNothing) {
   t.positions(0, 2) = 50000;  // a ghost 50 m up in one of three frames
   EXPECT_DOUBLE_EQ(md::io::medianFrameSize(t).height_mm, 1700);
   EXPECT_FALSE(md::io::implausibleSizeWarning(t));
+  // A gap is no marker, wherever its (stale) coordinates say it is.
+  md::Take gap = line(12, {300, 200, 1700});
+  for (int f = 0; f < 3; ++f) {
+    gap.positions(f, 2) = 90000;
+    gap.valid(f, 0) = false;
+  }
+  EXPECT_NEAR(md::io::medianFrameSize(gap).height_mm, 1700.0 * 10 / 11, 1e-9);
+  EXPECT_FALSE(md::io::implausibleSizeWarning(gap));
   // Fewer than ten markers may be a hand or a prop; no frame, no size.
   EXPECT_FALSE(md::io::implausibleSizeWarning(line(9, {30, 20, 170})));
   md::Take empty = line(12, {30, 20, 170});

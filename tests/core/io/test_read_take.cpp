@@ -107,7 +107,10 @@ TEST(io_LengthUnit, NamesAndNumbersReadBackAndNonsenseIsRefused) {
     EXPECT_EQ(lengthUnitName(parseLengthUnit(u)), u);
   EXPECT_EQ(lengthUnitName(56.44), "56.44 mm");
   EXPECT_EQ(parseLengthUnit(lengthUnitName(56.44)), 56.44);
-  for (const char* bad : {"", "yards", "0", "-10", "nan", "inf", "10 cm", "1e400"}) {
+  EXPECT_EQ(parseLengthUnit(" 56.44 mm "), 56.44);
+  EXPECT_EQ(parseLengthUnit("+25.4"), 25.4);
+  for (const char* bad :
+       {"", "yards", "0", "-10", "nan", "inf", "10 cm", "1 0", "1e400", "1e300", "100001"}) {
     try {
       parseLengthUnit(bad);
       ADD_FAILURE() << "accepted '" << bad << "'";
